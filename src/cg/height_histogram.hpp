@@ -1,0 +1,35 @@
+// Fine histogram of particle-centre heights y, summed over samples, for the
+// number density profile n(y) = counts_k / (S dy A) with A the periodic x-z
+// area and S the number of samples (DESIGN fig8; layering at theta = 22.5).
+// Bin k covers [y_lo + k dy, y_lo + (k+1) dy); heights outside are skipped.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace cg {
+
+class HeightHistogram {
+ public:
+  // Throws std::invalid_argument unless y_hi > y_lo and 0 < bin_width <= y_hi - y_lo.
+  HeightHistogram(double y_lo, double y_hi, double bin_width = 0.05);
+
+  void addHeights(std::size_t n, const double* y);
+  void endSample() { ++samples_; }
+
+  const std::vector<double>& edges() const { return edges_; }    // [nb + 1]
+  const std::vector<double>& counts() const { return counts_; }  // [nb]
+  std::size_t samples() const { return samples_; }
+
+ private:
+  std::vector<double> edges_;
+  std::vector<double> counts_;
+  double y_lo_, bin_width_;
+  std::size_t samples_ = 0;
+};
+
+// n(y) of one run: counts / (samples dy area), dy from the edges.
+std::vector<double> numberDensityProfile(const std::vector<double>& edges,
+                                         const std::vector<double>& counts, double samples,
+                                         double area);
+
+}  // namespace cg

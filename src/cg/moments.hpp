@@ -1,0 +1,84 @@
+// Per-box coarse-graining moments, accumulated in one pass over the samples
+// (DESIGN Sec. 4; paper Sec. II, Eqs. for v, phi, u, sigma_c, sigma_s).
+//
+// For each Heaviside box b, summed over the particles j in the box and over the
+// samples, with c_j the velocity, m_j the mass, V_j = (4/3) pi R_j^3 the volume
+// and dr_j = r_j - r_b (minimum image):
+//   N = sum 1, M = sum m, V = sum V_j,
+//   sum c, sum m c, sum c(x)c, sum m c(x)c, sum dr, sum m dr,
+//   sum dr(x)c, sum m dr(x)c, sum dr(x)dr, sum m dr(x)dr,
+// and, over the contacts whose contact point r_c lies in the box,
+//   sum f_ij (x) (r_i - r_j)   (the collisional stress times V_b)
+// and their number. The fluctuation C = c - v - (grad v) dr and the streaming
+// stress follow exactly from these after averaging (cg/fields.hpp), because C is
+// linear in c and dr. Tensors are 3x3 row-major: slot + 3 i + j holds a_i b_j.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "cg/box_grid.hpp"
+#include "dem/contact_sample.hpp"
+
+namespace cg {
+
+// The moment slots of one box, in storage order. Each entry is the first slot of
+// a scalar (1), vector (3) or tensor (9).
+namespace moment {
+constexpr std::size_t kCount = 0;                 // N
+constexpr std::size_t kMass = 1;                  // sum m
+constexpr std::size_t kVolume = 2;                // sum V_j
+constexpr std::size_t kContacts = 3;              // number of contacts binned here
+constexpr std::size_t kVelocity = 4;              // sum c_i
+constexpr std::size_t kMassVelocity = 7;          // sum m c_i
+constexpr std::size_t kVelocityVelocity = 10;     // sum c_i c_j
+constexpr std::size_t kMassVelocityVelocity = 19; // sum m c_i c_j
+constexpr std::size_t kOffset = 28;               // sum dr_i
+constexpr std::size_t kMassOffset = 31;           // sum m dr_i
+constexpr std::size_t kOffsetVelocity = 34;       // sum dr_i c_j
+constexpr std::size_t kMassOffsetVelocity = 43;   // sum m dr_i c_j
+constexpr std::size_t kOffsetOffset = 52;         // sum dr_i dr_j
+constexpr std::size_t kMassOffsetOffset = 61;     // sum m dr_i dr_j
+constexpr std::size_t kForceBranch = 70;          // sum f_i (r_i - r_j)_j over contacts
+constexpr std::size_t kPerBox = 79;               // K, the number of slots per box
+}  // namespace moment
+
+// Names of the K slots in storage order ("count", "c_x", "dr_c_xy", ...), for the
+// "cg_moment_names" file attribute.
+std::vector<std::string> momentNames();
+
+class MomentAccumulator {
+ public:
+  explicit MomentAccumulator(const BoxGrid& grid);
+
+  // One sample's particles (arrays of length n). Particles outside a bounded
+  // axis (e.g. below the bin's outlet) fall in no box and are skipped.
+  void addParticles(std::size_t n, const double* x, const double* y, const double* z,
+                    const double* vx, const double* vy, const double* vz,
+                    const double* radius, const double* mass);
+  // One sample's contacts, each binned by its contact point r_c.
+  void addContacts(const dem::ContactList& contacts);
+  // Closes the sample: the fields divide by the number of samples.
+  void endSample() { ++samples_; }
+
+  // Adds another accumulator's sums (same grid shape): pooling two batches.
+  void merge(const MomentAccumulator& other);
+
+  const BoxGrid& grid() const { return grid_; }
+  // [n_z, n_y, n_x, K], row-major.
+  const std::vector<double>& sums() const { return sums_; }
+  std::size_t samples() const { return samples_; }
+
+ private:
+  void addParticle(double* box, const double dr[3], const double c[3], double m, double volume);
+  BoxGrid grid_;
+  std::vector<double> sums_;
+  std::size_t samples_ = 0;
+  bool tiled_;                    // every axis has h == w: one box per point
+  // Reused per-axis membership lists of the general (h != w) path.
+  std::vector<AxisHit> hits_x_, hits_y_, hits_z_;
+  template <class Visit>
+  void forEachBox(double x, double y, double z, Visit visit);
+};
+
+}  // namespace cg

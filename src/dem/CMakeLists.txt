@@ -1,0 +1,1 @@
+gr_library(dem OpenMP::OpenMP_CXX)

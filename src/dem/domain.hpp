@@ -1,0 +1,22 @@
+// The simulation box: periodic in x and z (both of the paper's systems), open in y.
+#pragma once
+#include <cmath>
+
+#include "dem/vec3.hpp"
+
+namespace dem {
+
+struct Domain {
+  double x_lo = 0.0, x_length = 1.0;  // x in [x_lo, x_lo + x_length)
+  double z_lo = 0.0, z_length = 1.0;  // z in [z_lo, z_lo + z_length)
+
+  // Minimum-image separation along a periodic axis.
+  static double minimumImage(double d, double length) { return d - length * std::nearbyint(d / length); }
+  Vec3 separation(Vec3 from, Vec3 to) const {
+    return {minimumImage(to.x - from.x, x_length), to.y - from.y, minimumImage(to.z - from.z, z_length)};
+  }
+  double wrapX(double x) const { return x - x_length * std::floor((x - x_lo) / x_length); }
+  double wrapZ(double z) const { return z - z_length * std::floor((z - z_lo) / z_length); }
+};
+
+}  // namespace dem

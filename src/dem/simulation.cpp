@@ -1,0 +1,249 @@
+#include "dem/simulation.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dem {
+namespace {
+
+// Parking place of a particle that has left: far below everything, inactive.
+constexpr double kParkedHeight = -1.0e6;
+
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(omp_get_wtime()) {}
+  ~ScopedTimer() { total_ += omp_get_wtime() - start_; }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  double start_;
+};
+
+}  // namespace
+
+Simulation::Simulation(SystemSpec spec, Particles particles)
+    : spec_(std::move(spec)), p_(std::move(particles)), active_(p_.size(), 1) {
+  if (spec_.contact.damping_model == DampingModel::MeanPair && spec_.contact.mean_pair_mass <= 0.0)
+    spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
+  coefficients_ = makeCoefficients(spec_.contact);
+  rebuild();
+  computeForces();
+}
+
+void Simulation::advance(long steps) {
+  for (long s = 0; s < steps; ++s) step();
+}
+
+void Simulation::step() {
+  const double half_dt = 0.5 * spec_.dt;
+  {
+    ScopedTimer t(timers_.integrate);
+    kick(half_dt);
+    drift();
+  }
+  {
+    ScopedTimer t(timers_.outlet);
+    handleOutlet();
+  }
+  ++steps_since_build_;
+  const bool due = !pending_.empty() && steps_since_build_ >= spec_.rebuild_delay_steps;
+  if (due || list_.needsRebuild(p_, active_)) {
+    ScopedTimer t(timers_.neighbour);
+    rebuild();
+  }
+  {
+    ScopedTimer t(timers_.forces);
+    computeForces();
+  }
+  {
+    ScopedTimer t(timers_.integrate);
+    kick(half_dt);
+  }
+  ++steps_;
+  time_ = steps_ * spec_.dt;
+}
+
+void Simulation::kick(double half_dt) {
+  const std::size_t n = p_.size();
+  const Vec3 g = spec_.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
+    // gravity enters as an acceleration so it is exact for any mass
+    p_.vx[i] += a * p_.fx[i] + half_dt * g.x;
+    p_.vy[i] += a * p_.fy[i] + half_dt * g.y;
+    p_.vz[i] += a * p_.fz[i] + half_dt * g.z;
+    p_.wx[i] += b * p_.tx[i];
+    p_.wy[i] += b * p_.ty[i];
+    p_.wz[i] += b * p_.tz[i];
+  }
+}
+
+void Simulation::drift() {
+  const std::size_t n = p_.size();
+  const double dt = spec_.dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    p_.x[i] += dt * p_.vx[i];
+    p_.y[i] += dt * p_.vy[i];
+    p_.z[i] += dt * p_.vz[i];
+  }
+}
+
+void Simulation::handleOutlet() {
+  if (!spec_.outlet || !spec_.base) return;
+  const double exit_y = spec_.base->height - spec_.outlet->exit_depth;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!active_[i] || p_.fixed[i] || p_.y[i] >= exit_y) continue;
+    discharged_mass_ += p_.mass[i];
+    active_[i] = 0;
+    p_.y[i] = kParkedHeight;
+    p_.vx[i] = p_.vy[i] = p_.vz[i] = 0.0;
+    p_.wx[i] = p_.wy[i] = p_.wz[i] = 0.0;
+    p_.fx[i] = p_.fy[i] = p_.fz[i] = 0.0;
+    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+    pending_.push_back(i);
+  }
+}
+
+void Simulation::rebuild() {
+  const Domain& d = spec_.domain;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!active_[i]) continue;
+    p_.x[i] = d.wrapX(p_.x[i]);
+    p_.z[i] = d.wrapZ(p_.z[i]);
+  }
+  if (!pending_.empty()) {
+    const double h = freeSurface();
+    for (std::size_t i : pending_) {
+      // one random stream per re-insertion event: reproducible for any thread count
+      CounterRng rng(spec_.seed, Stream::Reinsertion, static_cast<std::uint64_t>(reinsertions_));
+      const Vec3 r = findReinsertionSite(p_, active_, d, p_.radius[i], h, *spec_.outlet, rng);
+      p_.x[i] = r.x; p_.y[i] = r.y; p_.z[i] = r.z;
+      p_.reinserted[i] = 1;
+      active_[i] = 1;
+      ++reinsertions_;
+    }
+    pending_.clear();
+  }
+  list_.build(p_, active_, d, spec_.skin);
+  steps_since_build_ = 0;
+  ++rebuilds_;
+}
+
+double Simulation::freeSurface() const {
+  return freeSurfaceHeight(p_, active_, spec_.domain, spec_.free_surface);
+}
+
+// Calls visit(j_or_minus1, n_ij, overlap, point_on_j, R_j, inv_mass_sum) for each
+// touching neighbour of i and the base; j = -1 for the wall.
+template <typename Visit>
+void Simulation::forEachContactOf(std::size_t i, bool once_per_pair, Visit&& visit) const {
+  const Domain& d = spec_.domain;
+  const Vec3 ri = p_.position(i);
+  const double Ri = p_.radius[i];
+  const auto& nb = list_.neighbours();
+  for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+    const std::size_t j = static_cast<std::size_t>(nb[k]);
+    if (once_per_pair && j < i && !p_.fixed[j]) continue;
+    const double dx = Domain::minimumImage(p_.x[j] - ri.x, d.x_length);
+    const double dy = p_.y[j] - ri.y;
+    const double dz = Domain::minimumImage(p_.z[j] - ri.z, d.z_length);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double rc = Ri + p_.radius[j];
+    if (r2 >= rc * rc) continue;
+    const double r = std::sqrt(r2);
+    const Vec3 n{dx / r, dy / r, dz / r};
+    const Vec3 rj{ri.x + dx, ri.y + dy, ri.z + dz};
+    visit(static_cast<long>(j), n, rc - r, rj, p_.radius[j], p_.inv_mass[i] + p_.inv_mass[j]);
+  }
+  if (spec_.base && ri.y - spec_.base->height < Ri) {
+    const Vec3 q = spec_.base->nearestSolidPoint(ri);
+    const Vec3 dq = q - ri;
+    const double r2 = dot(dq, dq);
+    if (r2 < Ri * Ri && r2 > 0.0) {
+      const double r = std::sqrt(r2);
+      visit(-1L, (1.0 / r) * dq, Ri - r, q, 0.0, p_.inv_mass[i]);
+    }
+  }
+}
+
+void Simulation::computeForces() {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    const Vec3 vi = p_.velocity(i), wi = p_.angularVelocity(i);
+    const double Ri = p_.radius[i];
+    Vec3 f, t;
+    forEachContactOf(i, false, [&](long j, Vec3 nij, double overlap, Vec3, double Rj, double inv_mass_sum) {
+      const Vec3 c = j >= 0 ? contactVelocity(vi, p_.velocity(j), wi, p_.angularVelocity(j), Ri, Rj, nij)
+                            : contactVelocity(vi, {}, wi, {}, Ri, 0.0, nij);
+      const PairForce pf = contactForce(coefficients_, nij, overlap, c, Ri, inv_mass_sum);
+      f += pf.force_on_i;
+      t += pf.torque_on_i;
+    });
+    p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
+    p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
+  }
+}
+
+double Simulation::kineticEnergy() const {
+  double e = 0.0;  // serial: the same sum for any thread count
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+    const double w2 = p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i];
+    e += 0.5 * p_.mass[i] * v2 + 0.5 * w2 / p_.inv_inertia[i];
+  }
+  return e;
+}
+
+double Simulation::elasticEnergy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    forEachContactOf(i, true, [&](long, Vec3, double overlap, Vec3, double, double) {
+      e += 0.5 * spec_.contact.stiffness * overlap * overlap;
+    });
+  }
+  return e;
+}
+
+std::size_t Simulation::contactCount() const {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    forEachContactOf(i, true, [&](long, Vec3, double, Vec3, double, double) { ++count; });
+  }
+  return count;
+}
+
+ContactList Simulation::contacts() const {
+  ContactList out;
+  const Domain& d = spec_.domain;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    const Vec3 ri = p_.position(i), vi = p_.velocity(i), wi = p_.angularVelocity(i);
+    const double Ri = p_.radius[i];
+    forEachContactOf(i, true, [&](long j, Vec3 nij, double overlap, Vec3 rj, double Rj, double inv_mass_sum) {
+      const Vec3 c = j >= 0 ? contactVelocity(vi, p_.velocity(j), wi, p_.angularVelocity(j), Ri, Rj, nij)
+                            : contactVelocity(vi, {}, wi, {}, Ri, 0.0, nij);
+      const PairForce pf = contactForce(coefficients_, nij, overlap, c, Ri, inv_mass_sum);
+      // r_c = r_j + R_j n with n = (r_i - r_j)/|r_i - r_j| = -n_ij (paper Sec. II)
+      Vec3 point = rj - Rj * nij;
+      point.x = d.wrapX(point.x);
+      point.z = d.wrapZ(point.z);
+      out.push_back(ContactSample{point, pf.force_on_i, ri - rj});
+    });
+  }
+  return out;
+}
+
+}  // namespace dem

@@ -1,0 +1,88 @@
+// The DEM time loop: velocity Verlet for translation and rotation (paper Sec. II),
+//   v += (dt/2) f/m,  w += (dt/2) T/I       first half kick
+//   r += dt v                               drift
+//   outlet, re-insertion, neighbour list    bookkeeping
+//   f, T = forces(r, v, w)                  contact law + walls + gravity
+//   v += (dt/2) f/m,  w += (dt/2) T/I       second half kick
+// The damping forces use the half-step velocities, as is usual for DEM.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/contact_sample.hpp"
+#include "dem/domain.hpp"
+#include "dem/flat_base.hpp"
+#include "dem/free_surface.hpp"
+#include "dem/neighbour_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/reinsertion.hpp"
+
+namespace dem {
+
+struct SystemSpec {
+  Domain domain;
+  Vec3 gravity{0.0, -1.0, 0.0};
+  ContactParameters contact;
+  std::optional<FlatBase> base;                 // the bin's base, or the incline's safety floor
+  std::optional<ReinsertionParameters> outlet;  // bin only: exits are re-inserted
+  FreeSurfaceDefinition free_surface;
+  double dt = 1e-4;
+  double skin = 0.2;       // Verlet-list skin
+  std::uint64_t seed = 0;  // keys the re-insertion stream
+  int rebuild_delay_steps = 100;  // at most this long before a pending exit is re-inserted
+};
+
+// Wall-clock seconds per phase of the loop, for the manifest and the benchmark.
+struct PhaseTimers {
+  double neighbour = 0.0, forces = 0.0, integrate = 0.0, outlet = 0.0;
+};
+
+class Simulation {
+ public:
+  Simulation(SystemSpec spec, Particles particles);
+
+  void step();
+  void advance(long steps);
+
+  double time() const { return time_; }
+  long stepCount() const { return steps_; }
+  const SystemSpec& spec() const { return spec_; }
+  const Particles& particles() const { return p_; }
+  const std::vector<std::uint8_t>& active() const { return active_; }
+  double dischargedMass() const { return discharged_mass_; }
+  long reinsertionCount() const { return reinsertions_; }
+  long rebuildCount() const { return rebuilds_; }
+  double freeSurface() const;
+  double kineticEnergy() const;    // translational + rotational, mobile particles
+  double elasticEnergy() const;    // sum of k_n delta^2 / 2 over contacts
+  std::size_t contactCount() const;  // touching pairs + wall contacts
+  ContactList contacts() const;      // each pair once, wall contacts included
+  const PhaseTimers& timers() const { return timers_; }
+
+ private:
+  void computeForces();
+  void kick(double half_dt);
+  void drift();
+  void handleOutlet();
+  void rebuild();
+  template <typename Visit>
+  void forEachContactOf(std::size_t i, bool once_per_pair, Visit&& visit) const;
+
+  SystemSpec spec_;
+  ContactCoefficients coefficients_;
+  Particles p_;
+  std::vector<std::uint8_t> active_;
+  NeighbourList list_;
+  std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
+  double time_ = 0.0;
+  long steps_ = 0;
+  long steps_since_build_ = 0;
+  long rebuilds_ = 0;
+  double discharged_mass_ = 0.0;
+  long reinsertions_ = 0;
+  PhaseTimers timers_;
+};
+
+}  // namespace dem

@@ -1,0 +1,77 @@
+// The typed configuration of one ensemble member (DESIGN Sec. 2 and 4). io/ turns
+// JSON into it; validate() checks every range once and names the offending key.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "dem/contact_law.hpp"
+
+namespace dem {
+
+enum class SystemKind { Bin, Incline };
+
+struct ParticleConfig {
+  int count = 10000;
+  double diameter_min = 0.9, diameter_max = 1.1;  // uniform in [min, max]
+  double density = 1.0;
+};
+
+struct BinConfig {
+  double width = 30.0;        // W, periodic x
+  double thickness = 8.0;     // L, periodic z
+  double outlet_width = 8.0;  // D_o (0 closes the outlet)
+  double reinsert_min_height = 1.0, reinsert_max_height = 6.0;  // above the free surface
+  double exit_depth = 2.0;    // below the base: the particle has left
+};
+
+struct InclineConfig {
+  double length = 15.0;         // periodic x (down-slope)
+  double width = 8.0;           // periodic z
+  double angle_deg = 22.5;      // theta
+  double base_thickness = 1.2;  // slice of the random close packing
+  std::uint64_t base_seed = 1;  // the bumpy base is the same for every member
+};
+
+struct RunConfig {
+  double dt = 1e-4;
+  long steps = 1000000;
+  double gravity = 1.0;
+  double skin = 0.2;
+  double fill_spacing = 1.25;        // lattice spacing of the initial loose fill
+  double sample_start_time = 50.0;   // steady state from here (DESIGN Sec. 4)
+  int sample_interval_steps = 100;   // t = 0.01
+  int timeseries_interval_steps = 1000;
+  int frame_interval_steps = 0;      // 0: no particle frames
+};
+
+struct CoarseGrainConfig {
+  double width = 1.0;         // w (Heaviside box)
+  double spacing = 1.0;       // grid spacing of box centres
+  double y_max = 50.0;        // top of the grid
+  double profile_bin = 0.05;  // n(y) histogram
+};
+
+struct SimulationConfig {
+  SystemKind system = SystemKind::Bin;
+  ParticleConfig particles;
+  ContactParameters contact;
+  BinConfig bin;
+  InclineConfig incline;
+  RunConfig run;
+  CoarseGrainConfig coarse_grain;
+};
+
+// A config value outside its allowed range.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws ConfigError "KEY = VALUE is out of range: allowed RANGE (why)".
+void validate(const SimulationConfig& config);
+
+// Effective mass of the smallest pair, which has the shortest contact.
+double smallestPairMass(const SimulationConfig& config);
+
+}  // namespace dem

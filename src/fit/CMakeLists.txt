@@ -1,0 +1,1 @@
+gr_library(fit Ceres::ceres Eigen3::Eigen)

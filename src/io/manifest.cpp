@@ -1,0 +1,111 @@
+#include "io/manifest.hpp"
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/sha256.hpp"
+
+namespace io {
+
+std::string sha256File(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + " to hash it (missing?)");
+  Sha256 hash;
+  std::vector<char> block(1 << 16);
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    hash.update(reinterpret_cast<const unsigned char*>(block.data()), static_cast<std::size_t>(in.gcount()));
+  }
+  return hash.hexDigest();
+}
+
+FileRecord recordFile(const std::string& path) {
+  return FileRecord{path, sha256File(path), std::filesystem::file_size(path)};
+}
+
+std::string programVersion() { return GR_GIT_DESCRIBE; }
+
+std::string machineDescription() {
+  utsname u{};
+  uname(&u);
+  char host[256] = {0};
+  gethostname(host, sizeof(host) - 1);
+  return std::string(host) + " " + u.sysname + " " + u.release + " " + u.machine + ", " +
+         std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores";
+}
+
+namespace {
+
+nlohmann::json toJson(const FileRecord& f) {
+  return {{"path", f.path}, {"sha256", f.sha256}, {"size", f.size}};
+}
+
+FileRecord fileFromJson(const nlohmann::json& j) {
+  return FileRecord{j.at("path").get<std::string>(), j.at("sha256").get<std::string>(),
+                    j.at("size").get<std::uintmax_t>()};
+}
+
+}  // namespace
+
+nlohmann::json toJson(const Manifest& m) {
+  nlohmann::json j;
+  j["stage"] = m.stage;
+  j["version"] = m.version;
+  j["config"] = m.config;
+  j["inputs"] = nlohmann::json::array();
+  for (const auto& f : m.inputs) j["inputs"].push_back(toJson(f));
+  j["outputs"] = nlohmann::json::array();
+  for (const auto& f : m.outputs) j["outputs"].push_back(toJson(f));
+  j["seed"] = m.seed;
+  j["threads"] = m.threads;
+  j["wall_seconds"] = m.wall_seconds;
+  j["machine"] = m.machine;
+  j["extra"] = m.extra;
+  return j;
+}
+
+void writeManifest(const std::string& path, Manifest manifest) {
+  if (manifest.version.empty()) manifest.version = programVersion();
+  if (manifest.machine.empty()) manifest.machine = machineDescription();
+  writeTextAtomically(path, toJson(manifest).dump(2) + "\n");
+}
+
+Manifest readVerifiedManifest(const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readText(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("manifest " + path + " is not valid JSON: " + e.what());
+  }
+  Manifest m;
+  try {
+    m.stage = j.at("stage").get<std::string>();
+    m.version = j.at("version").get<std::string>();
+    m.config = j.at("config");
+    for (const auto& f : j.at("inputs")) m.inputs.push_back(fileFromJson(f));
+    for (const auto& f : j.at("outputs")) m.outputs.push_back(fileFromJson(f));
+    m.seed = j.at("seed").get<long long>();
+    m.threads = j.at("threads").get<int>();
+    m.wall_seconds = j.at("wall_seconds").get<double>();
+    m.machine = j.at("machine").get<std::string>();
+    if (j.contains("extra")) m.extra = j.at("extra");
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("manifest " + path + " lacks a field: " + e.what());
+  }
+  for (const auto& f : m.outputs) {
+    if (!std::filesystem::exists(f.path))
+      throw std::runtime_error("manifest " + path + ": output " + f.path + " is missing");
+    const std::string actual = sha256File(f.path);
+    if (actual != f.sha256)
+      throw std::runtime_error("manifest " + path + ": output " + f.path + " has sha256 " + actual +
+                               " but the manifest records " + f.sha256 + " (edited or truncated?)");
+  }
+  return m;
+}
+
+}  // namespace io

@@ -1,0 +1,44 @@
+// The manifest beside every stage output (DESIGN Sec. 1): stage, program version,
+// the resolved config, inputs and outputs with sha256 and size, seed, threads,
+// wall time, machine, per-phase timers. A stage reads its inputs through their
+// manifests and refuses any whose recorded hash does not match the file.
+#pragma once
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace io {
+
+struct FileRecord {
+  std::string path;
+  std::string sha256;
+  std::uintmax_t size = 0;
+};
+
+struct Manifest {
+  std::string stage;
+  std::string version;       // git describe of the build
+  nlohmann::json config;     // fully resolved config
+  std::vector<FileRecord> inputs;
+  std::vector<FileRecord> outputs;
+  long long seed = -1;
+  int threads = 1;
+  double wall_seconds = 0.0;
+  std::string machine;
+  nlohmann::json extra = nlohmann::json::object();  // stage-specific facts (timers, counts)
+};
+
+std::string sha256File(const std::string& path);
+FileRecord recordFile(const std::string& path);  // hashes it now
+std::string programVersion();
+std::string machineDescription();
+
+// Fills version and machine, writes atomically as pretty JSON.
+void writeManifest(const std::string& path, Manifest manifest);
+// Reads a manifest and checks that every output it lists exists with the recorded
+// sha256; throws std::runtime_error naming the manifest, the file and the problem.
+Manifest readVerifiedManifest(const std::string& path);
+nlohmann::json toJson(const Manifest& manifest);
+
+}  // namespace io

@@ -1,0 +1,1 @@
+gr_library(rheology gr_cg Eigen3::Eigen)

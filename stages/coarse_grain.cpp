@@ -1,0 +1,239 @@
+// coarse-grain: the run manifests of one case -> FIELDS.h5 + FIELDS.manifest.json
+// (DESIGN Sec. 1 and 4). Verifies each manifest (sha256), refuses runs of
+// different configs (config minus "seed"), reads each run.h5's coarse-graining
+// sums into cg::RunSums, merges them with cg::EnsembleBuilder (equal weight per
+// run, jackknife errors) and writes the ensemble fields atomically.
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cg/ensemble.hpp"
+#include "cg/moments.hpp"
+#include "io/atomic_file.hpp"
+#include "io/cli.hpp"
+#include "io/h5_file.hpp"
+#include "io/manifest.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+const char* kUsage =
+    "coarse-grain RUN.manifest.json... --out FIELDS.h5\n"
+    "\n"
+    "Merges the independent runs of one case into ensemble fields (DESIGN Sec. 4): each run's\n"
+    "coarse-graining moment sums (cg/moments in its run.h5) are divided by its number of\n"
+    "samples, runs get equal weight, the fields (number density, phi, v, grad v, div v, the\n"
+    "Artoni-Richard fluctuation tensor, collisional, streaming and total stress) are computed\n"
+    "from the mean moments, and standard errors come from the delete-one-run jackknife.\n"
+    "x-y fields are averaged over the periodic z; fields3d/ holds the 3D mean velocity and phi.\n"
+    "Also merges the n(y) profile, the mass flow rate and the free-surface height.\n"
+    "\n"
+    "Each manifest is verified (an output whose sha256 differs is refused), all runs must share\n"
+    "one config apart from \"seed\", and at least 2 runs are needed. The run file is the\n"
+    "manifest output ending in .h5.\n"
+    "\n"
+    "Writes FIELDS.h5 (via FIELDS.h5.tmp, renamed when complete) and FIELDS.manifest.json.\n"
+    "\n"
+    "Options:\n"
+    "  --out PATH   output fields file (.h5)\n"
+    "  --help       this text\n";
+
+std::string manifestPathFor(const std::string& h5_path) {
+  const std::string suffix = ".h5";
+  if (h5_path.size() > suffix.size() &&
+      h5_path.compare(h5_path.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return h5_path.substr(0, h5_path.size() - suffix.size()) + ".manifest.json";
+  return h5_path + ".manifest.json";
+}
+
+json caseConfig(json config) {
+  if (config.is_object()) config.erase("seed");
+  return config;
+}
+
+std::string runFileOf(const io::Manifest& manifest, const std::string& manifest_path) {
+  for (const io::FileRecord& f : manifest.outputs)
+    if (f.path.size() > 3 && f.path.compare(f.path.size() - 3, 3, ".h5") == 0) return f.path;
+  throw std::runtime_error("manifest " + manifest_path + " lists no .h5 output (the run file)");
+}
+
+// An axis of box centres as stored in cg/grid/<a>: lo = x_0 - h/2, h = x_1 - x_0.
+cg::GridAxis axisFromCentres(const std::vector<double>& centres, double width, bool periodic,
+                             const std::string& what) {
+  if (centres.empty()) throw std::runtime_error(what + " is empty, need >= 1 box centre");
+  const double h = centres.size() > 1 ? centres[1] - centres[0] : width;
+  for (std::size_t k = 1; k < centres.size(); ++k)
+    if (std::abs(centres[k] - centres[k - 1] - h) > 1e-9 * std::max(1.0, std::abs(h)))
+      throw std::runtime_error(what + " is not uniformly spaced (step " +
+                               std::to_string(centres[k] - centres[k - 1]) + " at " +
+                               std::to_string(k) + ", first step " + std::to_string(h) + ")");
+  return {centres[0] - 0.5 * h, centres.size(), h, width, periodic};
+}
+
+// x and z are periodic in both systems, y is bounded by the base (agreed grid convention).
+cg::BoxGrid gridOf(const io::H5Reader& run, const std::string& path) {
+  const double w = run.readScalar("cg/width");
+  return cg::BoxGrid(axisFromCentres(run.readDoubles("cg/grid/x"), w, true, path + " cg/grid/x"),
+                     axisFromCentres(run.readDoubles("cg/grid/y"), w, false, path + " cg/grid/y"),
+                     axisFromCentres(run.readDoubles("cg/grid/z"), w, true, path + " cg/grid/z"));
+}
+
+bool sameGrid(const cg::BoxGrid& a, const cg::BoxGrid& b) {
+  for (int k = 0; k < 3; ++k) {
+    const cg::GridAxis &p = a.axis(k), &q = b.axis(k);
+    if (p.count != q.count || p.lo != q.lo || p.spacing != q.spacing || p.width != q.width)
+      return false;
+  }
+  return true;
+}
+
+cg::RunSums readRunSums(const io::H5Reader& run, const cg::BoxGrid& grid, const std::string& path) {
+  const std::string names = run.readString("cg_moment_names");
+  if (json::parse(names) != json(cg::momentNames()))
+    throw std::runtime_error(path + ": cg_moment_names " + names +
+                             " differ from this program's moment slots");
+  cg::RunSums sums;
+  io::Shape shape;
+  sums.moments = run.readDoubles("cg/moments", &shape);
+  const io::Shape expected = {grid.z().count, grid.y().count, grid.x().count, cg::moment::kPerBox};
+  if (shape != expected)
+    throw std::runtime_error(path + ": cg/moments has shape " + json(shape).dump() +
+                             ", the grid needs " + json(expected).dump());
+  sums.samples = run.readScalar("cg/samples");
+  sums.profile_edges = run.readDoubles("profile/y_edges");
+  sums.profile_counts = run.readDoubles("profile/counts");
+  sums.mass_rate = run.readScalar("flow/mass_rate");
+  sums.free_surface =
+      cg::windowAverage(run.readDoubles("flow/time"), run.readDoubles("flow/free_surface"),
+                        run.readScalar("flow/window_start"), run.readScalar("flow/window_end"));
+  return sums;
+}
+
+// Bin: the base is y = 0. Incline: the run's "base_height" scalar if it wrote one,
+// else the bumpy base's thickness from the config (its slice starts at y = 0).
+double baseHeightOf(const io::H5Reader& run, const std::string& system, const json& config,
+                    const std::string& path) {
+  if (run.has("base_height")) return run.readScalar("base_height");
+  if (system == "bin") return 0.0;
+  if (config.contains("incline") && config["incline"].contains("base_thickness"))
+    return config["incline"]["base_thickness"].get<double>();
+  throw std::runtime_error(path + ": system " + system +
+                           " without a base_height scalar or incline.base_thickness in its config");
+}
+
+void writeEnsembleField(io::H5Writer& out, const cg::EnsembleField& f, const std::string& name,
+                        std::size_t runs) {
+  out.writeDoubles("mean/" + name, f.mean, f.shape);
+  out.writeDoubles("stderr/" + name, f.standard_error, f.shape);
+  io::Shape replica_shape = {runs};
+  replica_shape.insert(replica_shape.end(), f.shape.begin(), f.shape.end());
+  out.writeDoubles("jackknife/" + name, f.replicas, replica_shape);
+}
+
+std::vector<double> centres(const cg::GridAxis& g) {
+  std::vector<double> x(g.count);
+  for (std::size_t k = 0; k < g.count; ++k) x[k] = g.centre(k);
+  return x;
+}
+
+int run(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  io::CommandLine cli(argc, argv, kUsage, {"--out"});
+  const std::string out_path = cli.get("--out");
+  const std::vector<std::string>& manifests = cli.positional();
+  if (manifests.size() < 2)
+    throw std::runtime_error("runs = " + std::to_string(manifests.size()) +
+                             " run manifests given, need >= 2 for a standard error");
+
+  io::Manifest result;
+  result.stage = "coarse-grain";
+  json run_paths = json::array();
+  std::string system;
+  double base_height = 0.0;
+  std::unique_ptr<cg::EnsembleBuilder> builder;
+  std::unique_ptr<cg::BoxGrid> grid;
+  for (const std::string& manifest_path : manifests) {
+    const io::Manifest m = io::readVerifiedManifest(manifest_path);
+    const json config = caseConfig(m.config);
+    const std::string run_path = runFileOf(m, manifest_path);
+    io::H5Reader run(run_path);
+    const std::string run_system = run.readString("system");
+    const cg::BoxGrid run_grid = gridOf(run, run_path);
+    if (!builder) {
+      result.config = config;
+      system = run_system;
+      base_height = baseHeightOf(run, system, config, run_path);
+      grid = std::make_unique<cg::BoxGrid>(run_grid);
+      builder = std::make_unique<cg::EnsembleBuilder>(run_grid);
+    } else if (config != result.config) {
+      throw std::runtime_error("manifest " + manifest_path + " has another config (minus seed) than " +
+                               manifests.front() + ": runs of one case must share it");
+    } else if (run_system != system || !sameGrid(run_grid, *grid)) {
+      throw std::runtime_error(run_path + ": system or coarse-graining grid differs from " +
+                               manifests.front() + "'s run");
+    }
+    builder->addRun(readRunSums(run, *grid, run_path));
+    run_paths.push_back(run_path);
+    result.inputs.push_back(io::recordFile(run_path));
+    result.inputs.push_back(io::recordFile(manifest_path));
+  }
+  const cg::CaseFields merged = builder->finish();
+  const cg::BoxGrid flat = grid->zAveraged();
+
+  const std::string tmp = io::temporaryPath(out_path);
+  {
+    io::H5Writer out(tmp);
+    out.writeString("system", system);
+    out.writeString("config", result.config.dump());
+    out.writeString("runs", run_paths.dump());
+    out.writeScalar("base_height", base_height);
+    out.writeScalar("num_runs", static_cast<double>(merged.runs));
+    out.writeDoubles("grid/x", centres(flat.x()), {flat.x().count});
+    out.writeDoubles("grid/y", centres(flat.y()), {flat.y().count});
+    out.writeDoubles("grid/z", centres(grid->z()), {grid->z().count});
+    for (const cg::EnsembleField& f : merged.fields) writeEnsembleField(out, f, f.name, merged.runs);
+    const io::Shape cube = {grid->z().count, grid->y().count, grid->x().count};
+    out.writeDoubles("fields3d/velocity", merged.fields3d.velocity, {cube[0], cube[1], cube[2], 3});
+    out.writeDoubles("fields3d/phi", merged.fields3d.phi, cube);
+    const std::size_t nb = merged.profile_y.size();
+    out.writeDoubles("profile/y", merged.profile_y, {nb});
+    out.writeDoubles("profile/number_density_mean", merged.number_density_profile.mean, {nb});
+    out.writeDoubles("profile/number_density_stderr", merged.number_density_profile.standard_error,
+                     {nb});
+    out.writeDoubles("profile/number_density_jackknife", merged.number_density_profile.replicas,
+                     {merged.runs, nb});
+    out.writeScalar("flow/mass_rate_mean", merged.mass_rate.mean[0]);
+    out.writeScalar("flow/mass_rate_stderr", merged.mass_rate.standard_error[0]);
+    out.writeDoubles("flow/mass_rate_runs", merged.mass_rate_runs, {merged.runs});
+    out.writeScalar("flow/free_surface_mean", merged.free_surface_mean);
+    out.close();
+  }
+  io::commitFile(tmp, out_path);
+
+  result.outputs.push_back(io::recordFile(out_path));
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.extra = {{"num_runs", merged.runs},
+                  {"mass_rate_mean", merged.mass_rate.mean[0]},
+                  {"mass_rate_stderr", merged.mass_rate.standard_error[0]}};
+  io::writeManifest(manifestPathFor(out_path), result);
+  std::cout << "coarse-grain: " << merged.runs << " runs -> " << out_path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

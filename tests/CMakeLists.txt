@@ -1,0 +1,23 @@
+# One GoogleTest executable per folder: tests/<area>/*.cpp -> test_<area>, linked
+# against gr_<area> when that library exists (so one area builds without the
+# others) and against everything for the integration folders.
+include(GoogleTest)
+file(GLOB TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area_dir ${TEST_AREAS})
+  if(IS_DIRECTORY ${area_dir})
+    get_filename_component(area ${area_dir} NAME)
+    file(GLOB area_sources CONFIGURE_DEPENDS ${area_dir}/*.cpp)
+    if(area_sources)
+      add_executable(test_${area} ${area_sources})
+      if(TARGET gr_${area} AND NOT area STREQUAL "io")
+        target_link_libraries(test_${area} PRIVATE gr_${area} GTest::gtest_main)
+      else()
+        target_link_libraries(test_${area} PRIVATE gr_io gr_dem gr_cg gr_rheology gr_fit GTest::gtest_main)
+      endif()
+      target_compile_definitions(test_${area} PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                 GR_BINARY_DIR="${CMAKE_BINARY_DIR}")
+      set_target_properties(test_${area} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+      gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+    endif()
+  endif()
+endforeach()

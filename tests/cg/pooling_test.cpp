@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "cg/moments.hpp"
+#include "particle_batch.hpp"
+
+namespace {
+
+cg_test::ParticleBatch randomBatch(std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> x(-16.0, 16.0), y(-1.0, 6.0), z(0.0, 8.0), c(-1.0, 1.0),
+      r(0.45, 0.55);
+  cg_test::ParticleBatch batch;
+  for (int k = 0; k < n; ++k) {
+    const double radius = r(rng);
+    batch.add(x(rng), y(rng), z(rng), c(rng), c(rng), c(rng), radius,
+              radius * radius * radius * 4.18879020478639);
+  }
+  return batch;
+}
+
+dem::ContactList randomContacts(std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> x(-15.0, 15.0), y(0.0, 5.0), z(0.0, 8.0), f(-2.0, 2.0);
+  dem::ContactList list;
+  for (int k = 0; k < n; ++k)
+    list.push_back({{x(rng), y(rng), z(rng)}, {f(rng), f(rng), f(rng)}, {f(rng), f(rng), f(rng)}});
+  return list;
+}
+
+}  // namespace
+
+TEST(Pooling, TwoBatchesInOneAccumulatorEqualTheMergeOfTwo) {
+  // Overlapping boxes (h = 0.5, w = 1): the general membership path.
+  const cg::BoxGrid grid({-15.0, 60, 0.5, 1.0, true}, {0.0, 10, 0.5, 1.0, false},
+                         {0.0, 16, 0.5, 1.0, true});
+  std::mt19937_64 rng(5);
+  cg::MomentAccumulator together(grid), first(grid), second(grid);
+  for (int s = 0; s < 5; ++s) {
+    const auto batch = randomBatch(rng, 300);
+    const auto contacts = randomContacts(rng, 200);
+    batch.addTo(together);
+    together.addContacts(contacts);
+    together.endSample();
+    cg::MomentAccumulator& part = s < 2 ? first : second;
+    batch.addTo(part);
+    part.addContacts(contacts);
+    part.endSample();
+  }
+  first.merge(second);
+  EXPECT_EQ(first.samples(), 5u);  // 2 + 3
+  ASSERT_EQ(first.sums().size(), together.sums().size());
+  double largest = 0.0;
+  for (std::size_t k = 0; k < together.sums().size(); ++k) {
+    EXPECT_NEAR(first.sums()[k], together.sums()[k], 1e-11 * (1.0 + std::abs(together.sums()[k])));
+    largest = std::max(largest, std::abs(together.sums()[k]));
+  }
+  EXPECT_GT(largest, 1.0);  // something was accumulated
+}
+
+TEST(Pooling, MergeRejectsAnotherGridShape) {
+  const cg::BoxGrid a({0.0, 2, 1.0, 1.0, false}, {0.0, 1, 1.0, 1.0, false},
+                      {0.0, 1, 1.0, 1.0, false});
+  const cg::BoxGrid b({0.0, 3, 1.0, 1.0, false}, {0.0, 1, 1.0, 1.0, false},
+                      {0.0, 1, 1.0, 1.0, false});
+  cg::MomentAccumulator acc_a(a);
+  const cg::MomentAccumulator acc_b(b);
+  EXPECT_THROW(acc_a.merge(acc_b), std::invalid_argument);
+}
+
+TEST(MomentNames, OneUniqueNamePerSlot) {
+  const auto names = cg::momentNames();
+  EXPECT_EQ(names.size(), cg::moment::kPerBox);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  EXPECT_EQ(names[cg::moment::kOffsetVelocity + 1], "dr_c_xy");  // first + 3 x 0 + 1
+  EXPECT_EQ(names[cg::moment::kForceBranch + 3], "f_branch_yx"); // first + 3 x 1 + 0
+}

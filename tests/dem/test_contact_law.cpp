@@ -1,0 +1,110 @@
+// The contact law alone and in binary collisions (DESIGN Sec. 2): restitution,
+// friction cap, Newton's third law, rolling without slipping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/contact_law.hpp"
+#include "dem/simulation.hpp"
+
+using namespace dem;
+
+namespace {
+
+SystemSpec emptySpace(double dt) {
+  SystemSpec s;
+  s.domain = Domain{0.0, 20.0, 0.0, 20.0};
+  s.gravity = {0.0, 0.0, 0.0};
+  s.dt = dt;
+  return s;
+}
+
+// Head-on collision of two spheres of diameters d1, d2 approaching at relative speed 1.
+double measuredRestitution(double d1, double d2, double dt) {
+  Particles p;
+  p.add({8.0, 5.0, 10.0}, d1, 1.0);
+  p.add({8.0 + 0.5 * (d1 + d2) + 0.01, 5.0, 10.0}, d2, 1.0);
+  p.vx[0] = 0.5;
+  p.vx[1] = -0.5;
+  Simulation sim(emptySpace(dt), p);
+  const double before = sim.particles().vx[0] - sim.particles().vx[1];
+  // the collision lasts ~1.6e-3; run well past it
+  sim.advance(static_cast<long>(0.03 / dt));
+  const double after = sim.particles().vx[0] - sim.particles().vx[1];
+  return -after / before;
+}
+
+}  // namespace
+
+TEST(ContactLaw, DampingForRestitutionMatchesTheBriefsValue) {
+  // m_eff of two d = 1 spheres = (pi/6)/2; the brief quotes gamma_n ~ 34.3
+  EXPECT_NEAR(dampingForRestitution(0.9, M_PI / 12.0, 1e6), 34.3, 0.05);
+  EXPECT_DOUBLE_EQ(dampingForRestitution(1.0, 1.0, 1e6), 0.0);  // e = 1: no damping
+}
+
+TEST(ContactLaw, HeadOnParticleParticleRestitutionAtSmallStep) {
+  for (double d2 : {0.9, 1.0, 1.1}) {
+    SCOPED_TRACE(d2);
+    EXPECT_NEAR(measuredRestitution(1.0, d2, 1e-6), 0.9, 1e-3);
+  }
+}
+
+TEST(ContactLaw, HeadOnParticleWallRestitutionAtSmallStep) {
+  SystemSpec s = emptySpace(1e-6);
+  s.base = FlatBase{0.0, 0.0, 0.0};
+  Particles p;
+  p.add({5.0, 0.51, 5.0}, 1.0, 1.0);
+  p.vy[0] = -1.0;
+  Simulation sim(s, p);
+  sim.advance(30000);
+  EXPECT_NEAR(sim.particles().vy[0] / 1.0, 0.9, 1e-3);  // e = v_out / v_in
+  EXPECT_NEAR(sim.particles().vx[0], 0.0, 1e-12);         // head-on: no tangential motion
+}
+
+TEST(ContactLaw, FrictionIsCappedByCoulomb) {
+  ContactParameters p;
+  const ContactCoefficients k = makeCoefficients(p);
+  const Vec3 n{0.0, 1.0, 0.0};
+  // fast sliding: gamma_t |c_t| >> mu |f_n|, so |f_t| = mu |f_n|
+  const PairForce fast = contactForce(k, n, 1e-4, {100.0, 0.0, 0.0}, 0.5, 2.0 / (M_PI / 6.0));
+  const double fn = std::fabs(fast.force_on_i.y);
+  EXPECT_NEAR(std::fabs(fast.force_on_i.x), 0.4 * fn, 1e-12 * fn);  // mu_p = 0.4
+  EXPECT_LT(fast.force_on_i.x, 0.0);  // opposes the sliding
+  // slow sliding: the dashpot is below the cap, |f_t| = gamma_t |c_t|
+  const double gamma = dampingForRestitution(0.9, M_PI / 12.0, 1e6);
+  const PairForce slow = contactForce(k, n, 1e-4, {1e-3, 0.0, 0.0}, 0.5, 2.0 / (M_PI / 6.0));
+  EXPECT_NEAR(slow.force_on_i.x, -gamma * 1e-3, 1e-9);
+}
+
+TEST(ContactLaw, NewtonsThirdLawForTheSwappedPair) {
+  const ContactCoefficients k = makeCoefficients(ContactParameters{});
+  const Vec3 vi{0.3, -0.2, 0.1}, vj{-0.1, 0.4, 0.2}, wi{1.0, 2.0, -1.0}, wj{-0.5, 0.3, 0.7};
+  const double Ri = 0.45, Rj = 0.55;
+  const Vec3 n{0.6, 0.8, 0.0};
+  const Vec3 cij = contactVelocity(vi, vj, wi, wj, Ri, Rj, n);
+  const Vec3 cji = contactVelocity(vj, vi, wj, wi, Rj, Ri, -n);
+  const double ims = 1.0 / 0.3 + 1.0 / 0.7;
+  const PairForce fij = contactForce(k, n, 1e-3, cij, Ri, ims);
+  const PairForce fji = contactForce(k, -n, 1e-3, cji, Rj, ims);
+  EXPECT_DOUBLE_EQ(fij.force_on_i.x, -fji.force_on_i.x);
+  EXPECT_DOUBLE_EQ(fij.force_on_i.y, -fji.force_on_i.y);
+  EXPECT_DOUBLE_EQ(fij.force_on_i.z, -fji.force_on_i.z);
+  // torques R_i n x f_t and R_j n x f_t: same direction, in ratio R_i/R_j
+  EXPECT_NEAR(fij.torque_on_i.x * Rj, fji.torque_on_i.x * Ri, 1e-12);
+  EXPECT_NEAR(fij.torque_on_i.z * Rj, fji.torque_on_i.z * Ri, 1e-12);
+}
+
+TEST(ContactLaw, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {
+  SystemSpec s = emptySpace(1e-4);
+  s.gravity = {0.0, -1.0, 0.0};
+  s.base = FlatBase{0.0, 0.0, 0.0};
+  Particles p;
+  p.add({5.0, 0.5 - (M_PI / 6.0) / 1e6, 5.0}, 1.0, 1.0);  // resting overlap m g / k_n
+  p.vx[0] = 1.0;
+  Simulation sim(s, p);
+  // sliding stops after t = 2 v0 / (7 mu g) = 0.71; run to t = 3
+  sim.advance(30000);
+  // v = v0 - mu g t and w R = (5/2) mu g t meet at v = 5/7 v0 (I = 2/5 m R^2)
+  EXPECT_NEAR(sim.particles().vx[0], 5.0 / 7.0, 2e-3);
+  EXPECT_NEAR(-sim.particles().wz[0] * 0.5, sim.particles().vx[0], 2e-3);  // rolling: v = -w_z R
+}

@@ -1,0 +1,182 @@
+// Whole-system behaviour: an elastic gas conserves energy, a closed bin comes to rest
+// on its base, re-insertion keeps the count without overlaps, the bumpy base, and
+// results independent of the thread count.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/bumpy_base.hpp"
+#include "dem/initial_fill.hpp"
+#include "dem/reinsertion.hpp"
+#include "dem/simulation.hpp"
+#include "dem/systems.hpp"
+
+using namespace dem;
+
+namespace {
+
+// An elastic frictionless gas (e = 1, mu = 0) between a floor and free space.
+double maxEnergyDrift(double dt) {
+  SystemSpec s;
+  s.domain = Domain{0.0, 8.0, 0.0, 8.0};
+  s.gravity = {0.0, 0.0, 0.0};
+  s.contact.restitution = 1.0;
+  s.contact.friction = 0.0;
+  s.base = FlatBase{0.0, 0.0, 0.0};
+  s.dt = dt;
+  ParticleConfig pc;
+  pc.count = 150;
+  Particles p;
+  addRandomFill(p, FillRegion{s.domain, 0.0}, pc, 1.25, 7);
+  for (std::size_t i = 0; i < p.size(); ++i) {  // a hot gas: many collisions
+    p.vx[i] *= 10.0;
+    p.vy[i] *= 10.0;
+    p.vz[i] *= 10.0;
+  }
+  Simulation sim(s, p);
+  const double e0 = sim.kineticEnergy() + sim.elasticEnergy();
+  double drift = 0.0;
+  const long steps = static_cast<long>(0.5 / dt);
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    drift = std::max(drift, std::fabs(sim.kineticEnergy() + sim.elasticEnergy() - e0) / e0);
+  }
+  return drift;
+}
+
+}  // namespace
+
+TEST(ElasticGas, EnergyConservedToSecondOrder) {
+  const double coarse = maxEnergyDrift(1e-4);
+  const double fine = maxEnergyDrift(5e-5);
+  EXPECT_LT(coarse, 1e-3);
+  // velocity Verlet: the bounded energy error scales as dt^2, so halving dt gives ~1/4
+  EXPECT_GT(coarse / fine, 2.5);
+  EXPECT_LT(coarse / fine, 6.0);
+}
+
+TEST(ClosedBin, ComesToRestWithTheBaseCarryingTheWeight) {
+  SimulationConfig c;
+  c.particles.count = 300;
+  c.bin.width = 10.0;
+  c.bin.thickness = 6.0;
+  c.bin.outlet_width = 0.0;  // closed
+  c.contact.stiffness = 1e5;   // softer: faster to settle, same statics
+  c.contact.restitution = 0.3;  // strongly damped: at rest sooner
+  c.run.dt = 2e-4;
+  BuiltSystem b = buildSystem(c, 3);
+  Simulation sim(b.spec, b.particles);
+  sim.advance(100000);  // t = 20: fall ~ 3, then settle
+  double weight = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) weight += sim.particles().mass[i];
+  double base_force = 0.0;
+  for (const ContactSample& c : sim.contacts())
+    if (c.point.y == 0.0) base_force += c.force_on_i.y;  // wall contacts sit at y = 0
+  // At rest: the kinetic energy is < 1e-4 of m g (the fall released ~ 5 m g). With no
+  // tangential spring a bed keeps a slow creep, so it never reaches exactly zero.
+  EXPECT_LT(sim.kineticEnergy() / weight, 1e-4);
+  EXPECT_NEAR(base_force / weight, 1.0, 1e-3);  // the base carries m g (g = 1)
+  EXPECT_EQ(sim.dischargedMass(), 0.0);
+}
+
+TEST(Reinsertion, SitesLieInTheBandAndOverlapNoOne) {
+  const Domain domain{-5.0, 10.0, 0.0, 6.0};
+  Particles p;
+  ParticleConfig pc;
+  pc.count = 600;
+  addRandomFill(p, FillRegion{domain, 0.0}, pc, 1.6, 11);  // loose: free sites exist
+  const std::vector<std::uint8_t> active(p.size(), 1);
+  const double h = 5.0;  // a surface inside the fill: the band holds particles
+  ReinsertionParameters rp;
+  for (std::uint64_t k = 0; k < 200; ++k) {
+    CounterRng rng(5, Stream::Reinsertion, k);
+    const Vec3 r = findReinsertionSite(p, active, domain, 0.55, h, rp, rng);
+    EXPECT_GE(r.y, h + 1.0);
+    EXPECT_LE(r.y, h + 6.0);
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const Vec3 d = domain.separation(r, p.position(j));
+      ASSERT_GE(norm(d), 0.55 + p.radius[j]);
+    }
+  }
+}
+
+TEST(Reinsertion, OpenBinKeepsItsParticlesAndCountsTheDischarge) {
+  SimulationConfig c;
+  c.particles.count = 800;
+  c.bin.width = 12.0;
+  c.bin.thickness = 6.0;
+  c.bin.outlet_width = 4.0;
+  BuiltSystem b = buildSystem(c, 9);
+  Simulation sim(b.spec, b.particles);
+  sim.advance(60000);  // t = 6
+  ASSERT_GT(sim.reinsertionCount(), 10);
+  std::size_t active = 0, reinserted = 0;
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    active += sim.active()[i];
+    reinserted += p.reinserted[i];
+  }
+  EXPECT_EQ(p.size(), 800u);  // no particle is created or lost
+  EXPECT_GE(active, 800u - 40u);  // the few in flight below the outlet wait for re-insertion
+  EXPECT_GT(reinserted, 0u);
+  double discharged = 0.0;  // every re-inserted or waiting particle was counted once
+  EXPECT_GT(sim.dischargedMass(), 0.9 * 0.5 * sim.reinsertionCount() * (M_PI * 0.729 / 6.0));
+  (void)discharged;
+}
+
+TEST(BumpyBase, SliceIsThinPeriodicAndFreeOfOverlaps) {
+  BumpyBaseParameters bp;
+  bp.length = 8.0;
+  bp.width = 6.0;
+  const std::vector<Vec3> base = generateBumpyBase(bp);
+  const Domain domain{0.0, bp.length, 0.0, bp.width};
+  ASSERT_GT(base.size(), 40u);
+  double y_min = 1e9, y_max = -1e9;
+  for (const Vec3& r : base) {
+    y_min = std::min(y_min, r.y);
+    y_max = std::max(y_max, r.y);
+    EXPECT_GE(r.x, 0.0);
+    EXPECT_LT(r.x, bp.length);
+    EXPECT_GE(r.z, 0.0);
+    EXPECT_LT(r.z, bp.width);
+  }
+  EXPECT_GE(y_min, 0.0);
+  EXPECT_LE(y_max, 1.2);
+  EXPECT_GT(y_max - y_min, 1.1);  // the slice spans its thickness
+  // a dense slice: about phi * area * thickness / v_sphere spheres (phi of a RCP ~ 0.64)
+  const double expected = 0.64 * bp.length * bp.width * 1.2 / (M_PI / 6.0);
+  EXPECT_NEAR(base.size() / expected, 1.0, 0.15);
+  double min_gap = 1e9;  // across the periodic boundaries too
+  for (std::size_t i = 0; i < base.size(); ++i)
+    for (std::size_t j = i + 1; j < base.size(); ++j) min_gap = std::min(min_gap, norm(domain.separation(base[i], base[j])));
+  EXPECT_GT(min_gap, 0.99);  // soft overlaps of the settled packing only
+  // deterministic for a seed
+  const std::vector<Vec3> again = generateBumpyBase(bp);
+  ASSERT_EQ(again.size(), base.size());
+  EXPECT_EQ(again[7].x, base[7].x);
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
+  SimulationConfig c;
+  c.particles.count = 1000;
+  c.bin.width = 12.0;
+  c.bin.thickness = 6.0;
+  c.bin.outlet_width = 4.0;
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    BuiltSystem b = buildSystem(c, 21);
+    Simulation sim(b.spec, b.particles);
+    sim.advance(30000);
+    return sim.particles();
+  };
+  const Particles one = run(1), two = run(2);
+  omp_set_num_threads(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one.x[i], two.x[i]) << i;
+    ASSERT_EQ(one.vy[i], two.vy[i]) << i;
+    ASSERT_EQ(one.wz[i], two.wz[i]) << i;
+  }
+}

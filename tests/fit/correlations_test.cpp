@@ -1,0 +1,183 @@
+// The family-level fits on synthetic cases built from known laws.
+#include "fit/correlations.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "fit/incline_velocity_profile.hpp"
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// Known laws for the synthetic data (values near the paper's inclined ones).
+struct Truth {
+  double mu_s = 0.36, mu_m = 0.62, i0 = 0.08;  // Jop
+  double a = 3.0, b = 0.9;                     // 1/eta_bar = a I^b
+  double g = 1.2, h = 0.5;                     // u_bar^2 = g I^h
+  double m = 2.024, n = 1.922;                 // 1/eta_hat = m I^n
+  double phi_m = 0.64, r = 0.077, s = 0.163;   // phi = phi_m - r I^s
+};
+
+// One ROI point per I value with relative noise `noise` on every quantity.
+fit::RheologyPoint syntheticPoint(const Truth& t, double i, double noise, std::mt19937_64& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  auto measured = [&](double exact) {
+    return fit::Measured{exact * (1.0 + noise * unit(rng)), noise * std::fabs(exact)};
+  };
+  fit::RheologyPoint p;
+  p.inertial_number = {i, 0.001 * i};
+  p.friction = measured(t.mu_s + (t.mu_m - t.mu_s) / (1.0 + t.i0 / i));
+  p.eta_bar = measured(1.0 / (t.a * std::pow(i, t.b)));
+  p.u_bar2 = measured(t.g * std::pow(i, t.h));
+  p.eta_hat = measured(1.0 / (t.m * std::pow(i, t.n)));
+  p.solid_fraction = measured(t.phi_m - t.r * std::pow(i, t.s));
+  p.speed = {0.5, 0.001};
+  p.viscosity = {2.0, 0.01};  // Re = 1 * 0.5 * L / 2 = L/4
+  return p;
+}
+
+fit::ModelFitSettings settingsFor(const std::string& name, std::vector<double> guess) {
+  fit::ModelFitSettings s;
+  s.name = name;
+  s.filter.max_relative_se = 0.02;
+  s.initial_guess = std::move(guess);
+  return s;
+}
+
+fit::CorrelationSettings baseSettings() {
+  fit::CorrelationSettings s;
+  s.jop = settingsFor("jop", {0.3, 0.7, 0.1});
+  s.eta_bar = settingsFor("eta_bar", {1.0, 1.0});
+  s.u_bar = settingsFor("u_bar", {1.0, 1.0});
+  s.eta_hat = settingsFor("eta_hat", {1.0, 1.5});
+  s.eta_hat.filter.max_relative_se = 0.05;
+  s.phi = {settingsFor("phi", {0.6, 0.1, 0.2})};
+  return s;
+}
+
+const fit::FitOutcome& byName(const fit::CorrelationSet& set, const std::string& name) {
+  for (const fit::FitOutcome& f : set.fits) {
+    if (f.name == name) return f;
+  }
+  throw std::runtime_error("no fit " + name);
+}
+
+void expectWithin3Se(const fit::FitOutcome& f, const std::vector<double>& truth) {
+  ASSERT_EQ(f.result.parameters.size(), truth.size()) << f.name;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    EXPECT_NEAR(f.result.parameters[k], truth[k], 3.0 * f.result.standard_errors[k])
+        << f.name << " " << f.result.parameter_names[k];
+  }
+}
+
+TEST(Correlations, BinFamilyPoolsOutletsAndAppliesRanges) {
+  const Truth t;
+  std::mt19937_64 rng(21);
+  std::vector<fit::CaseData> cases;
+  for (double outlet : {6.0, 7.0, 8.0}) {
+    fit::CaseData c;
+    c.label = "D_o=" + std::to_string(outlet);
+    c.control = outlet;
+    for (int k = 0; k < 30; ++k) c.points.push_back(syntheticPoint(t, 0.005 + 0.005 * k, 0.002, rng));
+    cases.push_back(c);
+  }
+  fit::CorrelationSettings s = baseSettings();
+  s.jop.filter.x_greater_than = 0.02;  // I = 0.005, 0.010, 0.015, 0.020 excluded per outlet
+  s.phi = {settingsFor("phi_low_I", {0.6, 0.1, 0.2}), settingsFor("phi_high_I", {0.6, 0.1, 0.2})};
+  s.phi[0].filter.x_at_most = 0.03;     // I = 0.005..0.030: 6 points per outlet
+  s.phi[1].filter.x_greater_than = 0.03;
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kBin, cases, s);
+
+  ASSERT_EQ(set.fits.size(), 6u);  // jop, eta_bar, u_bar, eta_hat, two phi ranges; no profile
+  const fit::FitOutcome& jop = byName(set, "jop");
+  EXPECT_EQ(jop.filter_report.n_input, 90u);        // 3 outlets x 30 points
+  EXPECT_EQ(jop.filter_report.n_below_range, 12u);  // 3 x 4 points with I <= 0.02
+  EXPECT_EQ(jop.points_used.size(), 78u);           // 90 - 12
+  expectWithin3Se(jop, {t.mu_s, t.mu_m, t.i0});
+  expectWithin3Se(byName(set, "eta_bar"), {t.a, t.b});
+  expectWithin3Se(byName(set, "u_bar"), {t.g, t.h});
+  expectWithin3Se(byName(set, "eta_hat"), {t.m, t.n});
+  EXPECT_EQ(byName(set, "phi_low_I").points_used.size(), 18u);   // 3 x 6 with I <= 0.03
+  EXPECT_EQ(byName(set, "phi_high_I").points_used.size(), 72u);  // 90 - 18
+  expectWithin3Se(byName(set, "phi_high_I"), {t.phi_m, t.r, t.s});
+  EXPECT_DOUBLE_EQ(jop.points_control.front(), 6.0);  // the case column is the outlet width
+
+  // Derived: Re = rho |v| D_o / eta = 0.5 * 8 / 2 = 2 at most, 0.5 * 6 / 2 = 1.5 at least.
+  EXPECT_NEAR(set.derived.reynolds.max, 2.0, 1e-12);
+  EXPECT_NEAR(set.derived.reynolds.min, 1.5, 1e-12);
+  EXPECT_EQ(set.derived.reynolds_above_one, 90u);
+  // Re_G = 1/eta_hat = m I^n over the eta_hat points, at most m 0.15^n ~ 0.057 (+ noise).
+  EXPECT_NEAR(set.derived.reynolds_shear_fitted.max, t.m * std::pow(0.15, t.n), 0.01 * 0.057);
+  ASSERT_TRUE(set.derived.has_mu_from_eta_hat);
+  const fit::CurvePoint& last = set.derived.mu_from_eta_hat.back();
+  EXPECT_NEAR(last.y, std::pow(last.x, 2.0 - set.derived.n) / set.derived.m, 1e-12);  // Eq. mu_I_2
+}
+
+TEST(Correlations, InclineProfileUsesFittedMAndRecoversN) {
+  const Truth t;
+  const double n_profile = 1.905;  // the paper's profile exponent, differs from t.n
+  std::mt19937_64 rng(22);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::vector<fit::CaseData> cases;
+  for (double angle : {20.0, 21.0, 22.0, 22.5, 19.5}) {
+    fit::CaseData c;
+    c.label = "theta=" + std::to_string(angle);
+    c.control = angle;
+    c.layer_height = 20.0 + 2.0 * (angle - 20.0);  // 20, 22, 24, 25, 19: whole numbers
+    for (int k = 0; k < 20; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.005 * k, 0.002, rng));
+    fit::InclineVelocityProfile exact;
+    exact.m = t.m;
+    exact.conditions = {{angle * kDeg, 0.0, c.layer_height}};
+    double phi_sum = 0.0;
+    for (const auto& p : c.points) phi_sum += p.solid_fraction.mean;
+    exact.conditions[0].solid_fraction = phi_sum / c.points.size();  // the fit's constant phi
+    for (double y = 0.5; y < c.layer_height + 3.0; y += 1.0) {
+      const double v = exact(&n_profile, y, 0);
+      c.profile.height.push_back(y);
+      c.profile.velocity_x.push_back({v * (1.0 + 1e-4 * unit(rng)), 1e-4 * v});
+    }
+    cases.push_back(c);
+  }
+  fit::CorrelationSettings s = baseSettings();
+  s.profile.angles_deg = {20.0, 21.0, 22.0, 22.5, 23.0};  // 23.0 has no case
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, cases, s);
+
+  const fit::FitOutcome& eta_hat = byName(set, "eta_hat");
+  const fit::FitOutcome& joint = byName(set, "profile_joint");
+  EXPECT_EQ(joint.fixed_parameter_values[0], eta_hat.result.parameters[0]);  // m fixed to the fit
+  EXPECT_EQ(joint.cases_missing, (std::vector<std::string>{"23"}));
+  // The fitted m differs from t.m by noise (~1e-3 relative), which shifts n a little:
+  // d n ~ (2 - n) dm/m ~ 1e-4, so 2e-3 is ample and far below |1.922 - 1.905|.
+  EXPECT_NEAR(joint.result.parameters[0], n_profile, 2e-3);
+  EXPECT_NEAR(byName(set, "profile_theta_22.5").result.parameters[0], n_profile, 2e-3);
+  // Heights above H are excluded: y = 0.5, 1.5, .. < H + 3 puts H + 0.5, H + 1.5, H + 2.5 above H
+  // for each of the 4 angles used.
+  EXPECT_EQ(joint.filter_report.n_above_range, 12u);
+  EXPECT_EQ(set.fits.size(), 5u + 4u + 1u);  // 5 point fits, 4 angles, joint
+  EXPECT_TRUE(set.derived.has_mu_from_profile);
+  EXPECT_EQ(set.derived.n_profile, joint.result.parameters[0]);
+}
+
+TEST(Correlations, FilterLeavingTooFewPointsNamesTheFit) {
+  const Truth t;
+  std::mt19937_64 rng(23);
+  fit::CaseData c;
+  c.control = 6.0;
+  for (int k = 0; k < 10; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.01 * k, 0.002, rng));
+  fit::CorrelationSettings s = baseSettings();
+  s.jop.filter.x_greater_than = 0.08;  // keeps I = 0.09, 0.10 only: 2 < 3 + 1
+  try {
+    fit::fitCorrelations(fit::FlowFamily::kBin, {c}, s);
+    FAIL() << "expected InsufficientDataError";
+  } catch (const fit::InsufficientDataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'jop'"), std::string::npos) << what;
+    EXPECT_NE(what.find("I > 0.08"), std::string::npos) << what;
+    EXPECT_NE(what.find("kept 2 of 10"), std::string::npos) << what;
+  }
+}
+
+}  // namespace

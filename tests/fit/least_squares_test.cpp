@@ -1,0 +1,100 @@
+#include "fit/least_squares.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fit/jop_friction.hpp"
+#include "fit/power_law.hpp"
+
+namespace {
+
+TEST(LeastSquares, TooFewPointsGivesClearError) {
+  fit::FitSpec spec;
+  spec.name = "jop";
+  spec.filter_summary = "I > 0.02, se/|mu| < 0.02; kept 3 of 40";
+  spec.initial_guess = {0.3, 0.6, 0.1};
+  const std::vector<fit::DataPoint> points = {{0.03, 0.35, 0.01, 0}, {0.05, 0.4, 0.01, 0},
+                                              {0.08, 0.45, 0.01, 0}};
+  try {
+    fit::fitWeightedLeastSquares(fit::JopFriction{}, points, spec);
+    FAIL() << "3 points for 3 parameters must throw";
+  } catch (const fit::InsufficientDataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'jop'"), std::string::npos) << what;
+    EXPECT_NE(what.find("I > 0.02"), std::string::npos) << what;
+    EXPECT_NE(what.find("left 3 points"), std::string::npos) << what;
+    EXPECT_NE(what.find("at least 4 needed"), std::string::npos) << what;  // 3 parameters + 1
+  }
+}
+
+TEST(LeastSquares, NoPointsAtAllGivesTheSameError) {
+  fit::FitSpec spec;
+  spec.name = "u_bar";
+  spec.initial_guess = {1.0, 1.0};
+  EXPECT_THROW(fit::fitWeightedLeastSquares(fit::PowerLaw{"g", "h"}, {}, spec),
+               fit::InsufficientDataError);
+}
+
+TEST(LeastSquares, ExactDataGiveZeroChi2AndExactParameters) {
+  // y = 2 x^1.5 without noise, se = 0.01: chi^2 = 0 at the truth.
+  std::vector<fit::DataPoint> points;
+  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  fit::FitSpec spec;
+  spec.name = "exact";
+  spec.initial_guess = {1.0, 1.0};
+  spec.options.scale_errors_by_reduced_chi2 = false;
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec);
+  EXPECT_NEAR(r.parameters[0], 2.0, 1e-8);
+  EXPECT_NEAR(r.parameters[1], 1.5, 1e-8);
+  EXPECT_LT(r.chi2, 1e-12);
+  EXPECT_EQ(r.dof, 3);  // 5 points - 2 parameters
+  EXPECT_FALSE(r.errors_scaled);
+  EXPECT_EQ(r.standard_errors, r.standard_errors_unscaled);
+  EXPECT_GT(r.solver.iterations, 0);
+  EXPECT_EQ(r.parameter_names, (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(LeastSquares, LinearModelCovarianceMatchesClosedForm) {
+  // Exact y = 3 x (A = 3, B = 1) at x = 1, 2, 4, se = 0.1: dy/dA = x^B = x,
+  // dy/dB = A x^B ln x = 3 x ln x, so C = (J^T J)^{-1} with rows J_k = (x, 3 x ln x)/se.
+  std::vector<fit::DataPoint> points;
+  for (double x : {1.0, 2.0, 4.0}) points.push_back({x, 3.0 * x, 0.1, 0});
+  fit::FitSpec spec;
+  spec.name = "closed_form";
+  spec.initial_guess = {1.0, 0.5};
+  spec.options.scale_errors_by_reduced_chi2 = false;
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"A", "B"}, points, spec);
+  Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+  for (const fit::DataPoint& p : points) {
+    const Eigen::Vector2d row(p.x / p.se, 3.0 * p.x * std::log(p.x) / p.se);
+    jtj += row * row.transpose();
+  }
+  const Eigen::Matrix2d expected = jtj.inverse();
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_NEAR(r.covariance(i, j), expected(i, j), 1e-8 * std::fabs(expected(0, 0)));
+    }
+  }
+}
+
+TEST(LeastSquares, BoundsHoldAndBadInitialGuessIsRejected) {
+  // Data want B = 1.5; an upper bound of 1.2 must hold.
+  std::vector<fit::DataPoint> points;
+  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  fit::FitSpec spec;
+  spec.name = "bounded";
+  spec.initial_guess = {1.0, 1.0};
+  spec.bounds = {fit::ParameterBound{}, fit::ParameterBound{0.0, 1.2}};
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec);
+  EXPECT_LE(r.parameters[1], 1.2 + 1e-12);
+  EXPECT_GT(r.parameters[1], 1.19);  // pinned at the bound
+  spec.initial_guess = {1.0, 2.0};   // outside [0, 1.2]
+  EXPECT_THROW(fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec),
+               std::invalid_argument);
+  spec.initial_guess = {1.0};  // wrong length
+  EXPECT_THROW(fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec),
+               std::invalid_argument);
+}
+
+}  // namespace

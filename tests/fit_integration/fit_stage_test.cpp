@@ -1,0 +1,173 @@
+// The fit stage end to end: two synthetic bin cases (rheology.h5 + manifest) built from
+// known laws, fitted with data/fit.json; the Jop parameters must come back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "io/atomic_file.hpp"
+#include "io/h5_file.hpp"
+#include "io/manifest.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Truth {
+  double mu_s = 0.36, mu_m = 0.62, i0 = 0.08;  // Jop
+  double a = 3.0, b = 0.9;                     // 1/eta_bar = a I^b
+  double g = 1.2, h = 0.5;                     // u_bar^2 = g I^h
+  double m = 2.0, n = 1.9;                     // 1/eta_hat = m I^n
+  double phi_m = 0.64, r = 0.077, s = 0.163;   // phi = phi_m - r I^s
+};
+
+constexpr std::size_t kNy = 10, kNx = 8;
+
+// One synthetic rheology.h5: rows 1..8 are the ROI; I rises along the grid from 0.005
+// to 0.15; every quantity has 0.2 % relative noise and that as its standard error.
+// For the incline, control is the angle and v_x(y) = 0.01 (H^1.5 - (H - y)^1.5), the
+// appendix's shape, whose prefactor some n in (1, 2) reproduces.
+std::string writeCase(const fs::path& dir, const std::string& system, double control,
+                      std::uint64_t seed) {
+  const Truth t;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double noise = 0.002;
+  std::map<std::string, std::vector<double>> mean, se;
+  auto put = [&](const std::string& q, double exact) {
+    mean[q].push_back(exact * (1.0 + noise * unit(rng)));
+    se[q].push_back(noise * std::fabs(exact));
+  };
+  std::vector<std::int64_t> roi;
+  for (std::size_t j = 0; j < kNy; ++j) {
+    for (std::size_t i = 0; i < kNx; ++i) {
+      const double inertial = 0.005 + 0.145 * (j * kNx + i) / (kNy * kNx - 1.0);
+      mean["I"].push_back(inertial);
+      se["I"].push_back(1e-4 * inertial);
+      put("mu", t.mu_s + (t.mu_m - t.mu_s) / (1.0 + t.i0 / inertial));
+      put("eta_bar", 1.0 / (t.a * std::pow(inertial, t.b)));
+      put("u_bar2", t.g * std::pow(inertial, t.h));
+      put("eta_hat", 1.0 / (t.m * std::pow(inertial, t.n)));
+      put("phi", t.phi_m - t.r * std::pow(inertial, t.s));
+      put("speed", 0.5);
+      put("eta", 2.0);
+      const double depth = 36.0 - (0.5 + j);  // H - y, free surface 36, base 0
+      put("v_x", 0.01 * (std::pow(36.0, 1.5) - std::pow(depth, 1.5)));
+      roi.push_back(j >= 1 && j <= 8 ? 1 : 0);
+    }
+  }
+  const std::string stem = system + "_" + std::to_string(static_cast<int>(control));
+  const fs::path h5 = dir / (stem + ".h5");
+  {
+    io::H5Writer out(h5.string());
+    out.writeString("system", system);
+    const char* key = system == "bin" ? "outlet_width" : "angle_deg";
+    out.writeString("config", json{{system, {{key, control}}}}.dump());
+    out.writeScalar("free_surface", 36.0);
+    out.writeScalar("base_height", 0.0);
+    out.writeScalar("num_runs", 2.0);
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < kNx; ++i) x.push_back(-15.0 + 0.5 + i);
+    for (std::size_t j = 0; j < kNy; ++j) y.push_back(0.5 + j);
+    out.writeDoubles("grid/x", x, {kNx});
+    out.writeDoubles("grid/y", y, {kNy});
+    out.writeInts("roi", roi, {kNy, kNx});
+    for (const auto& [q, values] : mean) {
+      out.writeDoubles("mean/" + q, values, {kNy, kNx});
+      out.writeDoubles("stderr/" + q, se[q], {kNy, kNx});
+    }
+  }
+  io::Manifest manifest;
+  manifest.stage = "transform";
+  manifest.outputs.push_back(io::recordFile(h5.string()));
+  const fs::path manifest_path = dir / (stem + ".manifest.json");
+  io::writeManifest(manifest_path.string(), manifest);
+  return manifest_path.string();
+}
+
+int runFit(const std::string& arguments) {
+  const std::string command = std::string(GR_BINARY_DIR) + "/bin/fit --settings " +
+                              GR_SOURCE_DIR + "/data/fit.json " + arguments + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class FitStage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(GR_BINARY_DIR) / "tests" / "fit_stage_work";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    manifests_ = writeCase(dir_, "bin", 6.0, 31) + " " + writeCase(dir_, "bin", 8.0, 32);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  std::string manifests_;
+};
+
+TEST_F(FitStage, RecoversJopParametersFromTwoCases) {
+  ASSERT_TRUE(fs::exists(std::string(GR_BINARY_DIR) + "/bin/fit")) << "build the fit target first";
+  const fs::path out = dir_ / "bin_fits.json";
+  ASSERT_EQ(runFit("--family bin " + manifests_ + " --out " + out.string()), 0);
+
+  const json fits = json::parse(io::readText(out.string()));
+  const json& jop = fits.at("fits").at("jop");
+  const Truth t;
+  const double truth[] = {t.mu_s, t.mu_m, t.i0};
+  const char* names[] = {"mu_s", "mu_m", "I0"};
+  for (int k = 0; k < 3; ++k) {
+    const json& p = jop.at("params").at(names[k]);
+    EXPECT_NEAR(p.at("value").get<double>(), truth[k], 3.0 * p.at("se").get<double>()) << names[k];
+  }
+  // ROI: 2 cases x 8 rows x 8 columns = 128 points; I > 0.02 drops those with
+  // I = 0.005 + 0.145 k/79 <= 0.02, i.e. k <= 8, of which k = 8 lies in the ROI (row 1).
+  EXPECT_EQ(jop.at("n_input").get<int>(), 128);
+  EXPECT_EQ(jop.at("n_excluded").at("below_range").get<int>(), 2);  // k = 8 in each case
+  EXPECT_EQ(jop.at("n_used").get<int>(), 126);
+  EXPECT_EQ(jop.at("dof").get<int>(), 123);  // 126 - 3
+  EXPECT_TRUE(fits.at("fits").contains("phi_low_I"));
+  EXPECT_TRUE(fs::exists(dir_ / "bin_fits_jop_points.dat"));
+  EXPECT_TRUE(fs::exists(dir_ / "bin_fits_jop_curve.dat"));
+  // The manifest lists every output with a hash that verifies.
+  const io::Manifest manifest = io::readVerifiedManifest((dir_ / "bin_fits.manifest.json").string());
+  EXPECT_EQ(manifest.stage, "fit");
+  EXPECT_GE(manifest.outputs.size(), 13u);  // json + 6 fits x 2 files
+}
+
+TEST_F(FitStage, RefusesATamperedInput) {
+  std::ofstream(dir_ / "bin_6.h5", std::ios::app) << "x";  // hash no longer matches
+  EXPECT_EQ(runFit("--family bin " + manifests_ + " --out " + (dir_ / "f.json").string()), 1);
+  EXPECT_FALSE(fs::exists(dir_ / "f.json"));
+}
+
+TEST_F(FitStage, InclineFamilyFitsProfilesOfTheAnglesGiven) {
+  const std::string incline = writeCase(dir_, "incline", 20.5, 33) + " " +
+                              writeCase(dir_, "incline", 22.5, 34);
+  const fs::path out = dir_ / "incline_fits.json";
+  ASSERT_EQ(runFit("--family incline " + incline + " --out " + out.string()), 0);
+  const json fits = json::parse(io::readText(out.string())).at("fits");
+  ASSERT_TRUE(fits.contains("profile_joint"));
+  ASSERT_TRUE(fits.contains("profile_theta_22.5"));
+  EXPECT_FALSE(fits.contains("profile_theta_19.5"));
+  // data/fit.json asks for 19.5, 20.5, 21.5, 22.5: two have no case.
+  EXPECT_EQ(fits.at("profile_joint").at("cases_missing"), (json{"19.5", "21.5"}));
+  EXPECT_EQ(fits.at("profile_joint").at("n_input").get<int>(), 20);  // 2 cases x 10 rows
+  // m is the one of this family's eta_hat fit.
+  EXPECT_EQ(fits.at("profile_joint").at("fixed_params").at("m"),
+            fits.at("eta_hat").at("params").at("m").at("value"));
+  const double n = fits.at("profile_joint").at("params").at("n").at("value").get<double>();
+  EXPECT_GT(n, 1.0);
+  EXPECT_LT(n, 2.0);
+}
+
+TEST_F(FitStage, RejectsAnUnknownFamily) {
+  EXPECT_EQ(runFit("--family hopper " + manifests_ + " --out " + (dir_ / "f.json").string()), 1);
+}
+
+}  // namespace
