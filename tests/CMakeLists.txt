@@ -21,3 +21,14 @@ foreach(area_dir ${TEST_AREAS})
     endif()
   endif()
 endforeach()
+
+# The integration tests run the stage executables: build those first.
+foreach(pair "cg_integration:coarse-grain" "rheology_integration:transform" "fit_integration:fit"
+             "io:simulate")
+  string(REPLACE ":" ";" parts ${pair})
+  list(GET parts 0 area)
+  list(GET parts 1 exe)
+  if(TARGET test_${area} AND TARGET ${exe})
+    add_dependencies(test_${area} ${exe})
+  endif()
+endforeach()

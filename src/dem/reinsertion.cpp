@@ -1,11 +1,9 @@
 #include "dem/reinsertion.hpp"
 
-#include <stdexcept>
-#include <string>
 
 namespace dem {
 
-Vec3 findReinsertionSite(const Particles& p, const std::vector<std::uint8_t>& active, const Domain& domain,
+std::optional<Vec3> findReinsertionSite(const Particles& p, const std::vector<std::uint8_t>& active, const Domain& domain,
                          double radius, double free_surface, const ReinsertionParameters& params,
                          CounterRng& rng) {
   for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
@@ -23,9 +21,7 @@ Vec3 findReinsertionSite(const Particles& p, const std::vector<std::uint8_t>& ac
     }
     if (free) return site;
   }
-  throw std::runtime_error("re-insertion found no free site in " + std::to_string(params.max_attempts) +
-                           " draws between " + std::to_string(free_surface + params.min_height) + " and " +
-                           std::to_string(free_surface + params.max_height));
+  return std::nullopt;
 }
 
 }  // namespace dem

@@ -27,11 +27,39 @@ class ScopedTimer {
 
 Simulation::Simulation(SystemSpec spec, Particles particles)
     : spec_(std::move(spec)), p_(std::move(particles)), active_(p_.size(), 1) {
+  initialise(/*compute_forces=*/true);
+}
+
+Simulation::Simulation(SystemSpec spec, SimulationState state)
+    : spec_(std::move(spec)), p_(std::move(state.particles)), active_(std::move(state.active)) {
+  if (active_.size() != p_.size()) throw std::invalid_argument("checkpoint: active flags do not match the particles");
+  time_ = state.time;
+  steps_ = state.steps;
+  discharged_mass_ = state.discharged_mass;
+  reinsertions_ = state.reinsertions;
+  reinsertion_attempts_ = state.reinsertion_attempts;
+  // Parked particles of the state are re-inserted by the first rebuild, as they
+  // would have been; a state taken right after a rebuild has none.
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (!active_[i]) pending_.push_back(i);
+  if (!pending_.empty()) throw std::invalid_argument("checkpoint: state was not taken right after a rebuild");
+  // The stored forces are those of the half-step velocities, as the next kick needs:
+  // they are kept, not recomputed.
+  initialise(/*compute_forces=*/false);
+  rebuilds_ = state.rebuilds;
+}
+
+void Simulation::initialise(bool compute_forces) {
   if (spec_.contact.damping_model == DampingModel::MeanPair && spec_.contact.mean_pair_mass <= 0.0)
     spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
   coefficients_ = makeCoefficients(spec_.contact);
   rebuild();
-  computeForces();
+  if (compute_forces) computeForces();
+}
+
+SimulationState Simulation::state() const {
+  if (!justRebuilt()) throw std::logic_error("Simulation::state() is only exact right after a rebuild");
+  return SimulationState{p_, active_, time_, steps_, discharged_mass_, reinsertions_, reinsertion_attempts_, rebuilds_};
 }
 
 void Simulation::advance(long steps) {
@@ -121,16 +149,31 @@ void Simulation::rebuild() {
   }
   if (!pending_.empty()) {
     const double h = freeSurface();
+    std::vector<std::size_t> still_waiting;
     for (std::size_t i : pending_) {
-      // one random stream per re-insertion event: reproducible for any thread count
-      CounterRng rng(spec_.seed, Stream::Reinsertion, static_cast<std::uint64_t>(reinsertions_));
-      const Vec3 r = findReinsertionSite(p_, active_, d, p_.radius[i], h, *spec_.outlet, rng);
-      p_.x[i] = r.x; p_.y[i] = r.y; p_.z[i] = r.z;
+      // one random stream per re-insertion attempt: reproducible for any thread count
+      CounterRng rng(spec_.seed, Stream::Reinsertion, static_cast<std::uint64_t>(reinsertion_attempts_++));
+      const std::optional<Vec3> r = findReinsertionSite(p_, active_, d, p_.radius[i], h, *spec_.outlet, rng);
+      if (!r) {
+        still_waiting.push_back(i);
+        continue;
+      }
+      p_.x[i] = r->x; p_.y[i] = r->y; p_.z[i] = r->z;
       p_.reinserted[i] = 1;
       active_[i] = 1;
       ++reinsertions_;
     }
-    pending_.clear();
+    pending_ = still_waiting;
+    if (pending_.empty()) {
+      waiting_since_ = -1.0;
+    } else if (waiting_since_ < 0.0) {
+      waiting_since_ = time_;
+    } else if (time_ - waiting_since_ > spec_.outlet->max_wait_time) {
+      throw std::runtime_error("re-insertion: no free site " + std::to_string(spec_.outlet->min_height) + " to " +
+                               std::to_string(spec_.outlet->max_height) + " above the free surface y = " +
+                               std::to_string(h) + " for " + std::to_string(spec_.outlet->max_wait_time) +
+                               " time units (t = " + std::to_string(time_) + ")");
+    }
   }
   list_.build(p_, active_, d, spec_.skin);
   steps_since_build_ = 0;

@@ -39,9 +39,31 @@ struct PhaseTimers {
   double neighbour = 0.0, forces = 0.0, integrate = 0.0, outlet = 0.0;
 };
 
+// Everything a run needs to continue bit for bit (issue: checkpoints). Taken only
+// right after a neighbour-list rebuild (justRebuilt()), when the positions are
+// wrapped, no exit is pending and the list follows from the positions alone.
+struct SimulationState {
+  Particles particles;
+  std::vector<std::uint8_t> active;
+  double time = 0.0;
+  long steps = 0;
+  double discharged_mass = 0.0;
+  long reinsertions = 0;
+  long reinsertion_attempts = 0;
+  long rebuilds = 0;
+};
+
 class Simulation {
  public:
   Simulation(SystemSpec spec, Particles particles);
+  // Continues from a state taken by state(); throws if it was not taken right after
+  // a rebuild.
+  Simulation(SystemSpec spec, SimulationState state);
+
+  // True when the last step rebuilt the neighbour list and no exit waits for
+  // re-insertion: a checkpoint may be taken.
+  bool justRebuilt() const { return steps_since_build_ == 0 && pending_.empty(); }
+  SimulationState state() const;
 
   void step();
   void advance(long steps);
@@ -67,6 +89,7 @@ class Simulation {
   void drift();
   void handleOutlet();
   void rebuild();
+  void initialise(bool compute_forces);
   template <typename Visit>
   void forEachContactOf(std::size_t i, bool once_per_pair, Visit&& visit) const;
 
@@ -82,6 +105,8 @@ class Simulation {
   long rebuilds_ = 0;
   double discharged_mass_ = 0.0;
   long reinsertions_ = 0;
+  long reinsertion_attempts_ = 0;  // keys the re-insertion random stream
+  double waiting_since_ = -1.0;    // time the oldest pending exit began to wait
   PhaseTimers timers_;
 };
 

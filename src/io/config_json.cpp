@@ -171,15 +171,41 @@ json toJson(const dem::SimulationConfig& c) {
   return j;
 }
 
-dem::SimulationConfig loadSimulationConfig(const std::string& path) {
-  json j;
+json loadConfigJson(const std::string& path) {
   try {
-    j = json::parse(readText(path));
+    return json::parse(readText(path));
   } catch (const json::parse_error& e) {
     throw ConfigError("config " + path + " is not valid JSON: " + e.what());
   } catch (const std::runtime_error& e) {
     throw ConfigError(e.what());
   }
+}
+
+void applyOverride(json& config, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("override \"" + assignment + "\" must read section.key=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  json* node = &config;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(part))
+      throw ConfigError("override of unknown key " + key + " (no \"" + part + "\" in the config)");
+    node = &(*node)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  try {
+    *node = json::parse(text);
+  } catch (const json::parse_error&) {
+    *node = text;
+  }
+}
+
+dem::SimulationConfig loadSimulationConfig(const std::string& path) {
+  const json j = loadConfigJson(path);
   try {
     return simulationConfigFromJson(j);
   } catch (const ConfigError& e) {

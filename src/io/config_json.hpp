@@ -12,7 +12,13 @@ namespace io {
 
 dem::SimulationConfig simulationConfigFromJson(const nlohmann::json& j);
 nlohmann::json toJson(const dem::SimulationConfig& config);
-// Reads and parses a config file; a malformed file is a ConfigError naming it.
+// Reads a config file as JSON; a malformed file is a ConfigError naming it.
+nlohmann::json loadConfigJson(const std::string& path);
+// Applies "section.key=value" (value parsed as JSON, else taken as a string) to a
+// config, so one base file per system serves every case (e.g. bin.outlet_width=6).
+// The key must already exist: a typo is a ConfigError, not a silent new key.
+void applyOverride(nlohmann::json& config, const std::string& assignment);
+// Reads, overrides, parses and validates; errors name the file.
 dem::SimulationConfig loadSimulationConfig(const std::string& path);
 
 }  // namespace io

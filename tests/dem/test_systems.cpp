@@ -92,7 +92,9 @@ TEST(Reinsertion, SitesLieInTheBandAndOverlapNoOne) {
   ReinsertionParameters rp;
   for (std::uint64_t k = 0; k < 200; ++k) {
     CounterRng rng(5, Stream::Reinsertion, k);
-    const Vec3 r = findReinsertionSite(p, active, domain, 0.55, h, rp, rng);
+    const std::optional<Vec3> site = findReinsertionSite(p, active, domain, 0.55, h, rp, rng);
+    ASSERT_TRUE(site.has_value());
+    const Vec3 r = *site;
     EXPECT_GE(r.y, h + 1.0);
     EXPECT_LE(r.y, h + 6.0);
     for (std::size_t j = 0; j < p.size(); ++j) {
@@ -100,6 +102,18 @@ TEST(Reinsertion, SitesLieInTheBandAndOverlapNoOne) {
       ASSERT_GE(norm(d), 0.55 + p.radius[j]);
     }
   }
+}
+
+TEST(Reinsertion, AFullBandGivesNoSite) {
+  const Domain domain{-5.0, 10.0, 0.0, 6.0};
+  Particles p;
+  ParticleConfig pc;
+  pc.count = 630;         // 14 full layers of 9 x 5 sites: no vacancy
+  pc.diameter_min = 1.1;  // touching spheres on a lattice of spacing ~1.1 up to y ~ 15:
+  addRandomFill(p, FillRegion{domain, 0.0}, pc, 1.1, 11);  // its holes (~0.99 to a corner) are too small
+  const std::vector<std::uint8_t> active(p.size(), 1);
+  CounterRng rng(5, Stream::Reinsertion, 0);
+  EXPECT_FALSE(findReinsertionSite(p, active, domain, 0.55, 5.0, ReinsertionParameters{}, rng).has_value());
 }
 
 TEST(Reinsertion, OpenBinKeepsItsParticlesAndCountsTheDischarge) {
@@ -178,5 +192,32 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
     ASSERT_EQ(one.x[i], two.x[i]) << i;
     ASSERT_EQ(one.vy[i], two.vy[i]) << i;
     ASSERT_EQ(one.wz[i], two.wz[i]) << i;
+  }
+}
+
+TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
+  SimulationConfig c;
+  c.particles.count = 600;
+  c.bin.width = 12.0;
+  c.bin.thickness = 6.0;
+  c.bin.outlet_width = 4.0;
+  BuiltSystem b = buildSystem(c, 5);
+  Simulation reference(b.spec, b.particles);
+  Simulation first(b.spec, b.particles);
+  first.advance(20000);
+  while (!first.justRebuilt()) first.step();
+  Simulation resumed(b.spec, first.state());
+  const long remaining = 30000 - first.stepCount();
+  ASSERT_GT(remaining, 0);
+  resumed.advance(remaining);
+  reference.advance(30000);
+  ASSERT_EQ(resumed.stepCount(), reference.stepCount());
+  EXPECT_GT(reference.reinsertionCount(), 0);  // the outlet and re-insertion were exercised
+  EXPECT_EQ(resumed.reinsertionCount(), reference.reinsertionCount());
+  EXPECT_EQ(resumed.dischargedMass(), reference.dischargedMass());
+  for (std::size_t i = 0; i < reference.particles().size(); ++i) {
+    ASSERT_EQ(resumed.particles().x[i], reference.particles().x[i]) << i;
+    ASSERT_EQ(resumed.particles().vy[i], reference.particles().vy[i]) << i;
+    ASSERT_EQ(resumed.particles().wx[i], reference.particles().wx[i]) << i;
   }
 }

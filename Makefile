@@ -1,0 +1,139 @@
+# The reproduction as a make graph (STYLE.md, Maneage): read top to bottom, it is the
+# data flow  config -> simulate -> coarse-grain -> transform -> fit -> plot -> paper.
+# Every target is a file; a config is a real prerequisite of what reads it, so editing
+# one value reruns exactly what depends on it, and a second `make all` does nothing.
+#
+#   make all                 the default profile: every figure, table and the report
+#   make PROFILE=smoke all   the whole chain in minutes (CI); PROFILE=paper: full ensemble
+#   make test                unit tests + the smoke pipeline + output checks
+#   make help                every target
+#
+# Ensemble members are separate targets: `make -j N` fills a machine, and
+# LAUNCH='srun -n1' places each member on a Slurm cluster without changing anything else.
+
+PROFILE ?= default
+LAUNCH ?=
+THREADS ?= 1
+NPROC := $(shell nproc 2>/dev/null || echo 2)
+MAKEFLAGS += --no-builtin-rules
+.SUFFIXES:
+.DELETE_ON_ERROR:
+.SECONDARY:
+
+PROFILES := smoke default paper
+ifeq ($(filter $(PROFILE),$(PROFILES)),)
+$(error PROFILE=$(PROFILE) is not one of: $(PROFILES))
+endif
+CONFIG_DIR := data/$(PROFILE)
+include data/$(PROFILE)/profile.mk
+B := build/$(PROFILE)
+EXE := build/bin
+
+.DEFAULT_GOAL := all
+
+# ---------------------------------------------------------------- set-up and build
+DEPS_STAMP := build/.deps-installed
+$(DEPS_STAMP): tools/install-deps.sh
+	@mkdir -p $(@D)
+	@if tools/check-deps.sh; then :; else bash tools/install-deps.sh; fi
+	@touch $@
+
+SOURCES := $(shell find src stages bench tests -name '*.cpp' -o -name '*.hpp' -o -name CMakeLists.txt 2>/dev/null) CMakeLists.txt
+BUILD_STAMP := build/.built
+$(BUILD_STAMP): $(SOURCES) | $(DEPS_STAMP)
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build/cmake-configure.log
+	cmake --build build -j$(NPROC)
+	@touch $@
+build: $(BUILD_STAMP)
+
+SIMULATE := $(EXE)/simulate
+COARSE_GRAIN := $(EXE)/coarse-grain
+TRANSFORM := $(EXE)/transform
+FIT := $(EXE)/fit
+
+# ---------------------------------------------------------------- 1. simulate
+# One target per ensemble member: build/<profile>/runs/<case>/seed<k>.manifest.json.
+# The simulate executable is an order-only prerequisite: editing code does not redo
+# hours of runs (make clean-runs does); editing a config does.
+BIN_CASES := $(foreach D,$(OUTLETS),bin_D$(D))
+INCLINE_CASES := $(foreach A,$(ANGLES),incline_A$(A))
+CASES := $(BIN_CASES) $(INCLINE_CASES)
+bin_D%_CONFIG := $(CONFIG_DIR)/bin.json
+runs_of = $(foreach S,$(2),$(B)/runs/$(1)/seed$(S).manifest.json)
+BIN_SEEDS := $(shell seq 1 $(BIN_RUNS))
+INCLINE_SEEDS := $(shell seq 1 $(INCLINE_RUNS))
+
+define member_rule
+$(B)/runs/$(1)/seed$(2).manifest.json: $(3) | $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
+endef
+$(foreach D,$(OUTLETS),$(foreach S,$(BIN_SEEDS),\
+  $(eval $(call member_rule,bin_D$(D),$(S),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D)))))
+$(foreach A,$(ANGLES),$(foreach S,$(INCLINE_SEEDS),\
+  $(eval $(call member_rule,incline_A$(A),$(S),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A)))))
+runs: $(foreach C,$(BIN_CASES),$(call runs_of,$(C),$(BIN_SEEDS))) \
+      $(foreach C,$(INCLINE_CASES),$(call runs_of,$(C),$(INCLINE_SEEDS)))
+
+# ---------------------------------------------------------------- 2. coarse-grain
+define fields_rule
+$(B)/fields/$(1).manifest.json: $(2) $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(COARSE_GRAIN) $(2) --out $(B)/fields/$(1).h5
+endef
+$(foreach C,$(BIN_CASES),$(eval $(call fields_rule,$(C),$(call runs_of,$(C),$(BIN_SEEDS)))))
+$(foreach C,$(INCLINE_CASES),$(eval $(call fields_rule,$(C),$(call runs_of,$(C),$(INCLINE_SEEDS)))))
+fields: $(foreach C,$(CASES),$(B)/fields/$(C).manifest.json)
+
+# ---------------------------------------------------------------- 3. transform
+$(B)/rheology/%.manifest.json: $(B)/fields/%.manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(TRANSFORM) $< --out $(B)/rheology/$*.h5
+BIN_RHEOLOGY := $(foreach C,$(BIN_CASES),$(B)/rheology/$(C).manifest.json)
+INCLINE_RHEOLOGY := $(foreach C,$(INCLINE_CASES),$(B)/rheology/$(C).manifest.json)
+rheology: $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY)
+
+# ---------------------------------------------------------------- 4. fit
+$(B)/fits/bin.manifest.json: $(CONFIG_DIR)/fit.json $(BIN_RHEOLOGY) $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(FIT) --settings $(CONFIG_DIR)/fit.json --family bin $(BIN_RHEOLOGY) --out $(B)/fits/bin.json
+$(B)/fits/incline.manifest.json: $(CONFIG_DIR)/fit.json $(INCLINE_RHEOLOGY) $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(FIT) --settings $(CONFIG_DIR)/fit.json --family incline $(INCLINE_RHEOLOGY) --out $(B)/fits/incline.json
+FITS := $(B)/fits/bin.manifest.json $(B)/fits/incline.manifest.json
+fits: $(FITS)
+
+# ---------------------------------------------------------------- 5. plot, verify, paper
+# paper/paper.mk: the figures, table 1, the generated numbers, `make verify` and the report.
+-include paper/paper.mk
+
+# ---------------------------------------------------------------- main targets
+all: $(ALL_OUTPUTS) fits
+	@echo "== $(PROFILE) profile done: outputs in $(B)/"
+	@ls $(B)/figures 2>/dev/null | sed 's/^/   /' || true
+
+smoke:
+	$(MAKE) PROFILE=smoke all
+
+# The README's test command: unit and integration tests, then the smoke pipeline end
+# to end, then every figure/table present and every manifest's hashes verified.
+test: $(BUILD_STAMP)
+	cd build && ctest --output-on-failure -j$(NPROC)
+	$(MAKE) PROFILE=smoke all
+	bash tools/check-outputs.sh build/smoke
+
+help:
+	@echo "targets: all runs fields rheology fits figures fig1..fig16 table1 paper verify smoke test"
+	@echo "         build clean clean-runs help"
+	@echo "profiles: PROFILE=smoke|default|paper (now $(PROFILE); outputs in build/<profile>/)"
+	@echo "  smoke:   shrunk systems, short runs (CI, a few minutes)"
+	@echo "  default: the paper's systems and protocol, $(BIN_RUNS) bin and $(INCLINE_RUNS) incline runs per case"
+	@echo "  paper:   the paper's ensemble, 100 bin and 20 incline runs per case"
+	@echo "options: THREADS=N (per member, default 1), LAUNCH='srun -n1' (cluster prefix), make -j N"
+
+clean:
+	rm -rf $(B)/fields $(B)/rheology $(B)/fits $(B)/plots $(B)/figures $(B)/tables $(B)/paper
+clean-runs: clean
+	rm -rf $(B)/runs
+
+.PHONY: all smoke test help clean clean-runs build runs fields rheology fits

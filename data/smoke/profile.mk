@@ -1,0 +1,7 @@
+# smoke profile (CI): the whole chain and every figure in a few minutes on 2 cores.
+# It shrinks the systems and shortens the runs (data/smoke/*.json say how), so its
+# numbers are not the paper's: it tests the pipeline, not the physics.
+OUTLETS := 6 7 8
+ANGLES := 19.5 20.5 21.5 22.5
+BIN_RUNS := 2
+INCLINE_RUNS := 2

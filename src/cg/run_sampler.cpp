@@ -1,0 +1,80 @@
+#include "cg/run_sampler.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace cg {
+
+BoxGrid gridForConfig(const dem::SimulationConfig& c, const dem::Domain& d) {
+  const auto& g = c.coarse_grain;
+  auto periodicAxis = [&](double lo, double length) {
+    return GridAxis{lo, static_cast<std::size_t>(std::llround(length / g.spacing)), length /
+                        std::llround(length / g.spacing), g.width, true};
+  };
+  const auto ny = static_cast<std::size_t>(std::llround(g.y_max / g.spacing));
+  return BoxGrid(periodicAxis(d.x_lo, d.x_length), GridAxis{0.0, ny, g.spacing, g.width, false},
+                 periodicAxis(d.z_lo, d.z_length));
+}
+
+RunSampler::RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain)
+    : config_(config),
+      moments_(gridForConfig(config, domain)),
+      profile_(0.0, config.coarse_grain.y_max, config.coarse_grain.profile_bin),
+      first_sample_step_(static_cast<long>(std::ceil(config.run.sample_start_time / config.run.dt - 1e-9))) {}
+
+void RunSampler::observe(const dem::Simulation& sim) {
+  const long step = sim.stepCount();
+  if (step % config_.run.timeseries_interval_steps == 0) record(sim);
+  if (step >= first_sample_step_ && (step - first_sample_step_) % config_.run.sample_interval_steps == 0) {
+    const double start = omp_get_wtime();
+    sample(sim);
+    sampling_seconds_ += omp_get_wtime() - start;
+  }
+}
+
+void RunSampler::sample(const dem::Simulation& sim) {
+  if (window_start_ < 0.0) {
+    window_start_ = sim.time();
+    mass_at_start_ = sim.dischargedMass();
+  }
+  window_end_ = sim.time();
+  mass_at_end_ = sim.dischargedMass();
+  const dem::Particles& p = sim.particles();
+  for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &r_, &m_}) v->clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!sim.active()[i] || p.fixed[i]) continue;
+    x_.push_back(p.x[i]); y_.push_back(p.y[i]); z_.push_back(p.z[i]);
+    vx_.push_back(p.vx[i]); vy_.push_back(p.vy[i]); vz_.push_back(p.vz[i]);
+    r_.push_back(p.radius[i]); m_.push_back(p.mass[i]);
+  }
+  moments_.addParticles(x_.size(), x_.data(), y_.data(), z_.data(), vx_.data(), vy_.data(), vz_.data(),
+                        r_.data(), m_.data());
+  moments_.addContacts(sim.contacts());
+  moments_.endSample();
+  profile_.addHeights(y_.size(), y_.data());
+  profile_.endSample();
+}
+
+void RunSampler::record(const dem::Simulation& sim) {
+  const dem::Particles& p = sim.particles();
+  double speed = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!sim.active()[i] || p.fixed[i]) continue;
+    speed += std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+    ++n;
+  }
+  series_.time.push_back(sim.time());
+  series_.discharged_mass.push_back(sim.dischargedMass());
+  series_.kinetic_energy.push_back(sim.kineticEnergy());
+  series_.free_surface.push_back(sim.freeSurface());
+  series_.contacts.push_back(static_cast<double>(sim.contactCount()));
+  series_.mean_speed.push_back(n ? speed / n : 0.0);
+}
+
+double RunSampler::massRate() const {
+  return window_end_ > window_start_ ? (mass_at_end_ - mass_at_start_) / (window_end_ - window_start_) : 0.0;
+}
+
+}  // namespace cg

@@ -1,0 +1,54 @@
+// The run protocol of one ensemble member (DESIGN Sec. 4): from sample_start_time on,
+// every sample_interval_steps the particles and contacts of the simulation are added
+// to the coarse-graining moments and the n(y) histogram; every
+// timeseries_interval_steps the diagnostics (kinetic energy, discharged mass, free
+// surface, contact count) are recorded. The steady mass flow rate is the mass that
+// left through the outlet over the sampling window divided by its duration.
+#pragma once
+#include <vector>
+
+#include "cg/height_histogram.hpp"
+#include "cg/moments.hpp"
+#include "dem/simulation.hpp"
+#include "dem/simulation_config.hpp"
+
+namespace cg {
+
+struct TimeSeries {
+  std::vector<double> time, discharged_mass, kinetic_energy, free_surface, contacts, mean_speed;
+};
+
+// The box grid a config asks for: x and z periodic over the box, y from 0 to y_max.
+BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& domain);
+
+class RunSampler {
+ public:
+  RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain);
+
+  // Call after every step; samples when the step number says so.
+  void observe(const dem::Simulation& sim);
+
+  const MomentAccumulator& moments() const { return moments_; }
+  const HeightHistogram& profile() const { return profile_; }
+  const TimeSeries& series() const { return series_; }
+  double windowStart() const { return window_start_; }
+  double windowEnd() const { return window_end_; }
+  // Mass flow rate over the sampling window (0 before the window has begun).
+  double massRate() const;
+  double samplingSeconds() const { return sampling_seconds_; }
+
+ private:
+  void sample(const dem::Simulation& sim);
+  void record(const dem::Simulation& sim);
+  dem::SimulationConfig config_;
+  MomentAccumulator moments_;
+  HeightHistogram profile_;
+  TimeSeries series_;
+  long first_sample_step_;
+  double window_start_ = -1.0, window_end_ = -1.0;
+  double mass_at_start_ = 0.0, mass_at_end_ = 0.0;
+  double sampling_seconds_ = 0.0;
+  std::vector<double> x_, y_, z_, vx_, vy_, vz_, r_, m_;  // mobile particles of one sample
+};
+
+}  // namespace cg

@@ -1,0 +1,95 @@
+#include "io/run_file.hpp"
+
+#include <sstream>
+
+namespace io {
+
+void writeFrame(H5Writer& file, const std::string& group, const dem::Simulation& sim) {
+  const dem::Particles& p = sim.particles();
+  const std::size_t n = p.size();
+  std::vector<double> pos(3 * n), vel(3 * n), ang(3 * n);
+  std::vector<std::int64_t> reinserted(n), active(n), fixed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pos[3 * i] = p.x[i]; pos[3 * i + 1] = p.y[i]; pos[3 * i + 2] = p.z[i];
+    vel[3 * i] = p.vx[i]; vel[3 * i + 1] = p.vy[i]; vel[3 * i + 2] = p.vz[i];
+    ang[3 * i] = p.wx[i]; ang[3 * i + 1] = p.wy[i]; ang[3 * i + 2] = p.wz[i];
+    reinserted[i] = p.reinserted[i];
+    active[i] = sim.active()[i];
+    fixed[i] = p.fixed[i];
+  }
+  file.writeScalar(group + "/time", sim.time());
+  file.writeDoubles(group + "/position", pos, {n, 3});
+  file.writeDoubles(group + "/velocity", vel, {n, 3});
+  file.writeDoubles(group + "/angular_velocity", ang, {n, 3});
+  file.writeDoubles(group + "/radius", p.radius, {n});
+  file.writeInts(group + "/reinserted", reinserted, {n});
+  file.writeInts(group + "/active", active, {n});
+  file.writeInts(group + "/fixed", fixed, {n});
+  file.writeInts(group + "/id", p.id, {n});
+}
+
+void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,
+                     const cg::RunSampler& s) {
+  file.writeString("system", config.at("system").get<std::string>());
+  file.writeString("config", config.dump());
+  file.writeString("cg_moment_names", nlohmann::json(cg::momentNames()).dump());
+  file.writeScalar("base_height", base_height);
+  const cg::BoxGrid& g = s.moments().grid();
+  auto centres = [](const cg::GridAxis& a) {
+    std::vector<double> c(a.count);
+    for (std::size_t b = 0; b < a.count; ++b) c[b] = a.centre(b);
+    return c;
+  };
+  file.writeDoubles("cg/grid/x", centres(g.x()), {g.x().count});
+  file.writeDoubles("cg/grid/y", centres(g.y()), {g.y().count});
+  file.writeDoubles("cg/grid/z", centres(g.z()), {g.z().count});
+  file.writeScalar("cg/width", g.x().width);
+  file.writeScalar("cg/samples", static_cast<double>(s.moments().samples()));
+  file.writeScalar("cg/sample_volume", g.boxVolume());
+  file.writeDoubles("cg/moments", s.moments().sums(), {g.z().count, g.y().count, g.x().count, cg::moment::kPerBox});
+  file.writeDoubles("profile/y_edges", s.profile().edges(), {s.profile().edges().size()});
+  file.writeDoubles("profile/counts", s.profile().counts(), {s.profile().counts().size()});
+  const cg::TimeSeries& t = s.series();
+  const std::size_t T = t.time.size();
+  file.writeDoubles("flow/time", t.time, {T});
+  file.writeDoubles("flow/discharged_mass", t.discharged_mass, {T});
+  file.writeDoubles("flow/kinetic_energy", t.kinetic_energy, {T});
+  file.writeDoubles("flow/free_surface", t.free_surface, {T});
+  file.writeDoubles("flow/contacts", t.contacts, {T});
+  file.writeDoubles("flow/mean_speed", t.mean_speed, {T});
+  file.writeScalar("flow/mass_rate", s.massRate());
+  file.writeScalar("flow/window_start", s.windowStart());
+  file.writeScalar("flow/window_end", s.windowEnd());
+}
+
+std::string xdmfForFrames(const std::string& h5_name, const std::vector<std::string>& groups,
+                          const std::vector<double>& times, std::size_t n) {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const std::string& g = groups[k];
+    x << "   <Grid Name=\"" << g << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << times[k] << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+      << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n
+      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/" << g
+      << "/position</DataItem></Geometry>\n";
+    for (const char* v : {"velocity", "angular_velocity"})
+      x << "    <Attribute Name=\"" << v << "\" AttributeType=\"Vector\" Center=\"Node\"><DataItem Dimensions=\"" << n
+        << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/" << g << "/" << v
+        << "</DataItem></Attribute>\n";
+    x << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"" << n
+      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/" << g
+      << "/radius</DataItem></Attribute>\n";
+    for (const char* v : {"reinserted", "active", "fixed"})
+      x << "    <Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"" << n
+        << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/" << g << "/" << v
+        << "</DataItem></Attribute>\n";
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return x.str();
+}
+
+}  // namespace io

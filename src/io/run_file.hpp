@@ -1,0 +1,29 @@
+// The file of one ensemble member, run.h5 (formats agreed for the pipeline):
+// root attributes "system", "config", "cg_moment_names"; scalar base_height;
+// cg/grid/{x,y,z}, cg/width, cg/samples, cg/sample_volume, cg/moments [nz,ny,nx,K];
+// profile/y_edges, profile/counts; flow/{time, discharged_mass, kinetic_energy,
+// free_surface, contacts, mean_speed} and flow/{mass_rate, window_start, window_end};
+// frames/<k>/{time, position [N,3], velocity [N,3], angular_velocity [N,3], radius,
+// reinserted, active, fixed}; final/ the last state in the same layout.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cg/run_sampler.hpp"
+#include "dem/simulation.hpp"
+#include "io/h5_file.hpp"
+
+namespace io {
+
+// Appends one particle frame under `group` ("frames/3", "final").
+void writeFrame(H5Writer& file, const std::string& group, const dem::Simulation& sim);
+
+// The whole run: config, coarse-graining sums, profile, time series.
+void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,
+                     const cg::RunSampler& sampler);
+
+// XDMF beside the HDF5 file so ParaView/OVITO open the frames as a time series.
+std::string xdmfForFrames(const std::string& h5_name, const std::vector<std::string>& groups,
+                          const std::vector<double>& times, std::size_t particles);
+
+}  // namespace io

@@ -1,0 +1,1 @@
+gr_library(plot gr_cg Eigen3::Eigen)
