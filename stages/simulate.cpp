@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cg/run_sampler.hpp"
+#include "dem/sanity_guard.hpp"
 #include "dem/systems.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/cli.hpp"
 #include "io/config_json.hpp"
 #include "io/manifest.hpp"
@@ -27,6 +30,12 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
   --out RUN.h5      output; RUN.manifest.json and RUN.xdmf are written beside it
   --threads N       OpenMP threads (default 1; results do not depend on it)
   --steps N         override run.steps (for quick looks)
+  --checkpoint-interval N
+                    write RUN.checkpoint.h5 at the first neighbour rebuild after every N
+                    steps (default 100000; 0: never). Re-running the same command after a
+                    kill resumes from it, and the result is identical to an uninterrupted run.
+  --guard-interval N  check for blow-ups every N steps (default 500): non-finite values,
+                    overlaps > 0.05 d, particles where none can be
   --quiet           no progress line
 
 Writes the per-run coarse-graining sums, the n(y) histogram, the time series (kinetic
@@ -36,7 +45,8 @@ run.frame_interval_steps and the final state. Files appear only when complete.)"
 }  // namespace
 
 int main(int argc, char** argv) {
-  io::CommandLine cli(argc, argv, kUsage, {"--config", "--set", "--seed", "--out", "--threads", "--steps"},
+  io::CommandLine cli(argc, argv, kUsage, {"--config", "--set", "--seed", "--out", "--threads", "--steps",
+                       "--checkpoint-interval", "--guard-interval"},
                       {"--quiet"});
   try {
     const std::string out = cli.get("--out");
@@ -52,32 +62,65 @@ int main(int argc, char** argv) {
     const dem::SimulationConfig config = io::simulationConfigFromJson(config_json);
     const nlohmann::json resolved = io::toJson(config);
 
+    const long checkpoint_interval = std::stol(cli.get("--checkpoint-interval", "100000"));
+    const long guard_interval = std::stol(cli.get("--guard-interval", "500"));
+    if (checkpoint_interval < 0) cli.fail("--checkpoint-interval must be >= 0");
+    if (guard_interval < 1) cli.fail("--guard-interval must be >= 1");
+
     const auto start = std::chrono::steady_clock::now();
     dem::BuiltSystem system = dem::buildSystem(config, static_cast<std::uint64_t>(seed));
-    dem::Simulation sim(system.spec, std::move(system.particles));
     cg::RunSampler sampler(config, system.spec.domain);
+    const std::string checkpoint_path = out + ".checkpoint.h5";
+    std::vector<io::Frame> frames;
+    std::optional<io::Checkpoint> checkpoint = io::readCheckpoint(checkpoint_path, resolved, seed);
+    std::optional<dem::Simulation> sim_holder;
+    if (checkpoint) {
+      std::cerr << "simulate: resuming from " << checkpoint_path << " at step " << checkpoint->state.steps << "\n";
+      sampler.restore(checkpoint->progress, std::move(checkpoint->moment_sums), checkpoint->moment_samples,
+                      std::move(checkpoint->profile_counts), checkpoint->profile_samples);
+      frames = std::move(checkpoint->frames);
+      sim_holder.emplace(system.spec, std::move(checkpoint->state));
+    } else {
+      sim_holder.emplace(system.spec, std::move(system.particles));
+      sampler.observe(*sim_holder);
+    }
+    dem::Simulation& sim = *sim_holder;
+    const long last_checkpoint_at_resume = sim.stepCount();
+    const double mean_diameter = 0.5 * (config.particles.diameter_min + config.particles.diameter_max);
 
-    const std::string tmp = io::temporaryPath(out);
-    io::H5Writer file(tmp);
-    std::vector<std::string> frame_groups;
-    std::vector<double> frame_times;
     const std::size_t mobile = sim.particles().countMobile();
     io::Progress progress(config.run.steps, mobile, !cli.has("--quiet"));
-    sampler.observe(sim);
-    for (long s = 0; s < config.run.steps; ++s) {
+    long last_checkpoint = sim.stepCount();
+    while (sim.stepCount() < config.run.steps) {
       sim.step();
       sampler.observe(sim);
-      if (config.run.frame_interval_steps > 0 && sim.stepCount() % config.run.frame_interval_steps == 0) {
-        frame_groups.push_back("frames/" + std::to_string(frame_groups.size()));
-        frame_times.push_back(sim.time());
-        io::writeFrame(file, frame_groups.back(), sim);
+      const long step = sim.stepCount();
+      if (config.run.frame_interval_steps > 0 && step % config.run.frame_interval_steps == 0)
+        frames.push_back(io::captureFrame(sim));
+      if (step % guard_interval == 0) dem::checkSanity(sim, dem::GuardLimits{}, mean_diameter);
+      if (checkpoint_interval > 0 && step - last_checkpoint >= checkpoint_interval && sim.justRebuilt() &&
+          step < config.run.steps) {
+        io::writeCheckpoint(checkpoint_path, resolved, seed, sim, sampler, frames);
+        last_checkpoint = step;
       }
-      progress.update(sim.stepCount(), sim.time(), sim.dischargedMass());
+      progress.update(step, sim.time(), sim.dischargedMass());
     }
     progress.finish();
-    io::writeFrame(file, "final", sim);
-    io::writeRunSummary(file, resolved, system.base_height, sampler);
-    file.close();
+
+    const std::string tmp = io::temporaryPath(out);
+    std::vector<std::string> frame_groups;
+    std::vector<double> frame_times;
+    {
+      io::H5Writer file(tmp);
+      for (const io::Frame& f : frames) {
+        frame_groups.push_back("frames/" + std::to_string(frame_groups.size()));
+        frame_times.push_back(f.time);
+        io::writeFrame(file, frame_groups.back(), f);
+      }
+      io::writeFrame(file, "final", io::captureFrame(sim));
+      io::writeRunSummary(file, resolved, system.base_height, sampler);
+      file.close();
+    }
     io::commitFile(tmp, out);
 
     const std::filesystem::path out_path(out);
@@ -101,13 +144,16 @@ int main(int argc, char** argv) {
     m.extra = {{"timers_seconds",
                 {{"neighbour", t.neighbour}, {"forces", t.forces}, {"integrate", t.integrate},
                  {"outlet", t.outlet}, {"coarse_graining", sampler.samplingSeconds()}}},
-               {"particle_steps_per_second", mobile * static_cast<double>(config.run.steps) / m.wall_seconds},
+               {"particle_steps_per_second",
+                mobile * static_cast<double>(config.run.steps - last_checkpoint_at_resume) / m.wall_seconds},
                {"mass_rate", sampler.massRate()},
                {"window", {sampler.windowStart(), sampler.windowEnd()}},
                {"reinsertions", sim.reinsertionCount()},
+               {"resumed_from_step", checkpoint ? last_checkpoint_at_resume : -1},
                {"neighbour_rebuilds", sim.rebuildCount()},
                {"overrides", cli.getAll("--set")}};
     io::writeManifest(stem + ".manifest.json", m);
+    std::filesystem::remove(checkpoint_path);  // the run is complete
     std::cerr << "simulate: wrote " << out << " (mass rate " << sampler.massRate() << ", "
               << m.extra["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
   } catch (const std::exception& e) {

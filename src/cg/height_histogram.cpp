@@ -44,4 +44,12 @@ std::vector<double> numberDensityProfile(const std::vector<double>& edges,
   return n;
 }
 
+void HeightHistogram::restore(std::vector<double> counts, std::size_t samples) {
+  if (counts.size() != counts_.size())
+    throw std::invalid_argument("height histogram restore: " + std::to_string(counts.size()) + " bins for " +
+                                std::to_string(counts_.size()));
+  counts_ = std::move(counts);
+  samples_ = samples;
+}
+
 }  // namespace cg

@@ -19,6 +19,8 @@ class HeightHistogram {
   const std::vector<double>& edges() const { return edges_; }    // [nb + 1]
   const std::vector<double>& counts() const { return counts_; }  // [nb]
   std::size_t samples() const { return samples_; }
+  // Sets the counts and sample count from a checkpoint (same binning; throws otherwise).
+  void restore(std::vector<double> counts, std::size_t samples);
 
  private:
   std::vector<double> edges_;

@@ -141,4 +141,12 @@ void MomentAccumulator::merge(const MomentAccumulator& other) {
   samples_ += other.samples_;
 }
 
+void MomentAccumulator::restore(std::vector<double> sums, std::size_t samples) {
+  if (sums.size() != sums_.size())
+    throw std::invalid_argument("coarse-graining restore: " + std::to_string(sums.size()) + " sums for a grid of " +
+                                std::to_string(sums_.size()));
+  sums_ = std::move(sums);
+  samples_ = samples;
+}
+
 }  // namespace cg

@@ -68,6 +68,8 @@ class MomentAccumulator {
   // [n_z, n_y, n_x, K], row-major.
   const std::vector<double>& sums() const { return sums_; }
   std::size_t samples() const { return samples_; }
+  // Sets the sums and sample count from a checkpoint (same grid shape; throws otherwise).
+  void restore(std::vector<double> sums, std::size_t samples);
 
  private:
   void addParticle(double* box, const double dr[3], const double c[3], double m, double volume);

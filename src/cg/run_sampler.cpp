@@ -77,4 +77,16 @@ double RunSampler::massRate() const {
   return window_end_ > window_start_ ? (mass_at_end_ - mass_at_start_) / (window_end_ - window_start_) : 0.0;
 }
 
+void RunSampler::restore(const SamplerProgress& progress, std::vector<double> moment_sums,
+                         std::size_t moment_samples, std::vector<double> profile_counts,
+                         std::size_t profile_samples) {
+  series_ = progress.series;
+  window_start_ = progress.window_start;
+  window_end_ = progress.window_end;
+  mass_at_start_ = progress.mass_at_start;
+  mass_at_end_ = progress.mass_at_end;
+  moments_.restore(std::move(moment_sums), moment_samples);
+  profile_.restore(std::move(profile_counts), profile_samples);
+}
+
 }  // namespace cg

@@ -21,6 +21,13 @@ struct TimeSeries {
 // The box grid a config asks for: x and z periodic over the box, y from 0 to y_max.
 BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& domain);
 
+// What a checkpoint keeps of a sampler beyond the moment sums and the histogram.
+struct SamplerProgress {
+  TimeSeries series;
+  double window_start = -1.0, window_end = -1.0;
+  double mass_at_start = 0.0, mass_at_end = 0.0;
+};
+
 class RunSampler {
  public:
   RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain);
@@ -36,6 +43,13 @@ class RunSampler {
   // Mass flow rate over the sampling window (0 before the window has begun).
   double massRate() const;
   double samplingSeconds() const { return sampling_seconds_; }
+
+  SamplerProgress progress() const {
+    return {series_, window_start_, window_end_, mass_at_start_, mass_at_end_};
+  }
+  // Continues from a checkpoint.
+  void restore(const SamplerProgress& progress, std::vector<double> moment_sums, std::size_t moment_samples,
+               std::vector<double> profile_counts, std::size_t profile_samples);
 
  private:
   void sample(const dem::Simulation& sim);

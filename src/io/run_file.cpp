@@ -4,28 +4,53 @@
 
 namespace io {
 
-void writeFrame(H5Writer& file, const std::string& group, const dem::Simulation& sim) {
+Frame captureFrame(const dem::Simulation& sim) {
   const dem::Particles& p = sim.particles();
   const std::size_t n = p.size();
-  std::vector<double> pos(3 * n), vel(3 * n), ang(3 * n);
-  std::vector<std::int64_t> reinserted(n), active(n), fixed(n);
+  Frame f;
+  f.time = sim.time();
+  f.position.resize(3 * n);
+  f.velocity.resize(3 * n);
+  f.angular_velocity.resize(3 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    pos[3 * i] = p.x[i]; pos[3 * i + 1] = p.y[i]; pos[3 * i + 2] = p.z[i];
-    vel[3 * i] = p.vx[i]; vel[3 * i + 1] = p.vy[i]; vel[3 * i + 2] = p.vz[i];
-    ang[3 * i] = p.wx[i]; ang[3 * i + 1] = p.wy[i]; ang[3 * i + 2] = p.wz[i];
-    reinserted[i] = p.reinserted[i];
-    active[i] = sim.active()[i];
-    fixed[i] = p.fixed[i];
+    f.position[3 * i] = p.x[i]; f.position[3 * i + 1] = p.y[i]; f.position[3 * i + 2] = p.z[i];
+    f.velocity[3 * i] = p.vx[i]; f.velocity[3 * i + 1] = p.vy[i]; f.velocity[3 * i + 2] = p.vz[i];
+    f.angular_velocity[3 * i] = p.wx[i]; f.angular_velocity[3 * i + 1] = p.wy[i];
+    f.angular_velocity[3 * i + 2] = p.wz[i];
+    f.reinserted.push_back(p.reinserted[i]);
+    f.active.push_back(sim.active()[i]);
+    f.fixed.push_back(p.fixed[i]);
   }
-  file.writeScalar(group + "/time", sim.time());
-  file.writeDoubles(group + "/position", pos, {n, 3});
-  file.writeDoubles(group + "/velocity", vel, {n, 3});
-  file.writeDoubles(group + "/angular_velocity", ang, {n, 3});
-  file.writeDoubles(group + "/radius", p.radius, {n});
-  file.writeInts(group + "/reinserted", reinserted, {n});
-  file.writeInts(group + "/active", active, {n});
-  file.writeInts(group + "/fixed", fixed, {n});
-  file.writeInts(group + "/id", p.id, {n});
+  f.radius = p.radius;
+  f.id = p.id;
+  return f;
+}
+
+void writeFrame(H5Writer& file, const std::string& group, const Frame& f) {
+  const std::size_t n = f.radius.size();
+  file.writeScalar(group + "/time", f.time);
+  file.writeDoubles(group + "/position", f.position, {n, 3});
+  file.writeDoubles(group + "/velocity", f.velocity, {n, 3});
+  file.writeDoubles(group + "/angular_velocity", f.angular_velocity, {n, 3});
+  file.writeDoubles(group + "/radius", f.radius, {n});
+  file.writeInts(group + "/reinserted", f.reinserted, {n});
+  file.writeInts(group + "/active", f.active, {n});
+  file.writeInts(group + "/fixed", f.fixed, {n});
+  file.writeInts(group + "/id", f.id, {n});
+}
+
+Frame readFrame(const H5Reader& file, const std::string& group) {
+  Frame f;
+  f.time = file.readScalar(group + "/time");
+  f.position = file.readDoubles(group + "/position");
+  f.velocity = file.readDoubles(group + "/velocity");
+  f.angular_velocity = file.readDoubles(group + "/angular_velocity");
+  f.radius = file.readDoubles(group + "/radius");
+  f.reinserted = file.readInts(group + "/reinserted");
+  f.active = file.readInts(group + "/active");
+  f.fixed = file.readInts(group + "/fixed");
+  f.id = file.readInts(group + "/id");
+  return f;
 }
 
 void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,

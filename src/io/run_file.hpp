@@ -15,8 +15,17 @@
 
 namespace io {
 
-// Appends one particle frame under `group` ("frames/3", "final").
-void writeFrame(H5Writer& file, const std::string& group, const dem::Simulation& sim);
+// One particle frame, kept in memory until the run is written (and in checkpoints).
+struct Frame {
+  double time = 0.0;
+  std::vector<double> position, velocity, angular_velocity;  // [N, 3]
+  std::vector<double> radius;
+  std::vector<std::int64_t> reinserted, active, fixed, id;
+};
+
+Frame captureFrame(const dem::Simulation& sim);
+void writeFrame(H5Writer& file, const std::string& group, const Frame& frame);
+Frame readFrame(const H5Reader& file, const std::string& group);
 
 // The whole run: config, coarse-graining sums, profile, time series.
 void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,

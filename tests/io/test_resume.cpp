@@ -1,0 +1,99 @@
+// Reliability of `simulate`: a run killed with SIGKILL and started again with the same
+// command resumes from its last checkpoint, and the finished run equals an
+// uninterrupted one; a planted blow-up stops with the guard's message.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "dem/sanity_guard.hpp"
+#include "dem/systems.hpp"
+#include "io/config_json.hpp"
+#include "io/h5_file.hpp"
+#include "io/manifest.hpp"
+
+using nlohmann::json;
+
+namespace {
+
+const std::string kSimulate = std::string(GR_BINARY_DIR) + "/bin/simulate";
+
+std::string tinyConfig() {
+  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/bin.json");
+  j["particles"]["count"] = 400;
+  j["bin"]["width"] = 10.0;
+  j["bin"]["thickness"] = 6.0;
+  j["bin"]["outlet_width"] = 4.0;
+  j["run"]["steps"] = 30000;
+  j["run"]["sample_start_time"] = 1.0;
+  j["run"]["frame_interval_steps"] = 10000;
+  j["coarse_grain"]["y_max"] = 20.0;
+  const std::string path = testing::TempDir() + "/resume.json";
+  std::ofstream(path) << j.dump(2);
+  return path;
+}
+
+}  // namespace
+
+TEST(Resume, AKilledRunResumesAndEqualsAnUninterruptedOne) {
+  const std::string config = tinyConfig();
+  const std::string dir = testing::TempDir();
+  const std::string args = " --quiet --config " + config + " --seed 8 --checkpoint-interval 4000 --out ";
+  ASSERT_EQ(std::system((kSimulate + args + dir + "/whole.h5").c_str()), 0);
+  // Start, wait for the second checkpoint, kill -9, start again with the same command.
+  const std::string killed = dir + "/killed.h5";
+  std::filesystem::remove(killed + ".checkpoint.h5");
+  const std::string script = "bash -c '" + kSimulate + args + killed + " & pid=$!; n=0; " +
+                             "while [ $n -lt 2 ]; do if [ -f " + killed + ".checkpoint.h5 ]; then n=$((n+1)); " +
+                             "mv " + killed + ".checkpoint.h5 " + killed + ".seen.h5; fi; sleep 0.01; done; " +
+                             "mv " + killed + ".seen.h5 " + killed + ".checkpoint.h5; kill -9 $pid; wait $pid; true'";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  ASSERT_FALSE(std::filesystem::exists(killed)) << "the killed run must not leave a finished-looking file";
+  ASSERT_TRUE(std::filesystem::exists(killed + ".checkpoint.h5"));
+  ASSERT_EQ(std::system((kSimulate + args + killed + " 2> " + dir + "/resume.log").c_str()), 0);
+  std::ifstream log(dir + "/resume.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), {});
+  EXPECT_NE(text.find("resuming from"), std::string::npos) << text;
+  EXPECT_FALSE(std::filesystem::exists(killed + ".checkpoint.h5"));  // removed when complete
+
+  io::H5Reader a(dir + "/whole.h5"), b(killed);
+  for (const char* name : {"final/position", "final/velocity", "final/angular_velocity", "cg/moments",
+                           "profile/counts", "flow/discharged_mass", "flow/kinetic_energy", "frames/1/position"})
+    EXPECT_EQ(a.readDoubles(name), b.readDoubles(name)) << name;
+  EXPECT_EQ(a.readScalar("flow/mass_rate"), b.readScalar("flow/mass_rate"));
+  EXPECT_NO_THROW(io::readVerifiedManifest(dir + "/killed.manifest.json"));
+}
+
+TEST(Guard, APlantedOverlapStopsTheRunWithTheGuardsMessage) {
+  dem::SimulationConfig c;
+  c.particles.count = 200;
+  c.bin.width = 10.0;
+  c.bin.thickness = 6.0;
+  dem::BuiltSystem b = dem::buildSystem(c, 1);
+  b.particles.x[1] = b.particles.x[0] + 0.5;  // a 0.5 d overlap with particle 0
+  b.particles.y[1] = b.particles.y[0];
+  b.particles.z[1] = b.particles.z[0];
+  dem::Simulation sim(b.spec, b.particles);
+  try {
+    dem::checkSanity(sim, dem::GuardLimits{}, 1.0);
+    ADD_FAILURE() << "the overlap was not caught";
+  } catch (const dem::BlowUpError& e) {
+    EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("step 0"), std::string::npos) << e.what();
+  }
+  dem::BuiltSystem ok = dem::buildSystem(c, 1);
+  dem::Simulation fine(ok.spec, ok.particles);
+  EXPECT_NO_THROW(dem::checkSanity(fine, dem::GuardLimits{}, 1.0));
+}
+
+TEST(Guard, ANonFiniteVelocityIsCaught) {
+  dem::SimulationConfig c;
+  c.particles.count = 100;
+  c.bin.width = 10.0;
+  c.bin.thickness = 6.0;
+  dem::BuiltSystem b = dem::buildSystem(c, 2);
+  b.particles.vy[5] = std::nan("");
+  dem::Simulation sim(b.spec, b.particles);
+  EXPECT_THROW(dem::checkSanity(sim, dem::GuardLimits{}, 1.0), dem::BlowUpError);
+}
