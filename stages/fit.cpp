@@ -27,6 +27,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const char* kUsage =
     "fit --settings data/fit.json --family bin|incline RHEOLOGY.manifest.json... --out FITS.json\n"
+    "    [--strict]\n"
     "\n"
     "Fits the paper's correlations (DESIGN Sec. 6) with Ceres to the region-of-interest points\n"
     "of every case given (bin: all outlets pooled; incline: all angles pooled): Jop mu(I),\n"
@@ -42,10 +43,21 @@ const char* kUsage =
     "FITS.manifest.json, and beside them <stem>_<fit>_points.dat (x y se case) and\n"
     "<stem>_<fit>_curve.dat (x y case), case = D_o (bin) or angle (incline).\n"
     "\n"
+    "A fit that cannot be done (too few points after its filter, no usable Ceres solution,\n"
+    "a singular covariance without convergence) does not stop the others: it is recorded\n"
+    "with status \"failed\" and its reason, its points file holds the filtered points\n"
+    "(possibly none) and its curve file only the header; a warning goes to stderr. A fit\n"
+    "that converged with a singular covariance has status \"ok_no_covariance\" and\n"
+    "se null; the others \"ok\". The incline profile fits fall back to profile.fixed_m\n"
+    "when the eta_hat fit failed (fixed_params_source says which m was used).\n"
+    "Exit status 1: bad settings, bad or missing inputs, I/O errors, or (with --strict)\n"
+    "any failed fit.\n"
+    "\n"
     "Options:\n"
     "  --settings PATH   fit settings JSON (data/fit.json)\n"
     "  --family NAME     bin or incline (the block of the settings used)\n"
     "  --out PATH        output FITS.json (its stem names the other files)\n"
+    "  --strict          exit 1 when any fit failed (the outputs are still written)\n"
     "  --help            this text\n";
 
 // ---- settings: JSON -> fit::CorrelationSettings ------------------------------------
@@ -264,27 +276,51 @@ std::string formatTable(const std::string& header, const std::vector<std::vector
 
 json fitToJson(const fit::FitOutcome& f) {
   const fit::FitResult& r = f.result;
+  const bool has_parameters = r.status != fit::FitStatus::kFailed;
+  const bool has_covariance = r.status == fit::FitStatus::kOk;
   json params = json::object();
-  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
-    params[r.parameter_names[k]] = {{"value", r.parameters[k]}, {"se", r.standard_errors[k]},
-                                    {"se_unscaled", r.standard_errors_unscaled[k]}};
+  if (has_parameters) {
+    for (std::size_t k = 0; k < r.parameters.size(); ++k) {
+      params[r.parameter_names[k]] = {
+          {"value", r.parameters[k]},
+          {"se", has_covariance ? json(r.standard_errors[k]) : json(nullptr)},
+          {"se_unscaled", has_covariance ? json(r.standard_errors_unscaled[k]) : json(nullptr)}};
+    }
   }
-  json covariance = json::array();
-  for (int i = 0; i < r.covariance.rows(); ++i) {
-    json row = json::array();
-    for (int j = 0; j < r.covariance.cols(); ++j) row.push_back(r.covariance(i, j));
-    covariance.push_back(row);
+  json covariance = json(nullptr);
+  if (has_covariance) {
+    covariance = json::array();
+    for (int i = 0; i < r.covariance.rows(); ++i) {
+      json row = json::array();
+      for (int j = 0; j < r.covariance.cols(); ++j) row.push_back(r.covariance(i, j));
+      covariance.push_back(row);
+    }
   }
-  json fixed = json::object();
+  json fixed = json::object(), fixed_source = json::object();
   for (std::size_t k = 0; k < f.fixed_parameter_names.size(); ++k) {
     fixed[f.fixed_parameter_names[k]] = f.fixed_parameter_values[k];
+    if (k < f.fixed_parameter_sources.size()) {
+      fixed_source[f.fixed_parameter_names[k]] = f.fixed_parameter_sources[k];
+    }
   }
-  return {{"model", f.formula},
+  json solver = json(nullptr);
+  if (r.solver_ran) {
+    solver = {{"termination", r.solver.termination},
+              {"usable", r.solver.usable},
+              {"iterations", r.solver.iterations},
+              {"initial_cost", r.solver.initial_cost},
+              {"final_cost", r.solver.final_cost},
+              {"message", r.solver.message}};
+  }
+  return {{"status", fit::toString(r.status)},
+          {"reason", r.status_reason.empty() ? json(nullptr) : json(r.status_reason)},
+          {"model", f.formula},
           {"x", f.x_quantity},
           {"y", f.y_quantity},
           {"parameter_names", r.parameter_names},
-          {"params", params},
+          {"params", has_parameters ? params : json(nullptr)},
           {"fixed_params", fixed},
+          {"fixed_params_source", fixed_source},
           {"covariance", covariance},
           {"se_scaled_by_reduced_chi2", r.errors_scaled},
           {"n_used", f.filter_report.n_kept},
@@ -299,15 +335,10 @@ json fitToJson(const fit::FitOutcome& f) {
           {"filter", {{"max_relative_se", finiteOrNull(f.filter.max_relative_se)},
                       {"description", f.filter_description}}},
           {"cases_missing", f.cases_missing},
-          {"chi2", r.chi2},
+          {"chi2", has_parameters ? json(r.chi2) : json(nullptr)},
           {"dof", r.dof},
-          {"reduced_chi2", r.reduced_chi2},
-          {"solver", {{"termination", r.solver.termination},
-                      {"usable", r.solver.usable},
-                      {"iterations", r.solver.iterations},
-                      {"initial_cost", r.solver.initial_cost},
-                      {"final_cost", r.solver.final_cost},
-                      {"message", r.solver.message}}}};
+          {"reduced_chi2", has_parameters ? finiteOrNull(r.reduced_chi2) : json(nullptr)},
+          {"solver", solver}};
 }
 
 json rangeToJson(const fit::RangeSummary& r) {
@@ -330,7 +361,7 @@ std::string stemOf(const std::string& out) {
 int main(int argc, char** argv) {
   try {
     const auto start = std::chrono::steady_clock::now();
-    io::CommandLine cli(argc, argv, kUsage, {"--settings", "--family", "--out"});
+    io::CommandLine cli(argc, argv, kUsage, {"--settings", "--family", "--out"}, {"--strict"});
     const std::string out = cli.get("--out");
     const fit::FlowFamily family = fit::parseFlowFamily(cli.get("--family"));
     const std::string settings_path = cli.get("--settings");
@@ -365,7 +396,19 @@ int main(int argc, char** argv) {
       written.push_back(path);
     };
     json fits = json::object();
+    std::size_t n_failed = 0, n_no_covariance = 0;
+    json status_lists = {{"ok", json::array()}, {"ok_no_covariance", json::array()},
+                         {"failed", json::array()}};
     for (const fit::FitOutcome& f : set.fits) {
+      status_lists[fit::toString(f.result.status)].push_back(f.name);
+      if (f.failed()) {
+        ++n_failed;
+        std::cerr << "warning: fit '" << f.name << "' failed: " << f.result.status_reason << "\n";
+      } else if (f.result.status == fit::FitStatus::kOkNoCovariance) {
+        ++n_no_covariance;
+        std::cerr << "warning: fit '" << f.name << "' has no standard errors: "
+                  << f.result.status_reason << "\n";
+      }
       json entry = fitToJson(f);
       std::vector<std::vector<double>> points;
       for (std::size_t k = 0; k < f.points_used.size(); ++k) {
@@ -399,14 +442,21 @@ int main(int argc, char** argv) {
       derived["mu_from_profile"] = {{"n", d.n_profile}, {"curve_file", file}};
     }
     const json result = {{"family", fit::toString(family)}, {"inputs", inputs},
-                         {"settings", settings_json}, {"fits", fits}, {"derived", derived}};
+                         {"settings", settings_json}, {"fit_status", status_lists},
+                         {"fits", fits}, {"derived", derived}};
     writeText(out, result.dump(2) + "\n");
 
     for (const std::string& path : written) manifest.outputs.push_back(io::recordFile(path));
     manifest.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    manifest.extra = {{"fits", set.fits.size()}, {"cases", cases.size()}};
+    manifest.extra = {{"fits", set.fits.size()}, {"fits_failed", n_failed},
+                      {"fits_without_covariance", n_no_covariance}, {"cases", cases.size()}};
     io::writeManifest(stem + ".manifest.json", manifest);
+    if (n_failed > 0 && cli.has("--strict")) {
+      std::cerr << "error: " << n_failed << " of " << set.fits.size()
+                << " fits failed (--strict)\n";
+      return 1;
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

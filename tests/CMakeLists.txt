@@ -24,7 +24,7 @@ endforeach()
 
 # The integration tests run the stage executables: build those first.
 foreach(pair "cg_integration:coarse-grain" "rheology_integration:transform" "fit_integration:fit"
-             "io:simulate")
+             "io:simulate" "io:coarse-grain-frames")
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 area)
   list(GET parts 1 exe)

@@ -40,20 +40,23 @@ void RunSampler::sample(const dem::Simulation& sim) {
   }
   window_end_ = sim.time();
   mass_at_end_ = sim.dischargedMass();
+  addSample(sim, moments_, profile_);
+}
+
+void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile) {
   const dem::Particles& p = sim.particles();
-  for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &r_, &m_}) v->clear();
+  std::vector<double> x, y, z, vx, vy, vz, r, m;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!sim.active()[i] || p.fixed[i]) continue;
-    x_.push_back(p.x[i]); y_.push_back(p.y[i]); z_.push_back(p.z[i]);
-    vx_.push_back(p.vx[i]); vy_.push_back(p.vy[i]); vz_.push_back(p.vz[i]);
-    r_.push_back(p.radius[i]); m_.push_back(p.mass[i]);
+    x.push_back(p.x[i]); y.push_back(p.y[i]); z.push_back(p.z[i]);
+    vx.push_back(p.vx[i]); vy.push_back(p.vy[i]); vz.push_back(p.vz[i]);
+    r.push_back(p.radius[i]); m.push_back(p.mass[i]);
   }
-  moments_.addParticles(x_.size(), x_.data(), y_.data(), z_.data(), vx_.data(), vy_.data(), vz_.data(),
-                        r_.data(), m_.data());
-  moments_.addContacts(sim.contacts());
-  moments_.endSample();
-  profile_.addHeights(y_.size(), y_.data());
-  profile_.endSample();
+  moments.addParticles(x.size(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), r.data(), m.data());
+  moments.addContacts(sim.contacts());
+  moments.endSample();
+  profile.addHeights(y.size(), y.data());
+  profile.endSample();
 }
 
 void RunSampler::record(const dem::Simulation& sim) {

@@ -21,6 +21,11 @@ struct TimeSeries {
 // The box grid a config asks for: x and z periodic over the box, y from 0 to y_max.
 BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& domain);
 
+// One sample: the mobile particles and every contact of the current state into the
+// moments and the n(y) histogram. The same call serves the run and the offline path
+// (coarse-graining stored frames again, e.g. with another w).
+void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile);
+
 // What a checkpoint keeps of a sampler beyond the moment sums and the histogram.
 struct SamplerProgress {
   TimeSeries series;
@@ -62,7 +67,6 @@ class RunSampler {
   double window_start_ = -1.0, window_end_ = -1.0;
   double mass_at_start_ = 0.0, mass_at_end_ = 0.0;
   double sampling_seconds_ = 0.0;
-  std::vector<double> x_, y_, z_, vx_, vy_, vz_, r_, m_;  // mobile particles of one sample
 };
 
 }  // namespace cg

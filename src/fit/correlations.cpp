@@ -51,6 +51,28 @@ void validateSamples(int samples) {
   }
 }
 
+// The fit, or a failed result when the points are too few for the parameters (the
+// one failure found before solving).
+template <class Model>
+FitResult fitOrRecordFailure(const Model& model, const std::vector<DataPoint>& points,
+                             const FitSpec& spec) {
+  try {
+    return fitWeightedLeastSquares(model, points, spec);
+  } catch (const InsufficientDataError& e) {
+    FitResult r;
+    r.name = spec.name;
+    r.parameter_names = model.parameterNames();
+    r.n_points = points.size();
+    r.dof = static_cast<int>(points.size()) - Model::kNumParameters;
+    r.status = FitStatus::kFailed;
+    // The message names the fit ("fit 'jop': the filter ..."); the result names it already.
+    const std::string what = e.what();
+    const std::string prefix = "fit '" + spec.name + "': ";
+    r.status_reason = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+    return r;
+  }
+}
+
 // Filter, fit, sample: the common path of every correlation in x = I.
 template <class Model>
 FitOutcome fitPointCorrelation(const Model& model, const ModelFitSettings& s,
@@ -76,7 +98,8 @@ FitOutcome fitPointCorrelation(const Model& model, const ModelFitSettings& s,
   spec.initial_guess = s.initial_guess;
   spec.bounds = s.bounds;
   spec.options = settings.solver;
-  out.result = fitWeightedLeastSquares(model, out.points_used, spec);
+  out.result = fitOrRecordFailure(model, out.points_used, spec);
+  if (out.failed()) return out;
 
   const auto [lo, hi] = std::minmax_element(
       out.points_used.begin(), out.points_used.end(),
@@ -111,7 +134,7 @@ std::string formatAngle(double angle_deg) {
 // model is cases[selected[k]].
 FitOutcome fitProfile(const std::string& name, const std::vector<CaseData>& cases,
                       const std::vector<std::size_t>& selected, double m,
-                      const CorrelationSettings& settings) {
+                      const std::string& m_source, const CorrelationSettings& settings) {
   const ProfileFitSettings& s = settings.profile;
   validate(s.filter, name);
   InclineVelocityProfile model;
@@ -129,6 +152,7 @@ FitOutcome fitProfile(const std::string& name, const std::vector<CaseData>& case
   out.filter_description = describe(s.filter, "y", "v_x") + ", y <= H per case";
   out.fixed_parameter_names = {"m"};
   out.fixed_parameter_values = {m};
+  out.fixed_parameter_sources = {m_source};
 
   std::vector<DataPoint> pooled;
   std::vector<double> pooled_control;
@@ -171,7 +195,8 @@ FitOutcome fitProfile(const std::string& name, const std::vector<CaseData>& case
   spec.initial_guess = {s.initial_n};
   spec.bounds = {s.n_bounds};
   spec.options = settings.solver;
-  out.result = fitWeightedLeastSquares(model, pooled, spec);
+  out.result = fitOrRecordFailure(model, pooled, spec);
+  if (out.failed()) return out;
 
   for (std::size_t k = 0; k < selected.size(); ++k) {
     const CaseData& c = cases[selected[k]];
@@ -224,7 +249,7 @@ DerivedPredictions derivePredictions(FlowFamily family, const std::vector<CaseDa
   }
   d.reynolds_length = family == FlowFamily::kBin ? "outlet width D_o" : "layer height H";
   const FitOutcome* eta_hat = findFit(fits, settings.eta_hat.name);
-  if (eta_hat != nullptr) {
+  if (eta_hat != nullptr && !eta_hat->failed()) {
     for (const DataPoint& p : eta_hat->points_used) include(d.reynolds_shear_fitted, p.y);
     d.m = eta_hat->result.parameters[0];
     d.n = eta_hat->result.parameters[1];
@@ -234,7 +259,7 @@ DerivedPredictions derivePredictions(FlowFamily family, const std::vector<CaseDa
     }
   }
   const FitOutcome* joint = findFit(fits, "profile_joint");
-  if (joint != nullptr && inertial.n_points > 0) {
+  if (joint != nullptr && !joint->failed() && inertial.n_points > 0) {
     d.has_mu_from_profile = true;
     d.n_profile = joint->result.parameters[0];
     d.mu_from_profile = muFromEtaHat(joint->fixed_parameter_values[0], d.n_profile, inertial.min,
@@ -264,8 +289,13 @@ std::vector<std::string> correlationParameterNames(const std::string& correlatio
 std::string toString(FlowFamily family) { return family == FlowFamily::kBin ? "bin" : "incline"; }
 
 std::vector<FitOutcome> fitVelocityProfiles(const std::vector<CaseData>& cases, double m,
-                                            const CorrelationSettings& settings) {
+                                            const CorrelationSettings& settings,
+                                            const std::string& m_source) {
   const ProfileFitSettings& s = settings.profile;
+  if (!(m > 0.0)) {
+    throw std::invalid_argument("profile: m " + std::to_string(m) + " (" + m_source +
+                                ") must be > 0");
+  }
   std::vector<std::size_t> selected;
   std::vector<std::string> missing;
   if (s.angles_deg.empty()) {
@@ -282,20 +312,26 @@ std::vector<FitOutcome> fitVelocityProfiles(const std::vector<CaseData>& cases, 
       selected.push_back(found);
     }
   }
+  std::vector<FitOutcome> out;
   if (selected.empty()) {
     std::string available;
     for (const CaseData& c : cases) available += " " + formatAngle(c.control);
-    throw InsufficientDataError("profile fit: none of the requested angles has data (available:" +
-                                available + ")");
+    // The fit over no cases: no points, so a failed outcome that says why.
+    FitOutcome none = fitProfile(s.joint ? "profile_joint" : "profile_per_angle", cases, {}, m,
+                                 m_source, settings);
+    none.result.status_reason =
+        "none of the requested angles has data (available:" + available + ")";
+    none.cases_missing = missing;
+    return {none};
   }
-  std::vector<FitOutcome> out;
   if (s.per_angle) {
     for (std::size_t c : selected) {
-      out.push_back(fitProfile("profile_theta_" + formatAngle(cases[c].control), cases, {c}, m, settings));
+      out.push_back(fitProfile("profile_theta_" + formatAngle(cases[c].control), cases, {c}, m,
+                               m_source, settings));
     }
   }
   if (s.joint) {
-    out.push_back(fitProfile("profile_joint", cases, selected, m, settings));
+    out.push_back(fitProfile("profile_joint", cases, selected, m, m_source, settings));
   }
   for (FitOutcome& f : out) f.cases_missing = missing;
   return out;
@@ -337,6 +373,7 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
   }
   if (family == FlowFamily::kIncline && settings.profile.enabled) {
     double m = settings.profile.fixed_m;
+    std::string m_source = "profile.fixed_m";
     if (settings.profile.use_fitted_m) {
       const FitOutcome* eta_hat = findFit(fits, settings.eta_hat.name);
       if (eta_hat == nullptr) {
@@ -344,12 +381,16 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
             "profile.use_fitted_m is true but the eta_hat fit is disabled (enable it or give "
             "profile.fixed_m)");
       }
-      m = eta_hat->result.parameters[0];
+      if (eta_hat->failed()) {
+        m_source = "profile.fixed_m (the eta_hat fit failed)";
+      } else if (!(eta_hat->result.parameters[0] > 0.0)) {
+        m_source = "profile.fixed_m (the eta_hat fit gave m <= 0)";
+      } else {
+        m = eta_hat->result.parameters[0];
+        m_source = "eta_hat fit";
+      }
     }
-    if (!(m > 0.0)) {
-      throw std::invalid_argument("profile: m " + std::to_string(m) + " must be > 0");
-    }
-    std::vector<FitOutcome> profiles = fitVelocityProfiles(cases, m, settings);
+    std::vector<FitOutcome> profiles = fitVelocityProfiles(cases, m, settings, m_source);
     fits.insert(fits.end(), profiles.begin(), profiles.end());
   }
   set.derived = derivePredictions(family, cases, fits, settings);

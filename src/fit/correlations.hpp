@@ -9,6 +9,11 @@
 //   profile  v_x(y) of the appendix, m fixed, n fitted, per angle and jointly (Eq. xvel_fit)
 // and the predictions the paper draws from them: mu = I^(2-n)/m (Eq. mu_I_2),
 // the range of Re_G = 1/eta_hat and the bound on Re = rho v L / eta.
+// A fit that cannot be done (too few points after its filter, no usable solution, a
+// singular covariance without convergence) is an outcome with result.status kFailed
+// and the reason, beside the others; only unusable settings or input data throw.
+// The profile fits take m from the eta_hat fit (use_fitted_m) unless that fit failed,
+// in which case they fall back to profile.fixed_m; fixed_parameter_sources says which.
 // The reciprocals 1/eta_bar and 1/eta_hat carry the standard error se/mean^2 (first
 // order), so their relative standard error equals that of eta_bar and eta_hat.
 #pragma once
@@ -109,9 +114,11 @@ struct FitOutcome {
   std::vector<double> points_control;      // the case control value of each used point
   std::vector<std::string> fixed_parameter_names;
   std::vector<double> fixed_parameter_values;
+  std::vector<std::string> fixed_parameter_sources;  // where each fixed value came from
   std::vector<std::string> cases_missing;  // requested profile angles without data
-  FitResult result;
-  std::vector<CurvePoint> curve;
+  FitResult result;                        // result.status: ok, ok_no_covariance or failed
+  std::vector<CurvePoint> curve;           // empty when the fit failed
+  bool failed() const { return result.status == FitStatus::kFailed; }
 };
 
 struct RangeSummary {
@@ -148,13 +155,17 @@ struct CorrelationSet {
 // (phi_m, r, s). Throws std::invalid_argument for any other name.
 std::vector<std::string> correlationParameterNames(const std::string& correlation);
 
-// Fits every enabled correlation; throws InsufficientDataError naming the fit when a
-// filter leaves too few points, std::invalid_argument for unusable settings.
+// Fits every enabled correlation. A fit that cannot be done is recorded as failed (see
+// above) and the others go on; throws std::invalid_argument for unusable settings and
+// std::runtime_error for unusable case data (a profile case without H > 0 or phi).
 CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& cases,
                                const CorrelationSettings& settings);
 
-// The velocity-profile fits alone (per angle and joint), m given.
+// The velocity-profile fits alone (per angle and joint), m > 0 given, m_source saying
+// where it came from. When none of the requested angles has a case, one failed outcome
+// ("profile_joint", or "profile_per_angle" when joint is off) says so.
 std::vector<FitOutcome> fitVelocityProfiles(const std::vector<CaseData>& cases, double m,
-                                            const CorrelationSettings& settings);
+                                            const CorrelationSettings& settings,
+                                            const std::string& m_source = "given");
 
 }  // namespace fit

@@ -4,6 +4,16 @@
 #include <sstream>
 
 namespace fit {
+
+std::string toString(FitStatus status) {
+  switch (status) {
+    case FitStatus::kOk: return "ok";
+    case FitStatus::kOkNoCovariance: return "ok_no_covariance";
+    case FitStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
 namespace detail {
 
 void checkInputs(const FitSpec& spec, const std::vector<DataPoint>& points, int num_parameters,
@@ -83,12 +93,23 @@ FitResult solveAndEstimate(ceres::Problem& problem, std::vector<double>& paramet
   result.solver.initial_cost = summary.initial_cost;
   result.solver.final_cost = summary.final_cost;
   result.solver.message = summary.message;
+  result.solver_ran = true;
+  result.dof = static_cast<int>(num_points) - n;
   if (!result.solver.usable) {
-    throw std::runtime_error("fit '" + spec.name + "': Ceres gave no usable solution (" +
-                             result.solver.termination + ": " + summary.message + ")");
+    result.status = FitStatus::kFailed;
+    result.status_reason = "Ceres gave no usable solution (" + result.solver.termination +
+                           ": " + summary.message + ")";
+    return result;
+  }
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(parameters[k]) || !std::isfinite(summary.final_cost)) {
+      result.status = FitStatus::kFailed;
+      result.status_reason =
+          "Ceres ended with non-finite parameters or cost (" + result.solver.termination + ")";
+      return result;
+    }
   }
   result.chi2 = 2.0 * summary.final_cost;  // Ceres minimises 0.5 * sum r^2
-  result.dof = static_cast<int>(num_points) - n;
   result.reduced_chi2 = result.chi2 / result.dof;
 
   ceres::Covariance::Options covariance_options;
@@ -97,9 +118,19 @@ FitResult solveAndEstimate(ceres::Problem& problem, std::vector<double>& paramet
   ceres::Covariance covariance(covariance_options);
   const std::vector<std::pair<const double*, const double*>> blocks = {{block, block}};
   if (!covariance.Compute(blocks, &problem)) {
-    throw std::runtime_error("fit '" + spec.name +
-                             "': parameter covariance is singular (parameters not determined "
-                             "by the " + std::to_string(num_points) + " points)");
+    const std::string singular = "parameter covariance is singular (parameters not "
+                                 "determined by the " + std::to_string(num_points) + " points)";
+    // Converged parameters are still a result (without standard errors); parameters the
+    // solver stopped on before converging, with a singular J^T J, are not.
+    if (summary.termination_type == ceres::CONVERGENCE) {
+      result.status = FitStatus::kOkNoCovariance;
+      result.status_reason = singular;
+    } else {
+      result.status = FitStatus::kFailed;
+      result.status_reason = singular + " and Ceres did not converge (" +
+                             result.solver.termination + ": " + summary.message + ")";
+    }
+    return result;
   }
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
   covariance.GetCovarianceBlock(block, block, c.data());

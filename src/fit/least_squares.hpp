@@ -9,6 +9,14 @@
 // data is larger than the standard error"), so by default the reported covariance is
 // C * chi^2/dof (LeastSquaresOptions::scale_errors_by_reduced_chi2); FitResult says
 // which one it holds and always carries the unscaled standard errors as well.
+//
+// A fit that cannot be done is a result, not an exception, once the solver has run:
+// FitResult::status is kOk, kOkNoCovariance (the solver converged but J^T J is
+// singular, so the parameters are reported without standard errors) or kFailed (no
+// usable Ceres solution, non-finite parameters, or a singular covariance without
+// convergence), with status_reason saying why. Too few points for the parameters is
+// found before solving and thrown as InsufficientDataError; unusable settings throw
+// std::invalid_argument.
 #pragma once
 #include <ceres/ceres.h>
 
@@ -60,10 +68,17 @@ struct SolverSummary {
   std::string message;
 };
 
+enum class FitStatus { kOk, kOkNoCovariance, kFailed };
+std::string toString(FitStatus status);  // "ok", "ok_no_covariance", "failed"
+
 struct FitResult {
   std::string name;
+  FitStatus status = FitStatus::kOk;
+  std::string status_reason;  // empty for kOk; why no covariance or why it failed (the fit's
+                              // name is not repeated in it)
   std::vector<std::string> parameter_names;
   std::vector<double> parameters;
+  // The next three are empty unless status is kOk.
   std::vector<double> standard_errors;           // sqrt(diag(covariance))
   std::vector<double> standard_errors_unscaled;  // sqrt(diag((J^T J)^{-1})): se_k taken as exact
   Eigen::MatrixXd covariance;                    // as reported (scaled when errors_scaled)
@@ -73,6 +88,7 @@ struct FitResult {
   double reduced_chi2 = 0.0;
   std::size_t n_points = 0;
   SolverSummary solver;
+  bool solver_ran = false;  // false when the fit failed before Ceres was called
 };
 
 // Thrown when a filter leaves fewer points than parameters + 1 (no dof left to

@@ -55,11 +55,44 @@ Frame readFrame(const H5Reader& file, const std::string& group) {
 
 void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,
                      const cg::RunSampler& s) {
+  writeRunSummary(file, config, base_height,
+                  RunSummary{s.moments(), s.profile(), s.series(), s.massRate(), s.windowStart(), s.windowEnd()});
+}
+
+cg::TimeSeries readTimeSeries(const H5Reader& file) {
+  cg::TimeSeries t;
+  t.time = file.readDoubles("flow/time");
+  t.discharged_mass = file.readDoubles("flow/discharged_mass");
+  t.kinetic_energy = file.readDoubles("flow/kinetic_energy");
+  t.free_surface = file.readDoubles("flow/free_surface");
+  t.contacts = file.readDoubles("flow/contacts");
+  t.mean_speed = file.readDoubles("flow/mean_speed");
+  return t;
+}
+
+dem::Particles particlesFromFrame(const Frame& f, double density) {
+  dem::Particles p;
+  for (std::size_t i = 0; i < f.radius.size(); ++i) {
+    if (!f.active[i]) continue;
+    p.add({f.position[3 * i], f.position[3 * i + 1], f.position[3 * i + 2]}, 2.0 * f.radius[i], density,
+          f.fixed[i] != 0);
+    const std::size_t k = p.size() - 1;
+    p.vx[k] = f.velocity[3 * i]; p.vy[k] = f.velocity[3 * i + 1]; p.vz[k] = f.velocity[3 * i + 2];
+    p.wx[k] = f.angular_velocity[3 * i];
+    p.wy[k] = f.angular_velocity[3 * i + 1];
+    p.wz[k] = f.angular_velocity[3 * i + 2];
+    p.reinserted[k] = static_cast<std::uint8_t>(f.reinserted[i]);
+    p.id[k] = f.id[i];
+  }
+  return p;
+}
+
+void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height, const RunSummary& s) {
   file.writeString("system", config.at("system").get<std::string>());
   file.writeString("config", config.dump());
   file.writeString("cg_moment_names", nlohmann::json(cg::momentNames()).dump());
   file.writeScalar("base_height", base_height);
-  const cg::BoxGrid& g = s.moments().grid();
+  const cg::BoxGrid& g = s.moments.grid();
   auto centres = [](const cg::GridAxis& a) {
     std::vector<double> c(a.count);
     for (std::size_t b = 0; b < a.count; ++b) c[b] = a.centre(b);
@@ -69,12 +102,12 @@ void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_h
   file.writeDoubles("cg/grid/y", centres(g.y()), {g.y().count});
   file.writeDoubles("cg/grid/z", centres(g.z()), {g.z().count});
   file.writeScalar("cg/width", g.x().width);
-  file.writeScalar("cg/samples", static_cast<double>(s.moments().samples()));
+  file.writeScalar("cg/samples", static_cast<double>(s.moments.samples()));
   file.writeScalar("cg/sample_volume", g.boxVolume());
-  file.writeDoubles("cg/moments", s.moments().sums(), {g.z().count, g.y().count, g.x().count, cg::moment::kPerBox});
-  file.writeDoubles("profile/y_edges", s.profile().edges(), {s.profile().edges().size()});
-  file.writeDoubles("profile/counts", s.profile().counts(), {s.profile().counts().size()});
-  const cg::TimeSeries& t = s.series();
+  file.writeDoubles("cg/moments", s.moments.sums(), {g.z().count, g.y().count, g.x().count, cg::moment::kPerBox});
+  file.writeDoubles("profile/y_edges", s.profile.edges(), {s.profile.edges().size()});
+  file.writeDoubles("profile/counts", s.profile.counts(), {s.profile.counts().size()});
+  const cg::TimeSeries& t = s.series;
   const std::size_t T = t.time.size();
   file.writeDoubles("flow/time", t.time, {T});
   file.writeDoubles("flow/discharged_mass", t.discharged_mass, {T});
@@ -82,9 +115,9 @@ void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_h
   file.writeDoubles("flow/free_surface", t.free_surface, {T});
   file.writeDoubles("flow/contacts", t.contacts, {T});
   file.writeDoubles("flow/mean_speed", t.mean_speed, {T});
-  file.writeScalar("flow/mass_rate", s.massRate());
-  file.writeScalar("flow/window_start", s.windowStart());
-  file.writeScalar("flow/window_end", s.windowEnd());
+  file.writeScalar("flow/mass_rate", s.mass_rate);
+  file.writeScalar("flow/window_start", s.window_start);
+  file.writeScalar("flow/window_end", s.window_end);
 }
 
 std::string xdmfForFrames(const std::string& h5_name, const std::vector<std::string>& groups,

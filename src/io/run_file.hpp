@@ -27,9 +27,23 @@ Frame captureFrame(const dem::Simulation& sim);
 void writeFrame(H5Writer& file, const std::string& group, const Frame& frame);
 Frame readFrame(const H5Reader& file, const std::string& group);
 
+// What a run file holds beyond its frames.
+struct RunSummary {
+  const cg::MomentAccumulator& moments;
+  const cg::HeightHistogram& profile;
+  const cg::TimeSeries& series;
+  double mass_rate, window_start, window_end;
+};
+
 // The whole run: config, coarse-graining sums, profile, time series.
+void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height, const RunSummary& run);
 void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,
                      const cg::RunSampler& sampler);
+cg::TimeSeries readTimeSeries(const H5Reader& file);
+
+// The active particles of a frame, as the engine's particles (mass and inertia from
+// the radius and density), to coarse-grain stored frames again.
+dem::Particles particlesFromFrame(const Frame& frame, double density);
 
 // XDMF beside the HDF5 file so ParaView/OVITO open the frames as a time series.
 std::string xdmfForFrames(const std::string& h5_name, const std::vector<std::string>& groups,

@@ -161,7 +161,7 @@ TEST(Correlations, InclineProfileUsesFittedMAndRecoversN) {
   EXPECT_EQ(set.derived.n_profile, joint.result.parameters[0]);
 }
 
-TEST(Correlations, FilterLeavingTooFewPointsNamesTheFit) {
+TEST(Correlations, FilterLeavingTooFewPointsFailsThatFitOnly) {
   const Truth t;
   std::mt19937_64 rng(23);
   fit::CaseData c;
@@ -169,15 +169,109 @@ TEST(Correlations, FilterLeavingTooFewPointsNamesTheFit) {
   for (int k = 0; k < 10; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.01 * k, 0.002, rng));
   fit::CorrelationSettings s = baseSettings();
   s.jop.filter.x_greater_than = 0.08;  // keeps I = 0.09, 0.10 only: 2 < 3 + 1
-  try {
-    fit::fitCorrelations(fit::FlowFamily::kBin, {c}, s);
-    FAIL() << "expected InsufficientDataError";
-  } catch (const fit::InsufficientDataError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("'jop'"), std::string::npos) << what;
-    EXPECT_NE(what.find("I > 0.08"), std::string::npos) << what;
-    EXPECT_NE(what.find("kept 2 of 10"), std::string::npos) << what;
+  // phi over one decade of I with 10 points leaves phi_m, r, s nearly degenerate (the
+  // constant-phi test covers that case); it is left out here.
+  s.phi.clear();
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kBin, {c}, s);
+
+  ASSERT_EQ(set.fits.size(), 4u);  // jop, eta_bar, u_bar, eta_hat: the failure is kept
+  const fit::FitOutcome& jop = byName(set, "jop");
+  EXPECT_TRUE(jop.failed());
+  const std::string what = jop.result.status_reason;
+  EXPECT_EQ(what.rfind("the filter (", 0), 0u) << what;  // the fit's name is not repeated
+  EXPECT_NE(what.find("I > 0.08"), std::string::npos) << what;
+  EXPECT_NE(what.find("kept 2 of 10"), std::string::npos) << what;
+  EXPECT_EQ(jop.points_used.size(), 2u);       // the filtered points are still there
+  EXPECT_EQ(jop.filter_report.n_below_range, 8u);  // I = 0.01 .. 0.08
+  EXPECT_TRUE(jop.curve.empty());
+  EXPECT_EQ(jop.result.parameter_names, (std::vector<std::string>{"mu_s", "mu_m", "I0"}));
+  // The others use all 10 points and recover their laws.
+  for (const char* name : {"eta_bar", "u_bar", "eta_hat"}) {
+    EXPECT_EQ(byName(set, name).result.status, fit::FitStatus::kOk) << name;
   }
+  expectWithin3Se(byName(set, "eta_bar"), {t.a, t.b});
+  EXPECT_TRUE(set.derived.has_mu_from_eta_hat);  // eta_hat succeeded
+}
+
+TEST(Correlations, ConstantSolidFractionIsNotAnOkFitAndDoesNotThrow) {
+  // phi = 0.6 at every I: phi = phi_m - r I^s is met by r = 0 with any s, so s is not
+  // determined by the data (d phi / d s = -r I^s ln I = 0 at r = 0) and J^T J is singular.
+  const Truth t;
+  std::mt19937_64 rng(24);
+  fit::CaseData c;
+  c.control = 6.0;
+  for (int k = 0; k < 20; ++k) {
+    fit::RheologyPoint p = syntheticPoint(t, 0.01 + 0.005 * k, 0.002, rng);
+    p.solid_fraction = {0.6, 0.0012};  // 0.2 % of 0.6
+    c.points.push_back(p);
+  }
+  fit::CorrelationSettings s = baseSettings();
+  fit::CorrelationSet set;
+  ASSERT_NO_THROW(set = fit::fitCorrelations(fit::FlowFamily::kBin, {c}, s));
+  const fit::FitOutcome& phi = byName(set, "phi");
+  EXPECT_NE(phi.result.status, fit::FitStatus::kOk) << phi.result.status_reason;
+  EXPECT_FALSE(phi.result.status_reason.empty());
+  if (phi.result.status == fit::FitStatus::kOkNoCovariance) {
+    EXPECT_TRUE(phi.result.standard_errors.empty());
+    // The data fix phi_m - r I^s = 0.6 only: phi_m = 0.6 where r I^s vanishes.
+    const double phi_m = phi.result.parameters[0], r = phi.result.parameters[1],
+                 s_exp = phi.result.parameters[2];
+    EXPECT_NEAR(phi_m - r * std::pow(0.05, s_exp), 0.6, 1e-6);
+  }
+  EXPECT_EQ(byName(set, "jop").result.status, fit::FitStatus::kOk);  // the others go on
+}
+
+TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatFails) {
+  const Truth t;
+  const double n_profile = 1.905;
+  std::mt19937_64 rng(25);
+  fit::CaseData c;
+  c.label = "theta=21";
+  c.control = 21.0;
+  c.layer_height = 20.0;
+  for (int k = 0; k < 20; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.005 * k, 0.002, rng));
+  double phi_sum = 0.0;
+  for (const auto& p : c.points) phi_sum += p.solid_fraction.mean;
+  fit::InclineVelocityProfile exact;
+  exact.m = 2.5;  // the fixed_m below: the fallback must reproduce n exactly
+  exact.conditions = {{21.0 * kDeg, phi_sum / c.points.size(), c.layer_height}};
+  for (double y = 0.5; y < c.layer_height; y += 1.0) {
+    const double v = exact(&n_profile, y, 0);
+    c.profile.height.push_back(y);
+    c.profile.velocity_x.push_back({v, 1e-4 * v});
+  }
+  fit::CorrelationSettings s = baseSettings();
+  s.eta_hat.filter.x_greater_than = 1.0;  // no I above 1: eta_hat fails
+  s.profile.fixed_m = 2.5;
+  s.profile.angles_deg = {21.0};
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, {c}, s);
+  EXPECT_TRUE(byName(set, "eta_hat").failed());
+  const fit::FitOutcome& joint = byName(set, "profile_joint");
+  ASSERT_EQ(joint.result.status, fit::FitStatus::kOk) << joint.result.status_reason;
+  EXPECT_EQ(joint.fixed_parameter_values[0], 2.5);
+  EXPECT_EQ(joint.fixed_parameter_sources[0], "profile.fixed_m (the eta_hat fit failed)");
+  // Exact data made with m = 2.5 and n = 1.905: the fit returns n to solver precision.
+  EXPECT_NEAR(joint.result.parameters[0], n_profile, 1e-6);
+  EXPECT_FALSE(set.derived.has_mu_from_eta_hat);  // no (m, n) from a failed fit
+}
+
+TEST(Correlations, NoRequestedAngleGivesOneFailedProfileFit) {
+  const Truth t;
+  std::mt19937_64 rng(26);
+  fit::CaseData c;
+  c.control = 21.0;
+  c.layer_height = 20.0;
+  for (int k = 0; k < 20; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.005 * k, 0.002, rng));
+  fit::CorrelationSettings s = baseSettings();
+  s.profile.angles_deg = {25.0};  // no case at 25 degrees
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, {c}, s);
+  EXPECT_EQ(set.fits.size(), 5u + 1u);  // 5 point fits + the failed joint profile
+  const fit::FitOutcome& joint = byName(set, "profile_joint");
+  EXPECT_TRUE(joint.failed());
+  EXPECT_NE(joint.result.status_reason.find("none of the requested angles"), std::string::npos)
+      << joint.result.status_reason;
+  EXPECT_EQ(joint.cases_missing, (std::vector<std::string>{"25"}));
+  EXPECT_EQ(joint.fixed_parameter_sources[0], "eta_hat fit");  // eta_hat itself succeeded
 }
 
 }  // namespace

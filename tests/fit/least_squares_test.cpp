@@ -97,4 +97,35 @@ TEST(LeastSquares, BoundsHoldAndBadInitialGuessIsRejected) {
                std::invalid_argument);
 }
 
+TEST(LeastSquares, UndeterminedParameterGivesOkNoCovariance) {
+  // y = a x^b at x = 1 only: y = a whatever b, so dy/db = a x^b ln x = 0 and J^T J is
+  // singular. The solver converges to a = 2 (y = 2 at every point) and leaves b at its
+  // initial guess (zero gradient).
+  std::vector<fit::DataPoint> points(4, fit::DataPoint{1.0, 2.0, 0.01, 0});
+  fit::FitSpec spec;
+  spec.name = "undetermined";
+  spec.initial_guess = {1.0, 0.7};
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec);
+  EXPECT_EQ(r.status, fit::FitStatus::kOkNoCovariance) << r.status_reason;
+  EXPECT_NE(r.status_reason.find("singular"), std::string::npos) << r.status_reason;
+  EXPECT_NEAR(r.parameters[0], 2.0, 1e-8);
+  EXPECT_EQ(r.parameters[1], 0.7);
+  EXPECT_TRUE(r.standard_errors.empty());
+  EXPECT_EQ(r.covariance.size(), 0);
+  EXPECT_TRUE(r.solver_ran);
+  EXPECT_EQ(fit::toString(r.status), "ok_no_covariance");
+}
+
+TEST(LeastSquares, DeterminedFitHasStatusOk) {
+  std::vector<fit::DataPoint> points;
+  for (double x : {0.5, 1.0, 2.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  fit::FitSpec spec;
+  spec.name = "determined";
+  spec.initial_guess = {1.0, 1.0};
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec);
+  EXPECT_EQ(r.status, fit::FitStatus::kOk);
+  EXPECT_TRUE(r.status_reason.empty());
+  EXPECT_EQ(r.standard_errors.size(), 2u);  // one per parameter
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -91,11 +92,27 @@ std::string writeCase(const fs::path& dir, const std::string& system, double con
   return manifest_path.string();
 }
 
-int runFit(const std::string& arguments) {
-  const std::string command = std::string(GR_BINARY_DIR) + "/bin/fit --settings " +
-                              GR_SOURCE_DIR + "/data/fit.json " + arguments + " > /dev/null 2>&1";
+const std::string kDefaultSettings = std::string(GR_SOURCE_DIR) + "/data/default/fit.json";
+
+// Runs the stage with `settings`; its stderr goes to `stderr_file` when one is given.
+int runFitWith(const std::string& settings, const std::string& arguments,
+               const std::string& stderr_file = "/dev/null") {
+  const std::string command = std::string(GR_BINARY_DIR) + "/bin/fit --settings " + settings +
+                              " " + arguments + " > /dev/null 2> " + stderr_file;
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int runFit(const std::string& arguments) { return runFitWith(kDefaultSettings, arguments); }
+
+// data/default/fit.json with one change applied, written into dir.
+std::string settingsWith(const fs::path& dir, const std::string& name,
+                         const std::function<void(json&)>& change) {
+  json settings = json::parse(io::readText(kDefaultSettings));
+  change(settings);
+  const fs::path path = dir / name;
+  io::writeTextAtomically(path.string(), settings.dump(2));
+  return path.string();
 }
 
 class FitStage : public ::testing::Test {
@@ -155,7 +172,7 @@ TEST_F(FitStage, InclineFamilyFitsProfilesOfTheAnglesGiven) {
   ASSERT_TRUE(fits.contains("profile_joint"));
   ASSERT_TRUE(fits.contains("profile_theta_22.5"));
   EXPECT_FALSE(fits.contains("profile_theta_19.5"));
-  // data/fit.json asks for 19.5, 20.5, 21.5, 22.5: two have no case.
+  // data/default/fit.json asks for 19.5, 20.5, 21.5, 22.5: two have no case.
   EXPECT_EQ(fits.at("profile_joint").at("cases_missing"), (json{"19.5", "21.5"}));
   EXPECT_EQ(fits.at("profile_joint").at("n_input").get<int>(), 20);  // 2 cases x 10 rows
   // m is the one of this family's eta_hat fit.
@@ -164,6 +181,64 @@ TEST_F(FitStage, InclineFamilyFitsProfilesOfTheAnglesGiven) {
   const double n = fits.at("profile_joint").at("params").at("n").at("value").get<double>();
   EXPECT_GT(n, 1.0);
   EXPECT_LT(n, 2.0);
+}
+
+TEST_F(FitStage, AFilterLeavingNoPointsFailsThatFitAndTheStageGoesOn) {
+  // The synthetic I runs from 0.005 to 0.15: I > 0.5 leaves no jop point.
+  const std::string settings = settingsWith(dir_, "no_jop.json", [](json& s) {
+    s["bin"]["jop"]["I_greater_than"] = 0.5;
+  });
+  const fs::path out = dir_ / "bin_fits.json";
+  const fs::path log = dir_ / "stderr.txt";
+  ASSERT_EQ(runFitWith(settings, "--family bin " + manifests_ + " --out " + out.string(),
+                       log.string()), 0);
+  const json result = json::parse(io::readText(out.string()));
+  const json& jop = result.at("fits").at("jop");
+  EXPECT_EQ(jop.at("status"), "failed");
+  const std::string reason = jop.at("reason").get<std::string>();
+  EXPECT_NE(reason.find("left 0 points"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("at least 4 needed"), std::string::npos) << reason;  // 3 parameters + 1
+  EXPECT_TRUE(jop.at("params").is_null());
+  EXPECT_EQ(jop.at("n_input").get<int>(), 128);  // 2 cases x 8 x 8 ROI points
+  EXPECT_EQ(jop.at("n_used").get<int>(), 0);
+  EXPECT_EQ(jop.at("n_excluded").at("below_range").get<int>(), 128);
+  EXPECT_EQ(jop.at("range").at("x_greater_than").get<double>(), 0.5);
+  // The others still fit.
+  for (const char* name : {"eta_bar", "u_bar", "eta_hat", "phi_low_I", "phi_high_I"}) {
+    EXPECT_EQ(result.at("fits").at(name).at("status"), "ok") << name;
+  }
+  EXPECT_EQ(result.at("fit_status").at("failed"), (json{"jop"}));
+  // The failed fit's files exist: points = header only (no point kept), curve = header only.
+  EXPECT_EQ(io::readText((dir_ / "bin_fits_jop_points.dat").string()), "# I mu se case\n");
+  const std::string curve = io::readText((dir_ / "bin_fits_jop_curve.dat").string());
+  EXPECT_EQ(curve.rfind("#", 0), 0u);
+  EXPECT_EQ(std::count(curve.begin(), curve.end(), '\n'), 1);  // the comment line only
+  EXPECT_NE(io::readText(log.string()).find("warning: fit 'jop' failed: "), std::string::npos);
+  // --strict: the same outputs, exit status 1.
+  EXPECT_EQ(runFitWith(settings, "--strict --family bin " + manifests_ + " --out " + out.string()),
+            1);
+  EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(FitStage, StrictPassesWhenEveryFitSucceeds) {
+  EXPECT_EQ(runFit("--strict --family bin " + manifests_ + " --out " + (dir_ / "f.json").string()),
+            0);
+}
+
+TEST_F(FitStage, InclineProfileUsesFixedMWhenEtaHatFails) {
+  const std::string incline = writeCase(dir_, "incline", 20.5, 33) + " " +
+                              writeCase(dir_, "incline", 22.5, 34);
+  const std::string settings = settingsWith(dir_, "no_eta_hat.json", [](json& s) {
+    s["incline"]["eta_hat"]["I_greater_than"] = 0.5;  // no I above 0.15 in the cases
+  });
+  const fs::path out = dir_ / "incline_fits.json";
+  ASSERT_EQ(runFitWith(settings, "--family incline " + incline + " --out " + out.string()), 0);
+  const json fits = json::parse(io::readText(out.string())).at("fits");
+  EXPECT_EQ(fits.at("eta_hat").at("status"), "failed");
+  const json& joint = fits.at("profile_joint");
+  EXPECT_EQ(joint.at("status"), "ok");
+  EXPECT_EQ(joint.at("fixed_params").at("m").get<double>(), 2.024);  // profile.fixed_m
+  EXPECT_EQ(joint.at("fixed_params_source").at("m"), "profile.fixed_m (the eta_hat fit failed)");
 }
 
 TEST_F(FitStage, RejectsAnUnknownFamily) {
