@@ -198,7 +198,9 @@ int map(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       "plot-data map RHEOLOGY.h5|.manifest.json --quantity Q --out FILE.dat [--roi-only]\n"
       "Writes 'x y Q' blocks of mean/Q (speed, u, phi, eps, alpha, ...); --roi-only writes NaN\n"
-      "outside the region of interest.", {"--quantity", "--out"}, {"--roi-only"});
+      "outside the region of interest. --roi-vars FILE writes the region's extent as gnuplot\n"
+      "variables roi_x_min, roi_x_max, roi_y_min, roi_y_max (box centres +- half a spacing).",
+      {"--quantity", "--out", "--roi-vars"}, {"--roi-only"});
   if (cli.positional().size() != 1) cli.fail("give one rheology file");
   const std::string path = resolveH5(cli.positional()[0]);
   const io::H5Reader in(path);
@@ -211,6 +213,23 @@ int map(int argc, char** argv) {
     const std::vector<std::int64_t> roi = in.readInts("roi");
     for (std::size_t k = 0; k < values.size(); ++k)
       if (roi[k] != 1) values[k] = kNaN;
+  }
+  if (cli.has("--roi-vars")) {
+    const std::vector<std::int64_t> roi = in.readInts("roi");
+    double x_min = kNaN, x_max = kNaN, y_min = kNaN, y_max = kNaN;
+    for (std::size_t j = 0; j < g.y.size(); ++j)
+      for (std::size_t i = 0; i < g.x.size(); ++i) {
+        if (roi[j * g.x.size() + i] != 1) continue;
+        x_min = std::isnan(x_min) ? g.x[i] : std::min(x_min, g.x[i]);
+        x_max = std::isnan(x_max) ? g.x[i] : std::max(x_max, g.x[i]);
+        y_min = std::isnan(y_min) ? g.y[j] : std::min(y_min, g.y[j]);
+        y_max = std::isnan(y_max) ? g.y[j] : std::max(y_max, g.y[j]);
+      }
+    const double hx = 0.5 * uniformSpacing(g.x, "grid/x"), hy = 0.5 * uniformSpacing(g.y, "grid/y");
+    io::writeTextAtomically(cli.get("--roi-vars"),
+                            "# region of interest of " + path + "\nroi_x_min = " + fmt(x_min - hx) + "\nroi_x_max = " +
+                                fmt(x_max + hx) + "\nroi_y_min = " + fmt(y_min - hy) + "\nroi_y_max = " + fmt(y_max + hy) +
+                                "\nfree_surface = " + fmt(in.readScalar("free_surface")) + "\n");
   }
   io::writeTextAtomically(cli.get("--out"), formatMap(g.x, g.y, values, "x y " + q + "  (" + path + ")"));
   return 0;
@@ -667,6 +686,10 @@ std::string latexEscape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     if (ch == '_' || ch == '%' || ch == '&' || ch == '#') out += '\\';
+    if (ch == '^' || ch == '~') {
+      out += ch == '^' ? "\\textasciicircum{}" : "\\textasciitilde{}";
+      continue;
+    }
     if (ch == '<' || ch == '>') {
       out += std::string("$") + ch + "$";
       continue;

@@ -17,7 +17,9 @@ foreach(area_dir ${TEST_AREAS})
       target_compile_definitions(test_${area} PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                  GR_BINARY_DIR="${CMAKE_BINARY_DIR}")
       set_target_properties(test_${area} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-      gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+      # One OpenMP thread per test process: ctest -j runs several at once (tests that
+      # compare thread counts set their own).
+      gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area} ENVIRONMENT OMP_NUM_THREADS=1)
     endif()
   endif()
 endforeach()

@@ -1,0 +1,13 @@
+# Fig. 12: v_x(y) of the inclined flow for four angles (x-averaged ROI rows) with the fit of
+# the appendix's profile, m fixed, n fitted jointly over the angles (fitted n in the key).
+W = 6.0; H = 4.2
+load 'paper/figures/style.gp'
+set xlabel "v_x/(gd)^{1/2}"; set ylabel "y/d (above the bumpy base)"
+set key top left font ",8"
+points = FITS."/incline_profile_joint_points.dat"
+curve = file_or_empty(FITS."/incline_profile_joint_curve.dat")
+plot for [i=1:words(ANGLES)] points using ($4 == word(ANGLES,i)+0 ? $2 : NaN):1:3 with xerrorbars \
+       lc rgb case_colour(i) pt case_point(i) ps 0.5 title "{/Symbol q} = ".word(ANGLES,i)."°", \
+     for [i=1:words(ANGLES)] curve using ($3 == word(ANGLES,i)+0 ? $2 : NaN):1 with lines lc rgb case_colour(i) \
+       title (i == 1 ? sprintf("fit: m = %.3f, n = %.3f {/Symbol \261} %.3f", fv("incline_eta_hat_m"), \
+              fv("incline_profile_joint_n"), fv("incline_profile_joint_n_se")) : "")

@@ -1,0 +1,202 @@
+# 5. plot, verify, paper (included by the top-level Makefile after the fit stage).
+#
+#   fits + rheology + fields --plot-data--> $(B)/plots/*.dat (gnuplot-ready text)
+#   plots --gnuplot paper/figures/*.gp-->    $(B)/figures/<what it shows>.pdf|png
+#   fits --plot-data phi-table-->            $(B)/tables/phi_fit_parameters.tex|txt  (Table 1)
+#   everything + data/published.json -->     $(B)/verify.txt, $(B)/tables/verify.tex (make verify)
+#                                            $(B)/paper/numbers.tex (every number of the report)
+#   report.tex + numbers + tables + figures --pdflatex x2--> $(B)/paper/report.pdf
+#
+# Figures are named for what they hold; fig1 ... fig16 map the paper's numbering onto them.
+# Every output is written as X.tmp and renamed when complete.
+
+, := ,
+PLOT_DATA := $(EXE)/plot-data
+PLOTS := $(B)/plots
+FIGURES := $(B)/figures
+TABLES := $(B)/tables
+REPORT_DIR := $(B)/paper
+PUBLISHED := data/published.json
+GNUPLOT_STYLE := paper/figures/style.gp
+
+BIN_FIELDS := $(foreach C,$(BIN_CASES),$(B)/fields/$(C).manifest.json)
+INCLINE_FIELDS := $(foreach C,$(INCLINE_CASES),$(B)/fields/$(C).manifest.json)
+# The paper shows the maps for its largest outlet and the layering at its steepest angle.
+BIN_SHOWN := $(lastword $(BIN_CASES))
+INCLINE_SHOWN := $(lastword $(INCLINE_CASES))
+FITS_BIN := $(B)/fits/bin.manifest.json
+FITS_INCLINE := $(B)/fits/incline.manifest.json
+
+# ---------------------------------------------------------------- plot data
+$(PLOTS)/snapshot_bin.dat: $(B)/runs/$(BIN_SHOWN)/seed1.manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) snapshot $< --out $@
+$(PLOTS)/snapshot_incline.dat: $(B)/runs/$(INCLINE_SHOWN)/seed1.manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) snapshot $< --out $@
+
+# x-y maps of one rheology quantity per case: $(PLOTS)/map_<quantity>_<case>.dat
+define map_rule
+$(PLOTS)/map_$(1)_$(2).dat: $(B)/rheology/$(2).manifest.json $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(PLOT_DATA) map $$< --quantity $(1) --out $$@
+endef
+MAPPED := speed u phi eps alpha
+$(foreach Q,$(MAPPED),$(foreach C,$(BIN_CASES),$(eval $(call map_rule,$(Q),$(C)))))
+$(PLOTS)/roi_$(BIN_SHOWN).gp: $(B)/rheology/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) map $< --quantity phi --out $(PLOTS)/roi_map_$(BIN_SHOWN).dat --roi-vars $@
+
+$(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) streamlines $< --plane xy --seeds 15 --out $@
+$(PLOTS)/streamlines_yz_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) streamlines $< --plane yz --seeds 6 --out $@
+$(PLOTS)/speed_yz_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) yz-map $< --out $@
+
+# Distributions over the region of interest: f(eps) on [0, 1], f(alpha) in degrees.
+define histogram_rule
+$(PLOTS)/hist_$(1)_$(2).dat: $(B)/rheology/$(2).manifest.json $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(PLOT_DATA) histogram $$< --quantity $(1) $(3) --out $$@
+endef
+$(foreach C,$(BIN_CASES),$(eval $(call histogram_rule,eps,$(C),--lower 0 --upper 1 --bins 25)))
+$(foreach C,$(BIN_CASES),$(eval $(call histogram_rule,alpha,$(C),--lower 0 --upper 45 --bins 30)))
+
+$(PLOTS)/flow_type_psi_done: $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) flow-types --out-prefix $(PLOTS)/flow_type_psi --psi -1,-0.5,0,0.5,1
+	@touch $@
+
+$(PLOTS)/density_profile_$(INCLINE_SHOWN).dat: $(B)/fields/$(INCLINE_SHOWN).manifest.json $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(PLOT_DATA) density-profile $< --out $@
+
+# ROI point tables for the scatter figures: $(PLOTS)/roi_<name>.dat, one gnuplot index per case.
+# The filters are the paper's: 2 % relative standard error on the plotted quantity (5 % for
+# eta_hat); N1, N2 and the stress symmetry are shown without a bound, as in the paper.
+define roi_rule
+$(PLOTS)/roi_$(1).dat: $(2) $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(PLOT_DATA) roi-table $(2) --quantities $(3) $(4) --out $$@
+endef
+$(eval $(call roi_rule,tau_bin,$(BIN_RHEOLOGY),tau_xy$(,)tau_yx,))
+$(eval $(call roi_rule,mu_bin,$(BIN_RHEOLOGY),I$(,)mu,--filter mu:0.02))
+$(eval $(call roi_rule,mu_incline,$(INCLINE_RHEOLOGY),I$(,)mu,--filter mu:0.02))
+$(eval $(call roi_rule,eta_bar_bin,$(BIN_RHEOLOGY),I$(,)eta_bar,--filter eta_bar:0.02))
+$(eval $(call roi_rule,eta_bar_incline,$(INCLINE_RHEOLOGY),I$(,)eta_bar,--filter eta_bar:0.02))
+$(eval $(call roi_rule,u_bar2_bin,$(BIN_RHEOLOGY),I$(,)u_bar2,--filter u_bar2:0.02))
+$(eval $(call roi_rule,u_bar2_incline,$(INCLINE_RHEOLOGY),I$(,)u_bar2,--filter u_bar2:0.02))
+$(eval $(call roi_rule,eta_hat_bin,$(BIN_RHEOLOGY),I$(,)eta_hat,--filter eta_hat:0.05))
+$(eval $(call roi_rule,eta_hat_incline,$(INCLINE_RHEOLOGY),I$(,)eta_hat,--filter eta_hat:0.05))
+$(eval $(call roi_rule,phi_bin,$(BIN_RHEOLOGY),I$(,)phi,--filter phi:0.02))
+$(eval $(call roi_rule,phi_incline,$(INCLINE_RHEOLOGY),I$(,)phi,--filter phi:0.02))
+$(eval $(call roi_rule,normal_stress_bin,$(BIN_RHEOLOGY),I$(,)N1$(,)N2,))
+$(eval $(call roi_rule,scaled_components_$(BIN_SHOWN),$(B)/rheology/$(BIN_SHOWN).manifest.json,I$(,)Pbar_x$(,)Pbar_y$(,)Pbar_z$(,)ubar_x$(,)ubar_y$(,)ubar_z,))
+$(eval $(call roi_rule,phat_bin,$(BIN_RHEOLOGY),I$(,)Phat_x$(,)Phat_y$(,)Phat_z,))
+
+# The report's numbers (LaTeX macros) and the fitted values for the figure keys (gnuplot).
+NUMBERS_INPUTS := $(foreach F,$(BIN_FIELDS),--bin-fields $(F)) $(foreach F,$(INCLINE_FIELDS),--incline-fields $(F)) \
+  $(foreach R,$(BIN_RHEOLOGY),--bin-rheology $(R)) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
+  --fits-bin $(FITS_BIN) --fits-incline $(FITS_INCLINE) --published $(PUBLISHED) --profile $(PROFILE)
+NUMBERS_PREREQUISITES := $(BIN_FIELDS) $(INCLINE_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(FITS) $(PUBLISHED) $(BUILD_STAMP)
+NUMBERS := $(REPORT_DIR)/numbers.tex
+FIT_VALUES := $(PLOTS)/fit_values.gp
+$(NUMBERS) $(FIT_VALUES) &: $(NUMBERS_PREREQUISITES)
+	@mkdir -p $(REPORT_DIR) $(PLOTS)
+	$(PLOT_DATA) macros $(NUMBERS_INPUTS) --out $(NUMBERS) --gnuplot $(FIT_VALUES)
+
+# ---------------------------------------------------------------- verify (the gate before the paper)
+VERIFY := $(B)/verify.txt
+VERIFY_TABLE := $(TABLES)/verify.tex
+$(VERIFY) $(VERIFY_TABLE) &: $(NUMBERS_PREREQUISITES)
+	@mkdir -p $(TABLES)
+	$(PLOT_DATA) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
+verify: $(VERIFY)
+	@cat $(VERIFY)
+
+# ---------------------------------------------------------------- Table 1
+TABLE1 := $(TABLES)/phi_fit_parameters.tex $(TABLES)/phi_fit_parameters.txt
+$(TABLE1) &: $(FITS) $(PUBLISHED) $(BUILD_STAMP)
+	@mkdir -p $(TABLES)
+	$(PLOT_DATA) phi-table --fits-bin $(FITS_BIN) --fits-incline $(FITS_INCLINE) --published $(PUBLISHED) \
+	  --latex $(TABLES)/phi_fit_parameters.tex --text $(TABLES)/phi_fit_parameters.txt
+table1: $(TABLE1)
+
+# ---------------------------------------------------------------- figures
+# gnuplot -e "term='pdf'|'png'; out=...; P=plots; FITS=fits; BIN=case; INCLINE=case" SCRIPT
+GNUPLOT_VARS = P='$(PLOTS)'; FITS='$(patsubst %/,%,$(dir $(FITS_BIN)))'; BIN='$(BIN_SHOWN)'; INCLINE='$(INCLINE_SHOWN)'; \
+  BIN_CASES='$(BIN_CASES)'; OUTLETS='$(OUTLETS)'; ANGLES='$(ANGLES)'
+$(FIGURES)/%.pdf: paper/figures/%.gp $(GNUPLOT_STYLE)
+	@mkdir -p $(@D)
+	gnuplot -e "term='pdf'; out='$@.tmp'; $(GNUPLOT_VARS)" $< && mv $@.tmp $@
+$(FIGURES)/%.png: paper/figures/%.gp $(GNUPLOT_STYLE)
+	@mkdir -p $(@D)
+	gnuplot -e "term='png'; out='$@.tmp'; $(GNUPLOT_VARS)" $< && mv $@.tmp $@
+
+# figN -> file, and what each figure reads.
+fig1_name := snapshots
+fig2_name := bin_flow_maps
+fig3_name := eps_map_and_distribution
+fig4_name := alpha_distribution_and_map
+fig5_name := shear_stress_symmetry
+fig6_name := flow_type_streamlines
+fig7_name := mu_of_I
+fig8_name := incline_number_density
+fig9_name := inverse_eta_bar_of_I
+fig10_name := u_bar2_of_I
+fig11_name := inverse_eta_hat_of_I
+fig12_name := incline_velocity_profiles
+fig13_name := phi_of_I
+fig14_name := normal_stress_differences
+fig15_name := scaled_pressure_and_fluctuation
+fig16_name := inverse_Phat_of_I
+
+fig1_data := $(PLOTS)/snapshot_bin.dat $(PLOTS)/snapshot_incline.dat
+fig2_data := $(PLOTS)/map_speed_$(BIN_SHOWN).dat $(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat \
+  $(PLOTS)/speed_yz_$(BIN_SHOWN).dat $(PLOTS)/streamlines_yz_$(BIN_SHOWN).dat \
+  $(PLOTS)/map_u_$(BIN_SHOWN).dat $(PLOTS)/map_phi_$(BIN_SHOWN).dat $(PLOTS)/roi_$(BIN_SHOWN).gp
+fig3_data := $(PLOTS)/map_eps_$(BIN_SHOWN).dat $(foreach C,$(BIN_CASES),$(PLOTS)/hist_eps_$(C).dat)
+fig4_data := $(PLOTS)/map_alpha_$(BIN_SHOWN).dat $(foreach C,$(BIN_CASES),$(PLOTS)/hist_alpha_$(C).dat)
+fig5_data := $(PLOTS)/roi_tau_bin.dat
+fig6_data := $(PLOTS)/flow_type_psi_done
+fig7_data := $(PLOTS)/roi_mu_bin.dat $(PLOTS)/roi_mu_incline.dat $(FITS) $(FIT_VALUES)
+fig8_data := $(PLOTS)/density_profile_$(INCLINE_SHOWN).dat
+fig9_data := $(PLOTS)/roi_eta_bar_bin.dat $(PLOTS)/roi_eta_bar_incline.dat $(FITS) $(FIT_VALUES)
+fig10_data := $(PLOTS)/roi_u_bar2_bin.dat $(PLOTS)/roi_u_bar2_incline.dat $(FITS) $(FIT_VALUES)
+fig11_data := $(PLOTS)/roi_eta_hat_bin.dat $(PLOTS)/roi_eta_hat_incline.dat $(FITS) $(FIT_VALUES)
+fig12_data := $(FITS) $(FIT_VALUES)
+fig13_data := $(PLOTS)/roi_phi_bin.dat $(PLOTS)/roi_phi_incline.dat $(FITS) $(FIT_VALUES)
+fig14_data := $(PLOTS)/roi_normal_stress_bin.dat
+fig15_data := $(PLOTS)/roi_scaled_components_$(BIN_SHOWN).dat
+fig16_data := $(PLOTS)/roi_phat_bin.dat
+
+FIGURE_NUMBERS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16
+FIGURE_FILES :=
+define figure_rule
+$(FIGURES)/$(fig$(1)_name).pdf $(FIGURES)/$(fig$(1)_name).png: $(fig$(1)_data)
+fig$(1): $(FIGURES)/$(fig$(1)_name).pdf $(FIGURES)/$(fig$(1)_name).png
+FIGURE_FILES += $(FIGURES)/$(fig$(1)_name).pdf $(FIGURES)/$(fig$(1)_name).png
+.PHONY: fig$(1)
+endef
+$(foreach N,$(FIGURE_NUMBERS),$(eval $(call figure_rule,$(N))))
+figures: $(FIGURE_FILES)
+
+# ---------------------------------------------------------------- the report
+# pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
+REPORT := $(REPORT_DIR)/report.pdf
+$(REPORT): paper/report.tex $(NUMBERS) $(VERIFY_TABLE) $(TABLE1) $(filter %.pdf,$(FIGURE_FILES))
+	@mkdir -p $(REPORT_DIR)
+	cd $(REPORT_DIR) && for pass in 1 2; do \
+	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES): \
+	  pdflatex -interaction=nonstopmode -halt-on-error -jobname=report-build $(CURDIR)/paper/report.tex \
+	    > report-build.log 2>&1 || { tail -30 report-build.log; exit 1; }; done
+	mv $(REPORT_DIR)/report-build.pdf $@
+paper: $(REPORT)
+
+ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(REPORT)
+
+.PHONY: figures table1 paper verify
