@@ -24,6 +24,7 @@
 #include "io/manifest.hpp"
 #include "plot/flow_type_field.hpp"
 #include "plot/histogram.hpp"
+#include "plot/model_parameters.hpp"
 #include "plot/published_comparison.hpp"
 #include "plot/streamlines.hpp"
 
@@ -757,12 +758,53 @@ int verify(int argc, char** argv) {
   return 0;
 }
 
+// One case's resolved config (the "config" root attribute of its fields or rheology file,
+// the run manifests' config) as the report's model parameters.
+plot::CaseParameters caseParameters(const std::string& input) {
+  const std::string path = resolveH5(input);
+  const io::H5Reader f(path);
+  if (!f.hasString("config")) throw std::runtime_error(path + " records no config");
+  json c;
+  try {
+    c = json::parse(f.readString("config"));
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": config is not valid JSON (" + e.what() + ")");
+  }
+  plot::CaseParameters p;
+  p.particle_count = numberOrNaN(at(c, "particles.count"));
+  p.diameter_min = numberOrNaN(at(c, "particles.diameter_min"));
+  p.diameter_max = numberOrNaN(at(c, "particles.diameter_max"));
+  p.density = numberOrNaN(at(c, "particles.density"));
+  p.stiffness = numberOrNaN(at(c, "contact.stiffness"));
+  p.restitution = numberOrNaN(at(c, "contact.restitution"));
+  p.friction = numberOrNaN(at(c, "contact.friction"));
+  const json damping = at(c, "contact.damping_model");
+  if (damping.is_string()) p.damping_model = damping.get<std::string>();
+  p.dt = numberOrNaN(at(c, "run.dt"));
+  p.steps = numberOrNaN(at(c, "run.steps"));
+  p.sample_start_time = numberOrNaN(at(c, "run.sample_start_time"));
+  p.sample_interval_steps = numberOrNaN(at(c, "run.sample_interval_steps"));
+  p.coarse_grain_width = numberOrNaN(at(c, "coarse_grain.width"));
+  p.bin_width = numberOrNaN(at(c, "bin.width"));
+  p.bin_thickness = numberOrNaN(at(c, "bin.thickness"));
+  p.outlet_width = numberOrNaN(at(c, "bin.outlet_width"));
+  p.reinsert_min_height = numberOrNaN(at(c, "bin.reinsert_min_height"));
+  p.reinsert_max_height = numberOrNaN(at(c, "bin.reinsert_max_height"));
+  p.incline_length = numberOrNaN(at(c, "incline.length"));
+  p.incline_width = numberOrNaN(at(c, "incline.width"));
+  p.angle_deg = numberOrNaN(at(c, "incline.angle_deg"));
+  p.base_thickness = numberOrNaN(at(c, "incline.base_thickness"));
+  return p;
+}
+
 int macros(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       std::string("plot-data macros --out NUMBERS.tex --gnuplot VARS.gp [options]\n"
                   "Writes \\newcommand{\\rep...}{value} for every reproduced number (mass rates, every\n"
                   "fit parameter and its se, ROI statistics), \\pub... for every published value,\n"
-                  "verify counts and the provenance (profile, runs, program version); and the fit\n"
+                  "verify counts, the provenance (profile, runs, program version), the model and\n"
+                  "protocol of each family from the resolved config its fields record (\\bin...,\n"
+                  "\\incline..., and \\model... for what both share); and the fit\n"
                   "parameters as gnuplot variables (family_fit_param, ..._se).\n") + kNumbersOptions,
       [] { auto s = kNumbersValued; s.insert("--out"); s.insert("--gnuplot"); return s; }());
   const Inputs in = readInputs(cli);
@@ -817,6 +859,32 @@ int macros(int argc, char** argv) {
     return fmt(f.readScalar("num_runs"));
   };
   command("numBinRuns", runsOf(in.bin_fields));
+  // The model and protocol: each family's resolved config (from the fields; for an
+  // incline without fields, from its rheology), then what both families share.
+  auto parametersOf = [](const std::vector<std::string>& files) {
+    std::vector<plot::CaseParameters> cases;
+    for (const std::string& file : files) cases.push_back(caseParameters(file));
+    return cases;
+  };
+  const std::vector<plot::CaseParameters> bin_cases = parametersOf(in.bin_fields);
+  const std::vector<plot::CaseParameters> incline_cases =
+      parametersOf(in.incline_fields.empty() ? in.incline_rheology : in.incline_fields);
+  std::vector<plot::CaseParameters> all_cases = bin_cases;
+  all_cases.insert(all_cases.end(), incline_cases.begin(), incline_cases.end());
+  const double bin_runs = io::H5Reader(resolveH5(in.bin_fields.front())).readScalar("num_runs");
+  const double incline_runs =
+      io::H5Reader(resolveH5((in.incline_fields.empty() ? in.incline_rheology : in.incline_fields).front()))
+          .readScalar("num_runs");
+  for (const plot::Macro& m : plot::familyMacros("bin", bin_cases, bin_runs)) command(m.name, m.value);
+  for (const plot::Macro& m : plot::familyMacros("incline", incline_cases, incline_runs)) command(m.name, m.value);
+  for (const plot::Macro& m : plot::materialMacros("model", all_cases)) command(m.name, m.value);
+  // The bin's region of interest (the transform stage's clearances, recorded on its output).
+  {
+    const io::H5Reader r(resolveH5(in.bin_rheology.front()));
+    const json t = r.hasString("transform_config") ? json::parse(r.readString("transform_config")) : json::object();
+    command("binRoiBaseClearance", plot::latexNumber(numberOrNaN(at(t, "roi_base_clearance"))));
+    command("binRoiSurfaceClearance", plot::latexNumber(numberOrNaN(at(t, "roi_surface_clearance"))));
+  }
   command("numInclineRuns", runsOf(in.incline_fields));
   command("numBinCases", std::to_string(in.bin_fields.size()));
   command("numInclineCases", std::to_string(in.incline_rheology.size()));
