@@ -158,6 +158,7 @@ int run(int argc, char** argv) {
   double base_height = 0.0;
   std::unique_ptr<cg::EnsembleBuilder> builder;
   std::unique_ptr<cg::BoxGrid> grid;
+  std::vector<double> kinetic_energy_drift, mean_speed_drift;  // per run, across its window
   for (const std::string& manifest_path : manifests) {
     const io::Manifest m = io::readVerifiedManifest(manifest_path);
     const json config = caseConfig(m.config);
@@ -179,6 +180,10 @@ int run(int argc, char** argv) {
                                manifests.front() + "'s run");
     }
     builder->addRun(readRunSums(run, *grid, run_path));
+    const std::vector<double> time = run.readDoubles("flow/time");
+    const double t0 = run.readScalar("flow/window_start"), t1 = run.readScalar("flow/window_end");
+    kinetic_energy_drift.push_back(cg::relativeDrift(time, run.readDoubles("flow/kinetic_energy"), t0, t1));
+    mean_speed_drift.push_back(cg::relativeDrift(time, run.readDoubles("flow/mean_speed"), t0, t1));
     run_paths.push_back(run_path);
     result.inputs.push_back(io::recordFile(run_path));
     result.inputs.push_back(io::recordFile(manifest_path));
@@ -212,6 +217,8 @@ int run(int argc, char** argv) {
     out.writeScalar("flow/mass_rate_stderr", merged.mass_rate.standard_error[0]);
     out.writeDoubles("flow/mass_rate_runs", merged.mass_rate_runs, {merged.runs});
     out.writeScalar("flow/free_surface_mean", merged.free_surface_mean);
+    out.writeDoubles("flow/kinetic_energy_drift_runs", kinetic_energy_drift, {merged.runs});
+    out.writeDoubles("flow/mean_speed_drift_runs", mean_speed_drift, {merged.runs});
     out.close();
   }
   io::commitFile(tmp, out_path);
@@ -221,7 +228,14 @@ int run(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.extra = {{"num_runs", merged.runs},
                   {"mass_rate_mean", merged.mass_rate.mean[0]},
-                  {"mass_rate_stderr", merged.mass_rate.standard_error[0]}};
+                  {"mass_rate_stderr", merged.mass_rate.standard_error[0]},
+                  {"kinetic_energy_drift_runs", kinetic_energy_drift},
+                  {"mean_speed_drift_runs", mean_speed_drift}};
+  for (std::size_t r = 0; r < kinetic_energy_drift.size(); ++r)
+    if (std::fabs(kinetic_energy_drift[r]) > 0.05 || std::fabs(mean_speed_drift[r]) > 0.05)
+      std::cerr << "warning: " << run_paths[r].get<std::string>() << " is not steady over its window: kinetic "
+                << "energy drifts by " << 100 * kinetic_energy_drift[r] << " %, mean speed by "
+                << 100 * mean_speed_drift[r] << " %\n";
   io::writeManifest(manifestPathFor(out_path), result);
   std::cout << "coarse-grain: " << merged.runs << " runs -> " << out_path << "\n";
   return 0;
