@@ -38,7 +38,8 @@ std::vector<Vec3> generateBumpyBase(const BumpyBaseParameters& params) {
   const Particles& q = sim.particles();
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double y = q.y[i] - params.slice_bottom;
-    if (y >= 0.0 && y <= params.thickness) slice.push_back({q.x[i], y, q.z[i]});
+    // wrapped: the centres have drifted since the last rebuild wrapped them
+    if (y >= 0.0 && y <= params.thickness) slice.push_back({spec.domain.wrapX(q.x[i]), y, spec.domain.wrapZ(q.z[i])});
   }
   return slice;
 }

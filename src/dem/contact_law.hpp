@@ -77,31 +77,34 @@ inline Vec3 contactVelocity(Vec3 v_i, Vec3 v_j, Vec3 w_i, Vec3 w_j, double R_i, 
   return v_i - v_j + cross(R_i * w_i + R_j * w_j, n_ij);
 }
 
+// gamma_n of a pair with inv_mass_sum = 1/m_i + 1/m_j (1/m_i for a wall or a fixed
+// particle): it depends on the pair only, so the loop may compute it once per list build.
+inline double normalDamping(const ContactCoefficients& k, double inv_mass_sum) {
+  return k.fixed_gamma_n > 0.0 ? k.fixed_gamma_n : k.two_zeta_sqrt_k * std::sqrt(1.0 / inv_mass_sum);
+}
+
 struct PairForce {
-  Vec3 force_on_i;
-  Vec3 torque_on_i;
+  Vec3 force_on_i;   // f^n + f^t; the force on j is its opposite
+  Vec3 torque_on_i;  // R_i n_ij x f^t
+  Vec3 torque_on_j;  // R_j n_ij x f^t: n_ji = -n_ij and f^t_ji = -f^t_ij
 };
 
-// The pure pair kernel: geometry and kinematics in, force and torque on i out.
-// inv_mass_sum = 1/m_i + 1/m_j (1/m_i for a wall or a fixed particle).
-inline PairForce contactForce(const ContactCoefficients& k, Vec3 n_ij, double overlap, Vec3 c_ij,
-                              double R_i, double inv_mass_sum) {
-  const double gamma_n =
-      k.fixed_gamma_n > 0.0 ? k.fixed_gamma_n : k.two_zeta_sqrt_k * std::sqrt(1.0 / inv_mass_sum);
+// The pure pair kernel: geometry and kinematics in, forces and torques out.
+// f^n is along n_ij, so |f^n| = |k_n delta + gamma_n c.n| needs no sqrt; below the
+// Coulomb cap f^t = -gamma_t c^t needs none either (compare the squares).
+inline PairForce contactForce(const ContactCoefficients& k, Vec3 n_ij, double overlap, Vec3 c_ij, double R_i,
+                              double R_j, double gamma_n) {
   const double cn = dot(c_ij, n_ij);
-  const Vec3 c_n = cn * n_ij;
-  const Vec3 c_t = c_ij - c_n;
-  const Vec3 f_n = (-k.stiffness * overlap) * n_ij - gamma_n * c_n;
-  PairForce out{f_n, {}};
-  const double ct = norm(c_t);
-  if (ct > 0.0) {
-    const double gamma_t = k.tangential_damping_ratio * gamma_n;
-    const double magnitude = std::fmin(k.friction * norm(f_n), gamma_t * ct);
-    const Vec3 f_t = (-magnitude / ct) * c_t;
-    out.force_on_i += f_t;
-    out.torque_on_i = R_i * cross(n_ij, f_t);
-  }
-  return out;
+  const Vec3 c_t = c_ij - cn * n_ij;
+  const double fn = -k.stiffness * overlap - gamma_n * cn;  // f^n = fn n_ij
+  const double gamma_t = k.tangential_damping_ratio * gamma_n;
+  const double cap = k.friction * std::fabs(fn);  // mu_p |f^n|
+  const double ct2 = dot(c_t, c_t);
+  // f^t = -(|f^t| / |c^t|) c^t
+  const double ratio = gamma_t * gamma_t * ct2 <= cap * cap ? gamma_t : cap / std::sqrt(ct2);
+  const Vec3 f_t = -ratio * c_t;
+  const Vec3 arm = cross(n_ij, f_t);
+  return PairForce{fn * n_ij + f_t, R_i * arm, R_j * arm};
 }
 
 }  // namespace dem

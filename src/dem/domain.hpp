@@ -12,6 +12,13 @@ struct Domain {
 
   // Minimum-image separation along a periodic axis.
   static double minimumImage(double d, double length) { return d - length * std::nearbyint(d / length); }
+  // The same for |d| < 3 length/2, as between list neighbours (positions are wrapped
+  // at every rebuild and move less than skin/2 between): one compare-and-shift, no
+  // division. Equal to minimumImage except exactly at |d| = length/2.
+  static double nearImage(double d, double length) {
+    const double half = 0.5 * length;
+    return d > half ? d - length : (d < -half ? d + length : d);
+  }
   Vec3 separation(Vec3 from, Vec3 to) const {
     return {minimumImage(to.x - from.x, x_length), to.y - from.y, minimumImage(to.z - from.z, z_length)};
   }

@@ -18,6 +18,8 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   }
   offsets_.assign(n + 1, 0);
   neighbours_.clear();
+  mirror_offsets_.assign(n + 1, 0);
+  mirror_slots_.clear();
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
   half_skin_sq_ = 0.25 * skin * skin;
   if (y_min > y_max) return;
@@ -71,8 +73,8 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
           const int cell = (yy * ncz + zz) * ncx + xx;
           for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
             const std::int32_t j = cell_particles_[k];
-            if (static_cast<std::size_t>(j) == i) continue;
-            if (p.fixed[i] && p.fixed[j]) continue;
+            // owned by i: j of higher index, or fixed (i itself is mobile)
+            if (static_cast<std::size_t>(j) <= i && !p.fixed[j]) continue;
             const double ddx = Domain::minimumImage(p.x[j] - p.x[i], domain.x_length);
             const double ddy = p.y[j] - p.y[i];
             const double ddz = Domain::minimumImage(p.z[j] - p.z[i], domain.z_length);
@@ -103,6 +105,14 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
     std::sort(neighbours_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
               neighbours_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]));
   }
+
+  // The mirror index, a counting sort of the slots by neighbour: ascending k per j.
+  for (const std::int32_t j : neighbours_) ++mirror_offsets_[static_cast<std::size_t>(j) + 1];
+  for (std::size_t j = 0; j < n; ++j) mirror_offsets_[j + 1] += mirror_offsets_[j];
+  mirror_slots_.resize(neighbours_.size());
+  std::vector<std::size_t> fill(mirror_offsets_.begin(), mirror_offsets_.end() - 1);
+  for (std::size_t k = 0; k < neighbours_.size(); ++k)
+    mirror_slots_[fill[static_cast<std::size_t>(neighbours_[k])]++] = static_cast<std::int32_t>(k);
 }
 
 bool NeighbourList::needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const {

@@ -5,11 +5,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dem/spatial_order.hpp"
+
 namespace dem {
 namespace {
 
 // Parking place of a particle that has left: far below everything, inactive.
 constexpr double kParkedHeight = -1.0e6;
+// Cell of the spatial order: about one list cut-off (2 R_max + skin), so a particle's
+// neighbours lie in the cells next to its own.
+constexpr double kSortCellSize = 1.3;
 
 class ScopedTimer {
  public:
@@ -54,7 +59,10 @@ void Simulation::initialise(bool compute_forces) {
     spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
   coefficients_ = makeCoefficients(spec_.contact);
   rebuild();
-  if (compute_forces) computeForces();
+  if (compute_forces) {
+    computePairForces();
+    gatherForces(/*then_kick=*/false, 0.0);
+  }
 }
 
 SimulationState Simulation::state() const {
@@ -68,37 +76,37 @@ void Simulation::advance(long steps) {
 
 void Simulation::step() {
   const double half_dt = 0.5 * spec_.dt;
+  DriftSummary drifted;
   {
     ScopedTimer t(timers_.integrate);
-    kick(half_dt);
-    drift();
+    drifted = kickAndDrift(half_dt);
   }
-  {
+  if (spec_.outlet && spec_.base && drifted.lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
   }
   ++steps_since_build_;
   const bool due = !pending_.empty() && steps_since_build_ >= spec_.rebuild_delay_steps;
-  if (due || list_.needsRebuild(p_, active_)) {
+  if (due || drifted.list_expired) {
     ScopedTimer t(timers_.neighbour);
     rebuild();
   }
   {
     ScopedTimer t(timers_.forces);
-    computeForces();
-  }
-  {
-    ScopedTimer t(timers_.integrate);
-    kick(half_dt);
+    computePairForces();
+    gatherForces(/*then_kick=*/true, half_dt);
   }
   ++steps_;
   time_ = steps_ * spec_.dt;
 }
 
-void Simulation::kick(double half_dt) {
+Simulation::DriftSummary Simulation::kickAndDrift(double half_dt) {
   const std::size_t n = p_.size();
   const Vec3 g = spec_.gravity;
-#pragma omp parallel for schedule(static)
+  const double dt = spec_.dt;
+  bool expired = false;
+  double lowest = 1e300;
+#pragma omp parallel for schedule(static) reduction(|| : expired) reduction(min : lowest)
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i] || p_.fixed[i]) continue;
     const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
@@ -109,19 +117,13 @@ void Simulation::kick(double half_dt) {
     p_.wx[i] += b * p_.tx[i];
     p_.wy[i] += b * p_.ty[i];
     p_.wz[i] += b * p_.tz[i];
-  }
-}
-
-void Simulation::drift() {
-  const std::size_t n = p_.size();
-  const double dt = spec_.dt;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active_[i] || p_.fixed[i]) continue;
     p_.x[i] += dt * p_.vx[i];
     p_.y[i] += dt * p_.vy[i];
     p_.z[i] += dt * p_.vz[i];
+    if (list_.movedTooFar(i, p_.x[i], p_.y[i], p_.z[i])) expired = true;
+    lowest = std::min(lowest, p_.y[i]);
   }
+  return DriftSummary{expired, lowest};
 }
 
 void Simulation::handleOutlet() {
@@ -175,7 +177,24 @@ void Simulation::rebuild() {
                                " time units (t = " + std::to_string(time_) + ")");
     }
   }
+  // Near in space, near in memory; the exits still waiting follow their particles.
+  const std::vector<std::size_t> order = spatialOrder(p_, active_, d, kSortCellSize);
+  reorder(order, p_, active_);
+  if (!pending_.empty()) {
+    std::vector<std::size_t> new_index(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
+    for (std::size_t& i : pending_) i = new_index[i];
+  }
   list_.build(p_, active_, d, spec_.skin);
+  // gamma_n depends on the pair only: once per build, not once per step
+  const auto& nb = list_.neighbours();
+  pair_damping_.resize(list_.pairCount());
+  pair_touching_.assign(list_.pairCount(), 0);
+  neighbour_share_.resize(list_.pairCount());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
+      pair_damping_[k] = normalDamping(coefficients_, p_.inv_mass[i] + p_.inv_mass[static_cast<std::size_t>(nb[k])]);
   steps_since_build_ = 0;
   ++rebuilds_;
 }
@@ -184,56 +203,94 @@ double Simulation::freeSurface() const {
   return freeSurfaceHeight(p_, active_, spec_.domain, spec_.free_surface);
 }
 
-// Calls visit(j_or_minus1, n_ij, overlap, point_on_j, R_j, inv_mass_sum) for each
-// touching neighbour of i and the base; j = -1 for the wall.
+// Calls visit(Touch) for each pair owned by i that touches, then for the base.
 template <typename Visit>
-void Simulation::forEachContactOf(std::size_t i, bool once_per_pair, Visit&& visit) const {
+void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
   const Domain& d = spec_.domain;
-  const Vec3 ri = p_.position(i);
+  const double xi = p_.x[i], yi = p_.y[i], zi = p_.z[i];
   const double Ri = p_.radius[i];
   const auto& nb = list_.neighbours();
   for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
     const std::size_t j = static_cast<std::size_t>(nb[k]);
-    if (once_per_pair && j < i && !p_.fixed[j]) continue;
-    const double dx = Domain::minimumImage(p_.x[j] - ri.x, d.x_length);
-    const double dy = p_.y[j] - ri.y;
-    const double dz = Domain::minimumImage(p_.z[j] - ri.z, d.z_length);
+    const double dx = Domain::nearImage(p_.x[j] - xi, d.x_length);
+    const double dy = p_.y[j] - yi;
+    const double dz = Domain::nearImage(p_.z[j] - zi, d.z_length);
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double rc = Ri + p_.radius[j];
     if (r2 >= rc * rc) continue;
-    const double r = std::sqrt(r2);
-    const Vec3 n{dx / r, dy / r, dz / r};
-    const Vec3 rj{ri.x + dx, ri.y + dy, ri.z + dz};
-    visit(static_cast<long>(j), n, rc - r, rj, p_.radius[j], p_.inv_mass[i] + p_.inv_mass[j]);
+    const double inv_r = 1.0 / std::sqrt(r2);
+    visit(Touch{static_cast<long>(k), static_cast<long>(j), Vec3{dx * inv_r, dy * inv_r, dz * inv_r},
+                rc - r2 * inv_r, Vec3{xi + dx, yi + dy, zi + dz}, p_.radius[j], pair_damping_[k]});
   }
-  if (spec_.base && ri.y - spec_.base->height < Ri) {
+  if (spec_.base && yi - spec_.base->height < Ri) {
+    const Vec3 ri{xi, yi, zi};
     const Vec3 q = spec_.base->nearestSolidPoint(ri);
     const Vec3 dq = q - ri;
     const double r2 = dot(dq, dq);
     if (r2 < Ri * Ri && r2 > 0.0) {
       const double r = std::sqrt(r2);
-      visit(-1L, (1.0 / r) * dq, Ri - r, q, 0.0, p_.inv_mass[i]);
+      visit(Touch{-1L, -1L, (1.0 / r) * dq, Ri - r, q, 0.0, normalDamping(coefficients_, p_.inv_mass[i])});
     }
   }
 }
 
-void Simulation::computeForces() {
+PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
+  const std::size_t j = static_cast<std::size_t>(c.j);
+  const Vec3 rel = c.j >= 0 ? contactVelocity(p_.velocity(i), p_.velocity(j), p_.angularVelocity(i),
+                                              p_.angularVelocity(j), p_.radius[i], c.R_j, c.n_ij)
+                            : contactVelocity(p_.velocity(i), {}, p_.angularVelocity(i), {}, p_.radius[i], 0.0, c.n_ij);
+  return contactForce(coefficients_, c.n_ij, c.overlap, rel, p_.radius[i], c.R_j, c.gamma_n);
+}
+
+// Each pair once: i takes its force at once, j's share waits in the pair's slot.
+void Simulation::computePairForces() {
   const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    // cleared for every owner, also one that has left since the build
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) pair_touching_[k] = 0;
     if (!active_[i] || p_.fixed[i]) continue;
-    const Vec3 vi = p_.velocity(i), wi = p_.angularVelocity(i);
-    const double Ri = p_.radius[i];
     Vec3 f, t;
-    forEachContactOf(i, false, [&](long j, Vec3 nij, double overlap, Vec3, double Rj, double inv_mass_sum) {
-      const Vec3 c = j >= 0 ? contactVelocity(vi, p_.velocity(j), wi, p_.angularVelocity(j), Ri, Rj, nij)
-                            : contactVelocity(vi, {}, wi, {}, Ri, 0.0, nij);
-      const PairForce pf = contactForce(coefficients_, nij, overlap, c, Ri, inv_mass_sum);
+    forEachContactOf(i, [&](const Touch& c) {
+      const PairForce pf = forceOn(i, c);
       f += pf.force_on_i;
       t += pf.torque_on_i;
+      if (c.slot >= 0) {
+        pair_touching_[c.slot] = 1;
+        neighbour_share_[c.slot] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
+      }
     });
     p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
     p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
+  }
+}
+
+// Adds to each particle its share of the pairs it does not own, in ascending slot
+// order, then (in the same pass) the second half kick.
+void Simulation::gatherForces(bool then_kick, double half_dt) {
+  const std::size_t n = p_.size();
+  const Vec3 g = spec_.gravity;
+  const auto& slots = list_.mirrorSlots();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i] || p_.fixed[i]) continue;
+    Vec3 f{p_.fx[i], p_.fy[i], p_.fz[i]}, t{p_.tx[i], p_.ty[i], p_.tz[i]};
+    for (std::size_t m = list_.mirrorBegin(i); m < list_.mirrorEnd(i); ++m) {
+      const auto k = static_cast<std::size_t>(slots[m]);
+      if (!pair_touching_[k]) continue;
+      f += neighbour_share_[k].force;
+      t += neighbour_share_[k].torque;
+    }
+    p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
+    p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
+    if (!then_kick) continue;
+    const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
+    p_.vx[i] += a * f.x + half_dt * g.x;
+    p_.vy[i] += a * f.y + half_dt * g.y;
+    p_.vz[i] += a * f.z + half_dt * g.z;
+    p_.wx[i] += b * t.x;
+    p_.wy[i] += b * t.y;
+    p_.wz[i] += b * t.z;
   }
 }
 
@@ -252,9 +309,7 @@ double Simulation::elasticEnergy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (!active_[i] || p_.fixed[i]) continue;
-    forEachContactOf(i, true, [&](long, Vec3, double overlap, Vec3, double, double) {
-      e += 0.5 * spec_.contact.stiffness * overlap * overlap;
-    });
+    forEachContactOf(i, [&](const Touch& c) { e += 0.5 * spec_.contact.stiffness * c.overlap * c.overlap; });
   }
   return e;
 }
@@ -263,7 +318,7 @@ std::size_t Simulation::contactCount() const {
   std::size_t count = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (!active_[i] || p_.fixed[i]) continue;
-    forEachContactOf(i, true, [&](long, Vec3, double, Vec3, double, double) { ++count; });
+    forEachContactOf(i, [&](const Touch&) { ++count; });
   }
   return count;
 }
@@ -273,17 +328,14 @@ ContactList Simulation::contacts() const {
   const Domain& d = spec_.domain;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (!active_[i] || p_.fixed[i]) continue;
-    const Vec3 ri = p_.position(i), vi = p_.velocity(i), wi = p_.angularVelocity(i);
-    const double Ri = p_.radius[i];
-    forEachContactOf(i, true, [&](long j, Vec3 nij, double overlap, Vec3 rj, double Rj, double inv_mass_sum) {
-      const Vec3 c = j >= 0 ? contactVelocity(vi, p_.velocity(j), wi, p_.angularVelocity(j), Ri, Rj, nij)
-                            : contactVelocity(vi, {}, wi, {}, Ri, 0.0, nij);
-      const PairForce pf = contactForce(coefficients_, nij, overlap, c, Ri, inv_mass_sum);
+    const Vec3 ri = p_.position(i);
+    forEachContactOf(i, [&](const Touch& c) {
+      const PairForce pf = forceOn(i, c);
       // r_c = r_j + R_j n with n = (r_i - r_j)/|r_i - r_j| = -n_ij (paper Sec. II)
-      Vec3 point = rj - Rj * nij;
+      Vec3 point = c.point_on_j - c.R_j * c.n_ij;
       point.x = d.wrapX(point.x);
       point.z = d.wrapZ(point.z);
-      out.push_back(ContactSample{point, pf.force_on_i, ri - rj});
+      out.push_back(ContactSample{point, pf.force_on_i, ri - c.point_on_j});
     });
   }
   return out;

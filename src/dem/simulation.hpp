@@ -1,9 +1,10 @@
 // The DEM time loop: velocity Verlet for translation and rotation (paper Sec. II),
-//   v += (dt/2) f/m,  w += (dt/2) T/I       first half kick
-//   r += dt v                               drift
+//   v += (dt/2) f/m,  w += (dt/2) T/I       first half kick   } one pass
+//   r += dt v                               drift             }
 //   outlet, re-insertion, neighbour list    bookkeeping
-//   f, T = forces(r, v, w)                  contact law + walls + gravity
-//   v += (dt/2) f/m,  w += (dt/2) T/I       second half kick
+//   f, T = forces(r, v, w)                  contact law + walls + gravity: each pair once
+//   v += (dt/2) f/m,  w += (dt/2) T/I       second half kick, in the pass that gathers
+//                                           each particle's share of its pairs
 // The damping forces use the half-step velocities, as is usual for DEM.
 #pragma once
 #include <cstdint>
@@ -35,6 +36,8 @@ struct SystemSpec {
 };
 
 // Wall-clock seconds per phase of the loop, for the manifest and the benchmark.
+// integrate: first half kick and drift; forces: pairs, walls, the gather and the
+// second half kick fused with it.
 struct PhaseTimers {
   double neighbour = 0.0, forces = 0.0, integrate = 0.0, outlet = 0.0;
 };
@@ -82,22 +85,46 @@ class Simulation {
   std::size_t contactCount() const;  // touching pairs + wall contacts
   ContactList contacts() const;      // each pair once, wall contacts included
   const PhaseTimers& timers() const { return timers_; }
+  const NeighbourList& neighbourList() const { return list_; }  // for diagnostics
 
  private:
-  void computeForces();
-  void kick(double half_dt);
-  void drift();
+  // What the drift pass learns on the way: whether the list has expired and the
+  // lowest mobile centre (an exit needs handling only below the outlet's depth).
+  struct DriftSummary {
+    bool list_expired = false;
+    double lowest_y = 0.0;
+  };
+  // j's share of a pair, left in the pair's slot for j's gather.
+  struct NeighbourShare {
+    Vec3 force, torque;
+  };
+  DriftSummary kickAndDrift(double half_dt);
+  void computePairForces();
+  void gatherForces(bool then_kick, double half_dt);
   void handleOutlet();
   void rebuild();
   void initialise(bool compute_forces);
+  // A touching pair owned by i (slot k, neighbour j) or the base (slot = j = -1).
+  struct Touch {
+    long slot, j;
+    Vec3 n_ij;
+    double overlap;
+    Vec3 point_on_j;  // r_j in i's periodic frame, or the base point
+    double R_j;       // 0 for the base
+    double gamma_n;
+  };
   template <typename Visit>
-  void forEachContactOf(std::size_t i, bool once_per_pair, Visit&& visit) const;
+  void forEachContactOf(std::size_t i, Visit&& visit) const;
+  PairForce forceOn(std::size_t i, const Touch& contact) const;
 
   SystemSpec spec_;
   ContactCoefficients coefficients_;
   Particles p_;
   std::vector<std::uint8_t> active_;
   NeighbourList list_;
+  std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
+  std::vector<std::uint8_t> pair_touching_;    // per slot: in contact this step
+  std::vector<NeighbourShare> neighbour_share_;  // per slot, valid where touching
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;

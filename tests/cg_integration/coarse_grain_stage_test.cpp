@@ -67,6 +67,7 @@ void writeRun(const fs::path& dir, const std::string& stem, int seed, int sample
     w.writeDoubles("flow/kinetic_energy", {0.0, 0.0, 0.0}, {3});
     w.writeDoubles("flow/free_surface", {9.0, 2.0, 4.0}, {3});
     w.writeDoubles("flow/contacts", {0.0, 0.0, 0.0}, {3});
+    w.writeDoubles("flow/mean_speed", {1.0, 1.0, 1.0}, {3});
     w.writeScalar("flow/mass_rate", rate);
     w.writeScalar("flow/window_start", 1.0);
     w.writeScalar("flow/window_end", 2.0);

@@ -66,13 +66,13 @@ TEST(ContactLaw, FrictionIsCappedByCoulomb) {
   const ContactCoefficients k = makeCoefficients(p);
   const Vec3 n{0.0, 1.0, 0.0};
   // fast sliding: gamma_t |c_t| >> mu |f_n|, so |f_t| = mu |f_n|
-  const PairForce fast = contactForce(k, n, 1e-4, {100.0, 0.0, 0.0}, 0.5, 2.0 / (M_PI / 6.0));
+  const PairForce fast = contactForce(k, n, 1e-4, {100.0, 0.0, 0.0}, 0.5, 0.5, normalDamping(k, 2.0 / (M_PI / 6.0)));
   const double fn = std::fabs(fast.force_on_i.y);
   EXPECT_NEAR(std::fabs(fast.force_on_i.x), 0.4 * fn, 1e-12 * fn);  // mu_p = 0.4
   EXPECT_LT(fast.force_on_i.x, 0.0);  // opposes the sliding
   // slow sliding: the dashpot is below the cap, |f_t| = gamma_t |c_t|
   const double gamma = dampingForRestitution(0.9, M_PI / 12.0, 1e6);
-  const PairForce slow = contactForce(k, n, 1e-4, {1e-3, 0.0, 0.0}, 0.5, 2.0 / (M_PI / 6.0));
+  const PairForce slow = contactForce(k, n, 1e-4, {1e-3, 0.0, 0.0}, 0.5, 0.5, normalDamping(k, 2.0 / (M_PI / 6.0)));
   EXPECT_NEAR(slow.force_on_i.x, -gamma * 1e-3, 1e-9);
 }
 
@@ -84,14 +84,18 @@ TEST(ContactLaw, NewtonsThirdLawForTheSwappedPair) {
   const Vec3 cij = contactVelocity(vi, vj, wi, wj, Ri, Rj, n);
   const Vec3 cji = contactVelocity(vj, vi, wj, wi, Rj, Ri, -n);
   const double ims = 1.0 / 0.3 + 1.0 / 0.7;
-  const PairForce fij = contactForce(k, n, 1e-3, cij, Ri, ims);
-  const PairForce fji = contactForce(k, -n, 1e-3, cji, Rj, ims);
+  const PairForce fij = contactForce(k, n, 1e-3, cij, Ri, Rj, normalDamping(k, ims));
+  const PairForce fji = contactForce(k, -n, 1e-3, cji, Rj, Ri, normalDamping(k, ims));
   EXPECT_DOUBLE_EQ(fij.force_on_i.x, -fji.force_on_i.x);
   EXPECT_DOUBLE_EQ(fij.force_on_i.y, -fji.force_on_i.y);
   EXPECT_DOUBLE_EQ(fij.force_on_i.z, -fji.force_on_i.z);
   // torques R_i n x f_t and R_j n x f_t: same direction, in ratio R_i/R_j
   EXPECT_NEAR(fij.torque_on_i.x * Rj, fji.torque_on_i.x * Ri, 1e-12);
   EXPECT_NEAR(fij.torque_on_i.z * Rj, fji.torque_on_i.z * Ri, 1e-12);
+  // the torque on j reported by the (i, j) call is the swapped call's torque on i
+  EXPECT_NEAR(fij.torque_on_j.x, fji.torque_on_i.x, 1e-12);
+  EXPECT_NEAR(fij.torque_on_j.y, fji.torque_on_i.y, 1e-12);
+  EXPECT_NEAR(fij.torque_on_j.z, fji.torque_on_i.z, 1e-12);
 }
 
 TEST(ContactLaw, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {

@@ -31,10 +31,35 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
       const double rc = p.radius[i] + p.radius[j] + skin;
       if (dot(d, d) < rc * rc) expected.insert({static_cast<int>(i), static_cast<int>(j)});
     }
-    for (std::size_t k = list.begin(i); k < list.end(i); ++k) found.insert({static_cast<int>(i), list.neighbours()[k]});
+  }
+  // The half list holds each pair once, under its owner; both directions together
+  // must be the brute-force set, with no pair listed twice.
+  std::size_t slots = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+      const int j = list.neighbours()[k];
+      EXPECT_TRUE(p.fixed[j] || static_cast<std::size_t>(j) > i);  // the owner is the lower mobile index
+      found.insert({static_cast<int>(i), j});
+      if (!p.fixed[j]) found.insert({j, static_cast<int>(i)});
+      ++slots;
+    }
   }
   EXPECT_GT(expected.size(), 1500u);  // the test is not vacuous
   EXPECT_EQ(found, expected);
+  std::size_t mobile_pairs = 0;  // a mobile-mobile pair is in `expected` twice, a mobile-fixed pair once
+  for (auto [i, j] : expected) mobile_pairs += p.fixed[j] ? 2 : 1;
+  EXPECT_EQ(2 * slots, mobile_pairs);
+  // the mirror index lists, for each j, exactly the slots whose neighbour is j, ascending
+  std::size_t mirrored = 0;
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    for (std::size_t m = list.mirrorBegin(j); m < list.mirrorEnd(j); ++m) {
+      const std::int32_t k = list.mirrorSlots()[m];
+      EXPECT_EQ(list.neighbours()[k], static_cast<std::int32_t>(j));
+      if (m > list.mirrorBegin(j)) EXPECT_LT(list.mirrorSlots()[m - 1], k);
+      ++mirrored;
+    }
+  }
+  EXPECT_EQ(mirrored, slots);
   // every pair crossing the periodic x boundary is present (images work)
   int crossing = 0;
   for (auto [i, j] : expected) crossing += std::fabs(p.x[i] - p.x[j]) > 6.0;

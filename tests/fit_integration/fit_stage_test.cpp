@@ -118,7 +118,9 @@ std::string settingsWith(const fs::path& dir, const std::string& name,
 class FitStage : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(GR_BINARY_DIR) / "tests" / "fit_stage_work";
+    // one folder per test: ctest -j runs the tests of this suite at the same time
+    dir_ = fs::path(GR_BINARY_DIR) / "tests" / "fit_stage_work" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     manifests_ = writeCase(dir_, "bin", 6.0, 31) + " " + writeCase(dir_, "bin", 8.0, 32);

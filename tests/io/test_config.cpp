@@ -2,6 +2,10 @@
 // range, and stops): a table of mutations of a valid config, each refused.
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
+
+#include <filesystem>
+
 #include <fstream>
 #include <string>
 #include <vector>
@@ -122,7 +126,7 @@ TEST(Config, UnknownAndMissingKeysAreRefused) {
 }
 
 TEST(Config, MalformedJsonFileNamesTheFile) {
-  const std::string path = testing::TempDir() + "/malformed.json";
+  const std::string path = scratch() + "/malformed.json";
   std::ofstream(path) << "{\"system\": \"bin\", ";
   try {
     io::loadSimulationConfig(path);
@@ -131,5 +135,5 @@ TEST(Config, MalformedJsonFileNamesTheFile) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos);
   }
-  EXPECT_THROW(io::loadSimulationConfig(testing::TempDir() + "/does-not-exist.json"), dem::ConfigError);
+  EXPECT_THROW(io::loadSimulationConfig(scratch() + "/does-not-exist.json"), dem::ConfigError);
 }

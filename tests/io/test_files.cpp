@@ -3,6 +3,8 @@
 // atomic writes.
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
+
 #include <filesystem>
 #include <unistd.h>
 
@@ -21,7 +23,7 @@ std::string hashOf(const std::string& text) {
   return h.hexDigest();
 }
 
-std::string temp(const std::string& name) { return testing::TempDir() + "/" + name; }
+std::string temp(const std::string& name) { return scratch() + "/" + name; }
 
 }  // namespace
 

@@ -3,6 +3,10 @@
 // round-off (issue: coarse-graining).
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
+
+#include <filesystem>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -21,7 +25,7 @@ TEST(OfflineCoarseGraining, FramesGiveTheInSimulationSums) {
   j["run"]["sample_interval_steps"] = 500;
   j["run"]["frame_interval_steps"] = 500;
   j["coarse_grain"]["y_max"] = 20.0;
-  const std::string dir = testing::TempDir();
+  const std::string dir = scratch();
   const std::string config = dir + "/offline.json";
   std::ofstream(config) << j.dump(2);
   const std::string exe = std::string(GR_BINARY_DIR) + "/bin/";

@@ -3,6 +3,8 @@
 // uninterrupted one; a planted blow-up stops with the guard's message.
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +31,7 @@ std::string tinyConfig() {
   j["run"]["sample_start_time"] = 1.0;
   j["run"]["frame_interval_steps"] = 10000;
   j["coarse_grain"]["y_max"] = 20.0;
-  const std::string path = testing::TempDir() + "/resume.json";
+  const std::string path = scratch() + "/resume.json";
   std::ofstream(path) << j.dump(2);
   return path;
 }
@@ -38,12 +40,13 @@ std::string tinyConfig() {
 
 TEST(Resume, AKilledRunResumesAndEqualsAnUninterruptedOne) {
   const std::string config = tinyConfig();
-  const std::string dir = testing::TempDir();
+  const std::string dir = scratch();
   const std::string args = " --quiet --config " + config + " --seed 8 --checkpoint-interval 4000 --out ";
   ASSERT_EQ(std::system((kSimulate + args + dir + "/whole.h5").c_str()), 0);
   // Start, wait for the second checkpoint, kill -9, start again with the same command.
   const std::string killed = dir + "/killed.h5";
-  std::filesystem::remove(killed + ".checkpoint.h5");
+  for (const std::string& stale : {killed, killed + ".checkpoint.h5", dir + "/killed.manifest.json"})
+    std::filesystem::remove(stale);  // from an earlier run of this test
   const std::string script = "bash -c '" + kSimulate + args + killed + " & pid=$!; n=0; " +
                              "while [ $n -lt 2 ]; do if [ -f " + killed + ".checkpoint.h5 ]; then n=$((n+1)); " +
                              "mv " + killed + ".checkpoint.h5 " + killed + ".seen.h5; fi; sleep 0.01; done; " +

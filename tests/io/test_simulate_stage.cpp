@@ -3,6 +3,8 @@
 // output.
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,14 +32,14 @@ json tinyBin() {
 }
 
 std::string writeConfig(const json& j, const std::string& name) {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string path = scratch() + "/" + name;
   std::ofstream(path) << j.dump(2);
   return path;
 }
 
 // Runs a command; returns its exit status and puts stderr in `err`.
 int run(const std::string& command, std::string* err = nullptr) {
-  const std::string log = testing::TempDir() + "/stderr.txt";
+  const std::string log = scratch() + "/stderr.txt";
   const int status = std::system((command + " 2> " + log).c_str());
   if (err) {
     std::ifstream in(log);
@@ -52,7 +54,7 @@ TEST(SimulateStage, BadConfigStopsWithTheKeyAndANonZeroExit) {
   json j = tinyBin();
   j["bin"]["outlet_width"] = 12.0;  // >= W = 10
   const std::string config = writeConfig(j, "bad.json");
-  const std::string out = testing::TempDir() + "/bad.h5";
+  const std::string out = scratch() + "/bad.h5";
   std::string err;
   EXPECT_EQ(run(kSimulate + " --config " + config + " --seed 1 --out " + out, &err), 1);
   EXPECT_NE(err.find("bin.outlet_width = 12"), std::string::npos) << err;
@@ -66,7 +68,7 @@ TEST(SimulateStage, BadConfigStopsWithTheKeyAndANonZeroExit) {
 
 TEST(SimulateStage, ASmallRunWritesVerifiedOutputsIndependentOfThreads) {
   const std::string config = writeConfig(tinyBin(), "tiny.json");
-  const std::string dir = testing::TempDir();
+  const std::string dir = scratch();
   ASSERT_EQ(run(kSimulate + " --quiet --config " + config + " --seed 4 --threads 1 --out " + dir + "/one.h5"), 0);
   ASSERT_EQ(run(kSimulate + " --quiet --config " + config + " --seed 4 --threads 2 --out " + dir + "/two.h5"), 0);
   const io::Manifest m = io::readVerifiedManifest(dir + "/one.manifest.json");

@@ -1,0 +1,159 @@
+// engine-bench: the DEM engine's speed on the paper's two systems at steady flow
+// (issue #7): particle-steps/s per core on 1 and 2 threads, time per phase, the
+// coarse-graining cost per sample, contacts and neighbours per particle, rebuild
+// interval, memory, and the measured restitution at the run's dt. Prints; asserts nothing.
+#include <omp.h>
+
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cg/run_sampler.hpp"
+#include "io/cli.hpp"
+#include "io/config_json.hpp"
+#include "restitution_probe.hpp"
+#include "steady_state_cache.hpp"
+
+namespace {
+
+const char* kUsage = R"(engine-bench: DEM engine throughput at steady flow.
+
+usage: engine-bench [options]
+
+  --data DIR          config folder (default GR_SOURCE_DIR/data/default): bin.json, incline.json
+  --cache DIR         where the steady states are kept (default build/bench)
+  --system S          bin, incline or both (default both)
+  --steps N           timed steps per measurement (default 3000)
+  --settle-time T     time run to reach steady flow when no state is cached (default 20)
+  --threads LIST      thread counts to time, comma separated (default 1,2)
+  --skin S            override run.skin (the cached state does not depend on it)
+  --closed-base       close the bin's outlet (the LAMMPS comparison's system))";
+
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// "VmRSS" or "VmHWM" of this process, in MB.
+double memoryMb(const std::string& key) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+  return 0.0;
+}
+
+double loadAverage() {
+  std::ifstream f("/proc/loadavg");
+  double load = 0.0;
+  f >> load;
+  return load;
+}
+
+void timeSystem(const std::string& name, const bench::SteadySystem& sys, long steps, const std::vector<int>& threads) {
+  const std::size_t mobile = sys.state.particles.countMobile();
+  std::printf("\n== %s: %zu mobile particles, steady state at t = %.1f, dt = %g, skin = %g\n", name.c_str(), mobile,
+              sys.state.time, sys.built.spec.dt, sys.built.spec.skin);
+  double one_thread_rate = 0.0;
+  for (const int nt : threads) {
+    omp_set_num_threads(nt);
+    dem::Simulation sim(sys.built.spec, sys.state);
+    dem::SimulationConfig sampled = sys.config;
+    sampled.run.sample_start_time = sys.state.time;  // sample from the first timed step
+    cg::RunSampler sampler(sampled, sys.built.spec.domain);
+    sim.advance(200);  // warm the caches and the thread pool
+    const dem::PhaseTimers before = sim.timers();
+    const long rebuilds_before = sim.rebuildCount();
+    const double load = loadAverage();
+    const double wall0 = omp_get_wtime(), cpu0 = cpuSeconds();
+    double observe_seconds = 0.0;
+    for (long s = 0; s < steps; ++s) {
+      sim.step();
+      const double o0 = omp_get_wtime();
+      sampler.observe(sim);
+      observe_seconds += omp_get_wtime() - o0;
+    }
+    const double wall = omp_get_wtime() - wall0, cpu = cpuSeconds() - cpu0;
+    const dem::PhaseTimers& t = sim.timers();
+    const double engine = wall - observe_seconds;
+    const double rate = mobile * static_cast<double>(steps) / engine;
+    if (nt == 1) one_thread_rate = rate;
+    const long rebuilds = sim.rebuildCount() - rebuilds_before;
+    const double samples = static_cast<double>(sampler.moments().samples());
+    // On a shared machine the CPU time is the fairer figure: per core = per CPU-second.
+    const double per_cpu_second = mobile * static_cast<double>(steps) / cpu;
+    std::printf("threads %d (load before %.2f): %.3g particle-steps/s wall, %.3g per core-second of CPU time"
+                " (cpu %.3g s for %.3g s wall)\n",
+                nt, load, rate, per_cpu_second, cpu, wall);
+    if (nt != 1 && one_thread_rate > 0.0) std::printf("  scaling vs 1 thread: %.2fx\n", rate / one_thread_rate);
+    auto share = [&](double seconds) { return 100.0 * seconds / engine; };
+    std::printf("  per step: neighbour %.1f us (%.1f%%), forces+gather+kick %.1f us (%.1f%%), kick+drift %.1f us"
+                " (%.1f%%), outlet %.1f us (%.1f%%)\n",
+                1e6 * (t.neighbour - before.neighbour) / steps, share(t.neighbour - before.neighbour),
+                1e6 * (t.forces - before.forces) / steps, share(t.forces - before.forces),
+                1e6 * (t.integrate - before.integrate) / steps, share(t.integrate - before.integrate),
+                1e6 * (t.outlet - before.outlet) / steps, share(t.outlet - before.outlet));
+    std::printf("  coarse-graining: %.0f samples, %.2f ms per sample, %.2f%% of the step time at one sample per %d steps\n",
+                samples, samples ? 1e3 * sampler.samplingSeconds() / samples : 0.0,
+                100.0 * sampler.samplingSeconds() / engine, sys.config.run.sample_interval_steps);
+    std::printf("  rebuild every %.1f steps; contacts/particle %.2f (each pair once); listed pairs/particle %.2f"
+                " (half list)\n",
+                rebuilds ? static_cast<double>(steps) / rebuilds : 0.0,
+                static_cast<double>(sim.contactCount()) / mobile,
+                static_cast<double>(sim.neighbourList().pairCount()) / mobile);
+  }
+  std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));
+}
+
+std::vector<int> parseThreads(const std::string& list) {
+  std::vector<int> out;
+  std::stringstream s(list);
+  std::string item;
+  while (std::getline(s, item, ',')) out.push_back(std::stoi(item));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  io::CommandLine cli(argc, argv, kUsage, {"--data", "--cache", "--system", "--steps", "--settle-time", "--threads", "--skin"},
+                      {"--closed-base"});
+  try {
+    const std::string data = cli.get("--data", std::string(GR_SOURCE_DIR) + "/data/default");
+    const std::string cache = cli.get("--cache", "build/bench");
+    const std::string system = cli.get("--system", "both");
+    if (system != "bin" && system != "incline" && system != "both")
+      cli.fail("--system = " + system + " must be bin, incline or both");
+    const long steps = std::stol(cli.get("--steps", "3000"));
+    if (steps < 1) cli.fail("--steps = " + std::to_string(steps) + " must be >= 1");
+    const double settle = std::stod(cli.get("--settle-time", "20"));
+    const std::vector<int> threads = parseThreads(cli.get("--threads", "1,2"));
+    const int settle_threads = omp_get_max_threads();
+
+    for (const std::string name : {"bin", "incline"}) {
+      if (system != "both" && system != name) continue;
+      nlohmann::json j = io::loadConfigJson(data + "/" + name + ".json");
+      if (name == std::string("bin")) j["bin"]["outlet_width"] = cli.has("--closed-base") ? 0.0 : 8.0;  // D_o = 8
+      else j["incline"]["angle_deg"] = 22.5;
+      const std::string label = std::string(name) + (cli.has("--closed-base") && name == std::string("bin") ? "_closed" : "");
+      omp_set_num_threads(settle_threads);
+      bench::SteadySystem sys = bench::steadySystem(j, settle, cache + "/steady_" + label + ".h5");
+      if (cli.has("--skin")) sys.built.spec.skin = std::stod(cli.get("--skin"));
+      timeSystem(label + (name == std::string("bin") ? " D_o = 8" : " theta = 22.5"), sys, steps, threads);
+    }
+
+    dem::ContactParameters contact;  // the paper's: k_n = 1e6, e = 0.9, mu = 0.4, per-pair damping
+    std::printf("\nmeasured restitution at dt = 1e-4 (e_p = 0.9; report, never tune):\n");
+    for (const auto& [d1, d2] : {std::pair{0.9, 0.9}, {1.0, 1.0}, {1.1, 1.1}, {0.9, 1.1}})
+      std::printf("  pair (%.1f, %.1f): %.4f\n", d1, d2, bench::measuredPairRestitution(contact, d1, d2, 1e-4));
+    for (const double d : {0.9, 1.0, 1.1})
+      std::printf("  wall, d = %.1f: %.4f\n", d, bench::measuredWallRestitution(contact, d, 1e-4));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

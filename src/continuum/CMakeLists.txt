@@ -1,0 +1,1 @@
+gr_library(continuum Eigen3::Eigen)

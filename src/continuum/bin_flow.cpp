@@ -1,0 +1,166 @@
+#include "continuum/bin_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "continuum/stokes_system.hpp"
+
+namespace continuum {
+
+namespace {
+
+void require(bool ok, const std::string& field, double value, const std::string& allowed) {
+  if (ok) return;
+  std::ostringstream message;
+  message << "bin flow: " << field << " = " << value << " is outside the allowed range " << allowed;
+  throw std::invalid_argument(message.str());
+}
+
+int wholeMultiple(double length, double spacing, const std::string& field) {
+  const double ratio = length / spacing;
+  const long rounded = std::lround(ratio);
+  if (rounded < 1 || std::abs(ratio - rounded) > 1e-9 * std::max(1.0, ratio)) {
+    std::ostringstream message;
+    message << "bin flow: " << field << " = " << length << " is not a whole multiple of grid_spacing = "
+            << spacing << " (allowed: " << field << "/grid_spacing a positive integer)";
+    throw std::invalid_argument(message.str());
+  }
+  return static_cast<int>(rounded);
+}
+
+double maxAbs(const std::vector<double>& a) {
+  double m = 0.0;
+  for (double x : a) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+MacDomain binDomain(const BinFlowSettings& s) {
+  const BinGeometry& geo = s.geometry;
+  require(s.grid_spacing > 0.0, "grid_spacing", s.grid_spacing, "(0, inf)");
+  require(geo.fill_height > 0.0, "fill_height", geo.fill_height, "(0, inf)");
+  require(geo.outlet_width > 0.0 && geo.outlet_width < geo.width, "outlet_width", geo.outlet_width,
+          "(0, width)");
+  MacDomain d;
+  MacGrid& g = d.grid;
+  g.nx = wholeMultiple(geo.width, s.grid_spacing, "width");
+  const int slot_cells = wholeMultiple(geo.outlet_width, s.grid_spacing, "outlet_width");
+  g.dx = geo.width / g.nx;
+  g.ny = std::max(2, static_cast<int>(std::lround(geo.fill_height / s.grid_spacing)));
+  g.dy = geo.fill_height / g.ny;
+  // Shift the periodic grid so the slot [-D_o/2, D_o/2] spans whole cells.
+  g.x_start = -0.5 * slot_cells * g.dx - std::floor(0.5 * (g.nx - slot_cells)) * g.dx;
+  const BaseCondition wall =
+      s.base == BaseFriction::kNoSlip ? BaseCondition::kNoSlipWall : BaseCondition::kFreeSlipWall;
+  const double half = 0.5 * geo.outlet_width;
+  for (int i = 0; i < g.nx; ++i) {
+    d.base_faces.push_back(std::abs(g.cellX(i)) < half ? BaseCondition::kOpen : wall);
+    d.base_nodes.push_back(std::abs(g.faceX(i)) < half - 1e-9 * g.dx ? BaseCondition::kOpen : wall);
+  }
+  d.top = TopCondition::kFreeSurfaceInflow;
+  return d;
+}
+
+BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
+  validate(law);
+  require(s.regularisation_shear_rate > 0.0, "regularisation_shear_rate", s.regularisation_shear_rate,
+          "(0, inf)");
+  require(s.pressure_floor > 0.0, "pressure_floor", s.pressure_floor, "(0, inf)");
+  require(s.initial_shear_rate > 0.0, "initial_shear_rate", s.initial_shear_rate, "(0, inf)");
+  require(s.max_iterations >= 1, "max_iterations", s.max_iterations, "[1, inf)");
+  require(s.tolerance > 0.0, "tolerance", s.tolerance, "(0, inf)");
+  require(s.relaxation > 0.0 && s.relaxation <= 1.0, "relaxation", s.relaxation, "(0, 1]");
+  require(s.geometry.thickness > 0.0, "thickness", s.geometry.thickness, "(0, inf)");
+
+  const MaterialConstants& c = law.constants;
+  StokesProblem problem;
+  problem.domain = binDomain(s);
+  const MacGrid& g = problem.domain.grid;
+  problem.body_y = -c.gravity;
+
+  // Start from a hydrostatic column at phi(I = 0) and a uniform shear rate.
+  const double phi_static = solidFraction(law.solid_fraction, 0.0);
+  std::vector<double> pressure(g.cellCount());
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      pressure[g.cell(i, j)] = c.density * phi_static * c.gravity * (g.height() - g.cellY(j));
+    }
+  }
+  problem.density.assign(g.cellCount(), c.density * phi_static);
+  problem.viscosity.resize(g.cellCount());
+  for (std::size_t k = 0; k < g.cellCount(); ++k) {
+    const double shear = std::hypot(s.initial_shear_rate, s.regularisation_shear_rate);
+    problem.viscosity[k] = powerLawViscosity(law, shear, std::max(pressure[k], s.pressure_floor));
+  }
+
+  BinFlowResult r;
+  r.grid = g;
+  StokesSolution sol;
+  std::vector<double> shear, inertial(g.cellCount());
+  double previous_q = 0.0, previous_vmax = 0.0;
+  for (int it = 1; it <= s.max_iterations; ++it) {
+    sol = solveStokes(problem);
+    shear = cellShearRate(problem.domain, sol.u, sol.v);
+    for (std::size_t k = 0; k < g.cellCount(); ++k) {
+      const double p_eff = std::max(sol.pressure[k], s.pressure_floor);
+      const double shear_reg = std::hypot(shear[k], s.regularisation_shear_rate);
+      const double eta_new = powerLawViscosity(law, shear_reg, p_eff);
+      problem.viscosity[k] = std::exp((1.0 - s.relaxation) * std::log(problem.viscosity[k]) +
+                                      s.relaxation * std::log(eta_new));
+      inertial[k] = inertialNumber(c, shear[k], p_eff);
+      problem.density[k] = c.density * solidFraction(law.solid_fraction, inertial[k]);
+    }
+    if (s.inertia) {
+      problem.advecting_u = sol.u;
+      problem.advecting_v = sol.v;
+    }
+    const double vmax = std::max(maxAbs(sol.u), maxAbs(sol.v));
+    const double change = std::max(std::abs(sol.inflow_rate - previous_q) / std::max(std::abs(sol.inflow_rate), 1e-300),
+                                   std::abs(vmax - previous_vmax) / std::max(vmax, 1e-300));
+    previous_q = sol.inflow_rate;
+    previous_vmax = vmax;
+    r.change_history.push_back(change);
+    r.iterations = it;
+    r.final_change = change;
+    if (it > 1 && change < s.tolerance) {
+      r.converged = true;
+      break;
+    }
+  }
+
+  r.u = sol.u;
+  r.v = sol.v;
+  r.pressure = sol.pressure;
+  r.viscosity = problem.viscosity;
+  r.shear_rate = shear;
+  r.inertial_number = inertial;
+  r.solid_fraction.resize(g.cellCount());
+  for (std::size_t k = 0; k < g.cellCount(); ++k) {
+    r.solid_fraction[k] = problem.density[k] / c.density;
+    r.max_reynolds_grain = std::max(r.max_reynolds_grain, law.viscosity.m * std::pow(inertial[k], law.viscosity.n));
+  }
+  r.velocity.resize(2 * g.cellCount());
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = g.cell(i, j);
+      r.velocity[2 * k] = 0.5 * (sol.u[g.uFace(i, j)] + sol.u[g.uFace(g.east(i), j)]);
+      r.velocity[2 * k + 1] = 0.5 * (sol.v[g.vFace(i, j)] + sol.v[g.vFace(i, j + 1)]);
+    }
+  }
+  r.inflow_volume_rate = sol.inflow_rate;
+  for (int i = 0; i < g.nx; ++i) {
+    if (problem.domain.base_faces[i] != BaseCondition::kOpen) continue;
+    const double vy = sol.v[g.vFace(i, 0)];
+    r.outlet_x.push_back(g.cellX(i));
+    r.outlet_velocity.push_back(vy);
+    r.outflow_volume_rate -= vy * g.dx;
+    r.mass_flow_rate_per_thickness -= c.density * r.solid_fraction[g.cell(i, 0)] * vy * g.dx;
+  }
+  r.mass_flow_rate = r.mass_flow_rate_per_thickness * s.geometry.thickness;
+  return r;
+}
+
+}  // namespace continuum

@@ -1,0 +1,114 @@
+#include "continuum/inclined_flow.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace continuum {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// 5-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 9.
+constexpr std::array<double, 5> kGaussNodes = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                               0.5384693101056831, 0.9061798459386640};
+constexpr std::array<double, 5> kGaussWeights = {0.2369268850561891, 0.4786286704993665,
+                                                 0.5688888888888889, 0.4786286704993665,
+                                                 0.2369268850561891};
+
+template <class F>
+double integrate(F f, double a, double b, int cells) {
+  double sum = 0.0;
+  const double h = (b - a) / cells;
+  for (int c = 0; c < cells; ++c) {
+    const double mid = a + (c + 0.5) * h;
+    for (std::size_t q = 0; q < kGaussNodes.size(); ++q) {
+      sum += kGaussWeights[q] * 0.5 * h * f(mid + 0.5 * h * kGaussNodes[q]);
+    }
+  }
+  return sum;
+}
+
+void require(bool ok, const std::string& field, double value, const std::string& allowed) {
+  if (ok) return;
+  std::ostringstream message;
+  message << "inclined flow: " << field << " = " << value << " is outside the allowed range "
+          << allowed;
+  throw std::invalid_argument(message.str());
+}
+
+}  // namespace
+
+InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlowSettings& settings) {
+  validate(law);
+  require(settings.angle_deg > 0.0 && settings.angle_deg < 90.0, "angle_deg", settings.angle_deg,
+          "(0, 90)");
+  require(settings.layer_height > 0.0, "layer_height", settings.layer_height, "(0, inf)");
+  require(settings.samples >= 2, "samples", settings.samples, "[2, inf)");
+  require(settings.quadrature_cells >= 1, "quadrature_cells", settings.quadrature_cells, "[1, inf)");
+
+  const MaterialConstants& c = law.constants;
+  const double theta = settings.angle_deg * kPi / 180.0;
+  const double height = settings.layer_height;
+
+  InclinedFlowProfile out;
+  out.angle_deg = settings.angle_deg;
+  out.layer_height = height;
+  out.friction = std::tan(theta);
+  out.inertial_number = inertialNumberForFriction(law.viscosity, out.friction);
+  const double inertial = out.inertial_number;
+  // phi(z) at depth z = H - y; it depends on y only through I, which the balance fixes.
+  auto phi_at_depth = [&](double /*depth*/) { return solidFraction(law.solid_fraction, inertial); };
+  out.solid_fraction = phi_at_depth(0.0);
+
+  const int cells = settings.quadrature_cells;
+  auto overburden = [&](double depth) {  // int_0^z phi dz' : the weight above depth z per rho g
+    return integrate(phi_at_depth, 0.0, depth, cells);
+  };
+  auto shear_rate_at_depth = [&](double depth) {
+    const double pressure = c.density * c.gravity * std::cos(theta) * overburden(depth);
+    return inertial * std::sqrt(pressure / c.density) / c.diameter;
+  };
+  // v_x(y) = int_{H-y}^{H} gdot(z) dz; with z = s^2 the sqrt(z) behaviour of gdot
+  // becomes the smooth integrand 2 s gdot(s^2), which Gauss-Legendre integrates exactly.
+  auto velocity_at = [&](double y) {
+    const double depth = std::max(height - y, 0.0);
+    return integrate([&](double s) { return 2.0 * s * shear_rate_at_depth(s * s); },
+                     std::sqrt(depth), std::sqrt(height), cells);
+  };
+
+  const int n = settings.samples;
+  for (int k = 0; k < n; ++k) {
+    const double y = height * k / (n - 1);
+    const double depth = height - y;
+    const double pressure = c.density * c.gravity * std::cos(theta) * overburden(depth);
+    out.height.push_back(y);
+    out.velocity.push_back(velocity_at(y));
+    out.shear_rate.push_back(shear_rate_at_depth(depth));
+    out.pressure.push_back(pressure);
+    out.shear_stress.push_back(out.friction * pressure);
+  }
+  out.surface_velocity = out.velocity.back();
+  // Mass flux per unit width: int_0^H rho phi v dy, by the trapezoidal rule on the samples.
+  for (int k = 1; k < n; ++k) {
+    const double dy = out.height[k] - out.height[k - 1];
+    out.mass_flow_rate_per_width +=
+        0.5 * dy * c.density * out.solid_fraction * (out.velocity[k] + out.velocity[k - 1]);
+  }
+  return out;
+}
+
+double appendixVelocity(const ContinuumLaw& law, double angle_deg, double layer_height,
+                        double solid_fraction, double height) {
+  const MaterialConstants& c = law.constants;
+  const double theta = angle_deg * kPi / 180.0;
+  const double depth = layer_height - height;
+  return 2.0 / (3.0 * c.diameter) *
+         std::pow(law.viscosity.m * std::tan(theta), 1.0 / (2.0 - law.viscosity.n)) *
+         std::sqrt(c.gravity * solid_fraction * std::cos(theta)) *
+         (std::pow(layer_height, 1.5) - std::pow(depth, 1.5));
+}
+
+}  // namespace continuum

@@ -1,0 +1,48 @@
+// Steady, fully developed flow of the power-law fluid down a rough incline
+// (paper Appendix; DESIGN Sec. 6 "profile", typo 4). x down-slope, y normal to the base,
+// free surface at y = H. The momentum balance gives, for any phi(y),
+//   tau_xy(y) = rho g sin(theta) int_y^H phi dy',   P(y) = rho g cos(theta) int_y^H phi dy',
+// so mu = tau/P = tan(theta) everywhere and, from mu = I^(2-n)/m,
+//   I = (m tan theta)^(1/(2-n)),  phi = phi(I)  (both constant across the layer),
+//   gdot(y) = I sqrt(P(y)/rho)/d,  v_x(y) = int_0^y gdot dy'.
+// The integrals are done numerically (phi is evaluated from its law, never assumed);
+// with phi constant they reduce to the appendix's closed form
+//   v_x = 2/(3d) (m tan theta)^(1/(2-n)) (g phi cos theta)^(1/2) (H^(3/2) - (H-y)^(3/2)).
+#pragma once
+#include <vector>
+
+#include "continuum/power_law_fluid.hpp"
+
+namespace continuum {
+
+struct InclinedFlowSettings {
+  double angle_deg = 22.5;      // theta
+  double layer_height = 36.0;   // H, from the base to the free surface (d)
+  int samples = 201;            // points y_k = H k/(samples-1) of the returned profile
+  int quadrature_cells = 16;    // Gauss-Legendre cells per integral
+};
+
+struct InclinedFlowProfile {
+  double angle_deg = 0.0;
+  double layer_height = 0.0;
+  double friction = 0.0;         // mu = tan(theta)
+  double inertial_number = 0.0;  // I = (m tan theta)^(1/(2-n))
+  double solid_fraction = 0.0;   // phi(I)
+  std::vector<double> height;        // y_k
+  std::vector<double> velocity;      // v_x(y_k)
+  std::vector<double> shear_rate;    // gdot(y_k)
+  std::vector<double> pressure;      // P(y_k)
+  std::vector<double> shear_stress;  // |tau_xy|(y_k)
+  double surface_velocity = 0.0;     // v_x(H)
+  double mass_flow_rate_per_width = 0.0;  // int_0^H rho phi v_x dy (per unit width in z)
+};
+
+// Throws std::invalid_argument naming the field if 0 < theta < 90 deg, H > 0,
+// samples >= 2 or quadrature_cells >= 1 is violated, or the law is invalid.
+InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlowSettings& settings);
+
+// The appendix's closed form (corrected, DESIGN typo 4), for a constant phi.
+double appendixVelocity(const ContinuumLaw& law, double angle_deg, double layer_height,
+                        double solid_fraction, double height);
+
+}  // namespace continuum

@@ -1,0 +1,122 @@
+// The bin solver on a coarse grid: mass conservation, the regularisation, the base option.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "continuum/bin_flow.hpp"
+
+namespace continuum {
+namespace {
+
+ContinuumLaw paperLaw() {
+  ContinuumLaw law;
+  law.viscosity = {2.024, 1.922};                 // paper Sec. III.C
+  law.solid_fraction.low = {0.644, 0.256, 0.481};  // Table 1, bin I <= 0.03
+  law.solid_fraction.high = {0.662, 0.112, 0.169}; // Table 1, bin I > 0.03
+  law.solid_fraction.split = 0.03;
+  return law;
+}
+
+BinFlowSettings coarseBin() {
+  BinFlowSettings s;
+  s.geometry = {30.0, 20.0, 8.0, 8.0};  // a shallower fill than the DEM's 36 keeps the test fast
+  s.grid_spacing = 1.0;
+  s.max_iterations = 200;
+  s.tolerance = 1e-7;
+  return s;
+}
+
+TEST(BinFlow, GridPutsTheSlotEdgesOnFaces) {
+  BinFlowSettings s = coarseBin();
+  s.geometry.outlet_width = 7.0;  // odd width on a unit grid: the grid shifts by half a cell
+  const MacDomain d = binDomain(s);
+  int open = 0;
+  for (BaseCondition c : d.base_faces) open += c == BaseCondition::kOpen;
+  EXPECT_EQ(open, 7);  // D_o/dx = 7 open faces
+  EXPECT_EQ(d.grid.nx, 30);
+  s.grid_spacing = 0.4;  // 30/0.4 = 75 but 7/0.4 = 17.5 is not whole
+  EXPECT_THROW(binDomain(s), std::invalid_argument);
+}
+
+class SolvedBin : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { result_ = new BinFlowResult(solveBinFlow(paperLaw(), coarseBin())); }
+  static void TearDownTestSuite() { delete result_; }
+  static BinFlowResult* result_;
+};
+BinFlowResult* SolvedBin::result_ = nullptr;
+
+TEST_F(SolvedBin, Converges) {
+  EXPECT_TRUE(result_->converged) << "change " << result_->final_change << " after " << result_->iterations;
+  EXPECT_GT(result_->inflow_volume_rate, 0.0);  // material enters at the top and leaves by the slot
+}
+
+TEST_F(SolvedBin, OutflowThroughTheSlotEqualsInflowThroughTheSurface) {
+  // Summing div v = 0 over every cell leaves only the boundary fluxes: slot out = surface in.
+  EXPECT_NEAR(result_->outflow_volume_rate, result_->inflow_volume_rate,
+              1e-9 * result_->inflow_volume_rate);
+  for (double vy : result_->outlet_velocity) EXPECT_LT(vy, 0.0);  // downward through every open face
+  // The mass rate is phi-weighted: between phi_min and phi_max of the law times the volume rate.
+  EXPECT_LT(result_->mass_flow_rate_per_thickness, 0.662 * result_->outflow_volume_rate);
+  EXPECT_GT(result_->mass_flow_rate_per_thickness, 0.3 * result_->outflow_volume_rate);
+}
+
+TEST_F(SolvedBin, FlowIsSlowAndDense) {
+  // The paper's bin: I < 0.15 in its region of interest (5 d above the base, 9 d below the
+  // surface). The continuum's largest I sits at the outlet and the surface, where P -> 0, so
+  // only that region is checked, against a loose bound (the continuum is not the DEM).
+  const MacGrid& g = result_->grid;
+  double i_max = 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    if (g.cellY(j) < 5.0 || g.cellY(j) > g.height() - 9.0) continue;
+    for (int i = 0; i < g.nx; ++i) i_max = std::max(i_max, result_->inertial_number[g.cell(i, j)]);
+  }
+  EXPECT_LT(i_max, 0.5);
+  EXPECT_GT(i_max, 1e-3);
+}
+
+TEST(BinFlow, HalvingTheRegularisationBarelyChangesTheFlowRate) {
+  BinFlowSettings s = coarseBin();
+  s.regularisation_shear_rate = 2e-3;
+  const double coarse = solveBinFlow(paperLaw(), s).mass_flow_rate;
+  s.regularisation_shear_rate = 1e-3;
+  const double fine = solveBinFlow(paperLaw(), s).mass_flow_rate;
+  // The flowing region has gdot ~ 0.1 >> gdot_0, so gdot_reg = gdot (1 + O((gdot_0/gdot)^2)):
+  // a change of the flow rate under 1 % (stated tolerance).
+  EXPECT_LT(std::abs(fine - coarse) / fine, 0.01) << coarse << " vs " << fine;
+}
+
+TEST(BinFlow, FreeSlipBaseSlidesAndStaysSymmetric) {
+  BinFlowSettings s = coarseBin();
+  s.base = BaseFriction::kFreeSlip;
+  const BinFlowResult r = solveBinFlow(paperLaw(), s);
+  ASSERT_TRUE(r.converged);
+  const MacGrid& g = r.grid;
+  // Bottom-row u just beside the slot edge, x = D_o/2 + 1 = 5 (a u face on the unit grid).
+  int face = -1;
+  for (int i = 0; i < g.nx; ++i) face = std::abs(g.faceX(i) - 5.0) < 1e-9 ? i : face;
+  ASSERT_GE(face, 0);
+  const double slide = r.u[g.uFace(face, 0)];
+  EXPECT_LT(slide, -1e-3);  // free slip: the bed slides towards the slot (x < 0 from x = 5)
+  // The bin is mirror-symmetric about x = 0, so u(-x) = -u(x) on the bottom row.
+  int mirror = -1;
+  for (int i = 0; i < g.nx; ++i) mirror = std::abs(g.faceX(i) + 5.0) < 1e-9 ? i : mirror;
+  ASSERT_GE(mirror, 0);
+  EXPECT_NEAR(r.u[g.uFace(mirror, 0)], -slide, 1e-6 * std::abs(slide));
+  // With no slip the same face is held: |u| there is smaller than the sliding one.
+  s.base = BaseFriction::kNoSlip;
+  const BinFlowResult held = solveBinFlow(paperLaw(), s);
+  EXPECT_LT(std::abs(held.u[held.grid.uFace(face, 0)]), std::abs(slide));
+}
+
+TEST(BinFlow, RejectsBadSettings) {
+  BinFlowSettings s = coarseBin();
+  s.relaxation = 1.5;
+  EXPECT_THROW(solveBinFlow(paperLaw(), s), std::invalid_argument);
+  s = coarseBin();
+  s.regularisation_shear_rate = 0.0;
+  EXPECT_THROW(solveBinFlow(paperLaw(), s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace continuum

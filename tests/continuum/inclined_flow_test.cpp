@@ -1,0 +1,74 @@
+// The incline's fully developed profile against the appendix's closed form (DESIGN typo 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "continuum/inclined_flow.hpp"
+
+namespace continuum {
+namespace {
+
+ContinuumLaw paperLaw() {
+  ContinuumLaw law;
+  law.viscosity = {2.024, 1.922};                   // paper Sec. III.C, inclined fit
+  law.solid_fraction.low = {0.64, 0.077, 0.163};    // Table 1, inclined
+  law.solid_fraction.high = law.solid_fraction.low;
+  return law;
+}
+
+TEST(InclinedFlow, MatchesTheAppendixClosedFormAtEveryPaperAngle) {
+  const ContinuumLaw law = paperLaw();
+  for (double angle = 19.5; angle <= 22.5 + 1e-9; angle += 0.5) {
+    InclinedFlowSettings s;
+    s.angle_deg = angle;
+    s.layer_height = 36.0;
+    const InclinedFlowProfile p = solveInclinedFlow(law, s);
+    for (std::size_t k = 0; k < p.height.size(); ++k) {
+      const double exact = appendixVelocity(law, angle, s.layer_height, p.solid_fraction, p.height[k]);
+      EXPECT_NEAR(p.velocity[k], exact, 1e-8 * std::max(1.0, std::abs(exact))) << angle << " " << p.height[k];
+    }
+    EXPECT_DOUBLE_EQ(p.velocity.front(), 0.0);  // v_x(0) = int_0^0 gdot = 0
+  }
+}
+
+TEST(InclinedFlow, InertialNumberAndSolidFractionFollowFromTanTheta) {
+  const ContinuumLaw law = paperLaw();
+  InclinedFlowSettings s;
+  s.angle_deg = 22.5;
+  const InclinedFlowProfile p = solveInclinedFlow(law, s);
+  // I = (m tan 22.5)^(1/(2-n)) = (2.024 * 0.414214)^(1/0.078) = 0.838369^12.8205 = 0.104...
+  const double expected_i = std::pow(2.024 * std::tan(22.5 * M_PI / 180.0), 1.0 / (2.0 - 1.922));
+  EXPECT_NEAR(p.inertial_number, expected_i, 1e-12);
+  EXPECT_NEAR(p.inertial_number, 0.104, 0.003);
+  // phi = 0.64 - 0.077 I^0.163 at that I.
+  EXPECT_NEAR(p.solid_fraction, 0.64 - 0.077 * std::pow(expected_i, 0.163), 1e-12);
+  // mu = tau/P = tan(theta) at every height; P(0) = rho g cos(theta) phi H.
+  EXPECT_NEAR(p.shear_stress[10] / p.pressure[10], std::tan(22.5 * M_PI / 180.0), 1e-12);
+  EXPECT_NEAR(p.pressure.front(), std::cos(22.5 * M_PI / 180.0) * p.solid_fraction * 36.0, 1e-9);
+  // Surface speed = (2/3) I sqrt(g phi cos theta) H^1.5 (closed form at y = H).
+  EXPECT_NEAR(p.surface_velocity,
+              2.0 / 3.0 * expected_i * std::sqrt(p.solid_fraction * std::cos(22.5 * M_PI / 180.0)) * std::pow(36.0, 1.5),
+              1e-8);
+}
+
+TEST(InclinedFlow, SteeperIsFaster) {
+  const ContinuumLaw law = paperLaw();
+  InclinedFlowSettings s;
+  s.angle_deg = 20.0;
+  const double slow = solveInclinedFlow(law, s).surface_velocity;
+  s.angle_deg = 21.0;
+  EXPECT_GT(solveInclinedFlow(law, s).surface_velocity, slow);  // I grows with tan(theta)
+}
+
+TEST(InclinedFlow, RejectsAnAngleOutsideTheRange) {
+  InclinedFlowSettings s;
+  s.angle_deg = 95.0;
+  EXPECT_THROW(solveInclinedFlow(paperLaw(), s), std::invalid_argument);
+  ContinuumLaw bad = paperLaw();
+  bad.viscosity.n = 2.5;  // mu = I^(2-n)/m would fall with I
+  s.angle_deg = 20.0;
+  EXPECT_THROW(solveInclinedFlow(bad, s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace continuum
