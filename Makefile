@@ -103,12 +103,21 @@ $(B)/fits/incline.manifest.json: $(CONFIG_DIR)/fit.json $(INCLINE_RHEOLOGY) $(BU
 FITS := $(B)/fits/bin.manifest.json $(B)/fits/incline.manifest.json
 fits: $(FITS)
 
+# ---------------------------------------------------------------- 4b. continuum
+# The fitted law solved as a continuum for the same bin and inclined flows (issue 9).
+CONTINUUM := $(B)/continuum/continuum.manifest.json
+$(CONTINUUM): $(CONFIG_DIR)/continuum.json $(FITS) $(BUILD_STAMP)
+	@mkdir -p $(@D)
+	$(EXE)/continuum --settings $(CONFIG_DIR)/continuum.json --fits $(B)/fits/bin.json \
+	  --fits $(B)/fits/incline.json --out $(B)/continuum/continuum.h5
+continuum: $(CONTINUUM)
+
 # ---------------------------------------------------------------- 5. plot, verify, paper
 # paper/paper.mk: the figures, table 1, the generated numbers, `make verify` and the report.
 -include paper/paper.mk
 
 # ---------------------------------------------------------------- main targets
-all: $(ALL_OUTPUTS) fits
+all: $(ALL_OUTPUTS) fits continuum
 	@echo "== $(PROFILE) profile done: outputs in $(B)/"
 	@ls $(B)/figures 2>/dev/null | sed 's/^/   /' || true
 
@@ -123,7 +132,7 @@ test: $(BUILD_STAMP)
 	bash tools/check-outputs.sh build/smoke
 
 help:
-	@echo "targets: all runs fields rheology fits figures fig1..fig16 table1 paper verify smoke test"
+	@echo "targets: all runs fields rheology fits continuum figures fig1..fig16 table1 paper verify smoke test"
 	@echo "         build clean clean-runs help"
 	@echo "profiles: PROFILE=smoke|default|paper (now $(PROFILE); outputs in build/<profile>/)"
 	@echo "  smoke:   shrunk systems, short runs (CI, a few minutes)"
@@ -132,8 +141,8 @@ help:
 	@echo "options: THREADS=N (per member, default 1), LAUNCH='srun -n1' (cluster prefix), make -j N"
 
 clean:
-	rm -rf $(B)/fields $(B)/rheology $(B)/fits $(B)/plots $(B)/figures $(B)/tables $(B)/paper
+	rm -rf $(B)/fields $(B)/rheology $(B)/fits $(B)/continuum $(B)/plots $(B)/figures $(B)/tables $(B)/paper
 clean-runs: clean
 	rm -rf $(B)/runs
 
-.PHONY: all smoke test help clean clean-runs build runs fields rheology fits
+.PHONY: all smoke test help clean clean-runs build runs fields rheology fits continuum
