@@ -44,6 +44,37 @@ cg::TimeSeries readSeries(const H5Reader& f) {
 
 }  // namespace
 
+void writeSimulationState(H5Writer& f, const dem::SimulationState& s) {
+  const std::size_t n = s.particles.size();
+  for (auto [name, v] : doubleArrays(s.particles)) f.writeDoubles(std::string("state/") + name, *v, {n});
+  f.writeInts("state/fixed", widen(s.particles.fixed), {n});
+  f.writeInts("state/reinserted", widen(s.particles.reinserted), {n});
+  f.writeInts("state/id", s.particles.id, {n});
+  f.writeInts("state/active", widen(s.active), {n});
+  f.writeInts("state/counters", {s.steps, s.reinsertions, s.reinsertion_attempts, s.rebuilds}, {4});
+  f.writeScalar("state/time", s.time);
+  f.writeScalar("state/discharged_mass", s.discharged_mass);
+}
+
+dem::SimulationState readSimulationState(const H5Reader& f) {
+  dem::SimulationState s;
+  dem::Particles& p = s.particles;
+  for (auto [name, v] : doubleArrays(p)) *v = f.readDoubles(std::string("state/") + name);
+  p.fixed = narrow(f.readInts("state/fixed"));
+  p.reinserted = narrow(f.readInts("state/reinserted"));
+  p.id = f.readInts("state/id");
+  s.active = narrow(f.readInts("state/active"));
+  const std::vector<std::int64_t> counters = f.readInts("state/counters");
+  if (counters.size() != 4) throw std::runtime_error("state/counters is malformed (need 4 values)");
+  s.steps = counters[0];
+  s.reinsertions = counters[1];
+  s.reinsertion_attempts = counters[2];
+  s.rebuilds = counters[3];
+  s.time = f.readScalar("state/time");
+  s.discharged_mass = f.readScalar("state/discharged_mass");
+  return s;
+}
+
 void writeCheckpoint(const std::string& path, const nlohmann::json& config, long long seed,
                      const dem::Simulation& sim, const cg::RunSampler& sampler, const std::vector<Frame>& frames) {
   const dem::SimulationState s = sim.state();
@@ -52,15 +83,7 @@ void writeCheckpoint(const std::string& path, const nlohmann::json& config, long
     H5Writer f(tmp);
     f.writeString("config", config.dump());
     f.writeString("seed", std::to_string(seed));
-    const std::size_t n = s.particles.size();
-    for (auto [name, v] : doubleArrays(s.particles)) f.writeDoubles(std::string("state/") + name, *v, {n});
-    f.writeInts("state/fixed", widen(s.particles.fixed), {n});
-    f.writeInts("state/reinserted", widen(s.particles.reinserted), {n});
-    f.writeInts("state/id", s.particles.id, {n});
-    f.writeInts("state/active", widen(s.active), {n});
-    f.writeInts("state/counters", {s.steps, s.reinsertions, s.reinsertion_attempts, s.rebuilds}, {4});
-    f.writeScalar("state/time", s.time);
-    f.writeScalar("state/discharged_mass", s.discharged_mass);
+    writeSimulationState(f, s);
     const cg::SamplerProgress p = sampler.progress();
     writeSeries(f, p.series);
     f.writeDoubles("sampler/window", {p.window_start, p.window_end, p.mass_at_start, p.mass_at_end}, {4});
@@ -82,20 +105,7 @@ std::optional<Checkpoint> readCheckpoint(const std::string& path, const nlohmann
   if (f.readString("config") != config.dump() || f.readString("seed") != std::to_string(seed))
     return std::nullopt;  // another run's checkpoint: start afresh (it is overwritten)
   Checkpoint c;
-  dem::Particles& p = c.state.particles;
-  for (auto [name, v] : doubleArrays(p)) *v = f.readDoubles(std::string("state/") + name);
-  p.fixed = narrow(f.readInts("state/fixed"));
-  p.reinserted = narrow(f.readInts("state/reinserted"));
-  p.id = f.readInts("state/id");
-  c.state.active = narrow(f.readInts("state/active"));
-  const std::vector<std::int64_t> counters = f.readInts("state/counters");
-  if (counters.size() != 4) throw std::runtime_error("checkpoint " + path + ": state/counters is malformed");
-  c.state.steps = counters[0];
-  c.state.reinsertions = counters[1];
-  c.state.reinsertion_attempts = counters[2];
-  c.state.rebuilds = counters[3];
-  c.state.time = f.readScalar("state/time");
-  c.state.discharged_mass = f.readScalar("state/discharged_mass");
+  c.state = readSimulationState(f);
   c.progress.series = readSeries(f);
   const std::vector<double> w = f.readDoubles("sampler/window");
   c.progress.window_start = w.at(0);

@@ -11,6 +11,7 @@
 
 #include "cg/run_sampler.hpp"
 #include "dem/simulation.hpp"
+#include "io/h5_file.hpp"
 #include "io/run_file.hpp"
 
 namespace io {
@@ -24,6 +25,11 @@ struct Checkpoint {
   std::size_t profile_samples = 0;
   std::vector<Frame> frames;
 };
+
+// The simulation state alone under "state/" (checkpoints, the benchmark's cached
+// steady states).
+void writeSimulationState(H5Writer& file, const dem::SimulationState& state);
+dem::SimulationState readSimulationState(const H5Reader& file);
 
 void writeCheckpoint(const std::string& path, const nlohmann::json& config, long long seed,
                      const dem::Simulation& sim, const cg::RunSampler& sampler, const std::vector<Frame>& frames);
