@@ -41,6 +41,7 @@ $(DEPS_STAMP): tools/install-deps.sh
 SOURCES := $(shell find src stages bench tests -name '*.cpp' -o -name '*.hpp' -o -name CMakeLists.txt 2>/dev/null) CMakeLists.txt
 BUILD_STAMP := build/.built
 $(BUILD_STAMP): $(SOURCES) | $(DEPS_STAMP)
+	@mkdir -p build
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build/cmake-configure.log
 	cmake --build build -j$(NPROC)
 	@touch $@
