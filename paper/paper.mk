@@ -109,6 +109,19 @@ $(NUMBERS) $(FIT_VALUES) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(REPORT_DIR) $(PLOTS)
 	$(PLOT_DATA) macros $(NUMBERS_INPUTS) --out $(NUMBERS) --gnuplot $(FIT_VALUES)
 
+# The continuum solution beside the DEM (issue 9): mass rates, outlet and centreline v_y,
+# |v| maps on the DEM grid, continuum streamlines, incline profiles, and its macro file.
+CONTINUUM_MACROS := $(REPORT_DIR)/continuum_macros.tex
+CONTINUUM_PLOTS := $(PLOTS)/continuum_vs_dem_mass_rate.dat $(PLOTS)/continuum_vs_dem_summary.txt \
+  $(foreach C,$(BIN_CASES),$(PLOTS)/continuum_vs_dem_outlet_$(C).dat $(PLOTS)/continuum_vs_dem_centreline_$(C).dat \
+    $(PLOTS)/speed_map_continuum_$(C).dat $(PLOTS)/speed_map_dem_$(C).dat $(PLOTS)/streamlines_continuum_$(C).dat) \
+  $(foreach C,$(INCLINE_CASES),$(PLOTS)/continuum_vs_dem_profile_$(C).dat)
+$(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(PUBLISHED) $(BUILD_STAMP)
+	@mkdir -p $(PLOTS) $(REPORT_DIR)
+	$(PLOT_DATA) continuum-compare --continuum $(CONTINUUM) $(foreach C,$(BIN_CASES),--bin-fields $(B)/fields/$(C).manifest.json \
+	  --bin-rheology $(B)/rheology/$(C).manifest.json) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
+	  --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS)
+
 # ---------------------------------------------------------------- verify (the gate before the paper)
 VERIFY := $(B)/verify.txt
 VERIFY_TABLE := $(TABLES)/verify.tex
@@ -176,6 +189,12 @@ fig16_data := $(PLOTS)/roi_phat_bin.dat
 
 FIGURE_NUMBERS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16
 FIGURE_FILES :=
+# Not one of the paper's figures: the continuum model against the DEM (issue 9).
+CONTINUUM_FIGURE := $(FIGURES)/continuum_vs_dem.pdf $(FIGURES)/continuum_vs_dem.png
+$(CONTINUUM_FIGURE): $(CONTINUUM_PLOTS) $(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat
+fig-continuum: $(CONTINUUM_FIGURE)
+FIGURE_FILES += $(CONTINUUM_FIGURE)
+.PHONY: fig-continuum
 define figure_rule
 $(FIGURES)/$(fig$(1)_name).pdf $(FIGURES)/$(fig$(1)_name).png: $(fig$(1)_data)
 fig$(1): $(FIGURES)/$(fig$(1)_name).pdf $(FIGURES)/$(fig$(1)_name).png
@@ -188,7 +207,7 @@ figures: $(FIGURE_FILES)
 # ---------------------------------------------------------------- the report
 # pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
 REPORT := $(REPORT_DIR)/report.pdf
-$(REPORT): paper/report.tex $(NUMBERS) $(VERIFY_TABLE) $(TABLE1) $(filter %.pdf,$(FIGURE_FILES))
+$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(VERIFY_TABLE) $(TABLE1) $(filter %.pdf,$(FIGURE_FILES))
 	@mkdir -p $(REPORT_DIR)
 	cd $(REPORT_DIR) && for pass in 1 2; do \
 	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES): \
@@ -197,6 +216,6 @@ $(REPORT): paper/report.tex $(NUMBERS) $(VERIFY_TABLE) $(TABLE1) $(filter %.pdf,
 	mv $(REPORT_DIR)/report-build.pdf $@
 paper: $(REPORT)
 
-ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(REPORT)
+ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
 
 .PHONY: figures table1 paper verify

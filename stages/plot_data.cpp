@@ -22,6 +22,7 @@
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
+#include "plot/field_comparison.hpp"
 #include "plot/flow_type_field.hpp"
 #include "plot/histogram.hpp"
 #include "plot/model_parameters.hpp"
@@ -50,7 +51,8 @@ const char* const kUsage =
     "  phi-table         Table 1: phi = phi_m - r I^s fit parameters (LaTeX + text)\n"
     "  macros            the report's \\newcommand file and a gnuplot variable file\n"
     "  verify            reproduced against published numbers: text + LaTeX table\n"
-    "  verify-manifests  every *.manifest.json under a folder verifies (sha256)\n";
+    "  verify-manifests  every *.manifest.json under a folder verifies (sha256)\n"
+    "  continuum-compare the continuum solution beside the DEM: maps, profiles, mass rates\n";
 
 // ---- small helpers ------------------------------------------------------------------
 
@@ -937,6 +939,225 @@ int phiTable(int argc, char** argv) {
   return 0;
 }
 
+// ---- continuum vs DEM (issue 9) ----------------------------------------------------------
+
+// A case's name from its input path: build/x/rheology/bin_D8.manifest.json -> bin_D8.
+std::string caseName(const std::string& input) {
+  std::string name = std::filesystem::path(input).filename().string();
+  for (const std::string suffix : {".manifest.json", ".h5"})
+    if (endsWith(name, suffix)) return name.substr(0, name.size() - suffix.size());
+  return name;
+}
+
+// The published value of a claim whose source is `source` (kind value), NaN if none.
+double publishedValue(const json& published, const std::string& source) {
+  for (const Claim& c : publishedClaims(published))
+    if (c.source == source && c.claim.kind == plot::ClaimKind::kValue) return c.claim.value;
+  return kNaN;
+}
+
+// The continuum bin solution of one outlet: its velocity on its own nodes (periodic in x).
+plot::GriddedVelocity continuumBinVelocity(const io::H5Reader& in, const std::string& group) {
+  io::Shape shape;
+  const std::vector<double> v = in.readDoubles(group + "/velocity", &shape);
+  const std::vector<double> xs = in.readDoubles(group + "/grid/x"), ys = in.readDoubles(group + "/grid/y");
+  if (shape.size() != 3 || shape[0] != ys.size() || shape[1] != xs.size() || shape[2] != 2)
+    throw std::runtime_error(group + "/velocity is not [ny, nx, 2] on " + group + "/grid");
+  plot::GriddedVelocity f;
+  f.grid = {xs.front(), uniformSpacing(xs, group + "/grid/x"), xs.size(), ys.front(),
+            uniformSpacing(ys, group + "/grid/y"), ys.size(), true};
+  for (std::size_t k = 0; k < xs.size() * ys.size(); ++k) {
+    f.v_x.push_back(v[2 * k]);
+    f.v_y.push_back(v[2 * k + 1]);
+  }
+  return f;
+}
+
+int continuumCompare(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      "plot-data continuum-compare --continuum CONTINUUM.h5|.manifest.json --bin-fields F... --bin-rheology R...\n"
+      "                            --incline-rheology R... --out-dir DIR --macros FILE.tex\n"
+      "                            [--published data/published.json] [--seeds N]\n"
+      "The continuum solution (the `continuum` stage) beside the DEM it models. Repeat\n"
+      "--bin-fields, --bin-rheology, --incline-rheology once per case; bin cases pair by D_o,\n"
+      "incline cases with the continuum angle they equal. Writes to DIR (CASE = input file stem):\n"
+      "  continuum_vs_dem_mass_rate.dat        D_o continuum DEM DEM_se paper\n"
+      "  continuum_vs_dem_outlet_CASE.dat      x v_y(continuum) v_y(DEM) se  at the lowest DEM row\n"
+      "  continuum_vs_dem_centreline_CASE.dat  y v_y(continuum) v_y(DEM) se  at x = 0 (both\n"
+      "                                        interpolated linearly between columns)\n"
+      "  speed_map_continuum_CASE.dat          continuum |v| on the DEM grid ('x y |v|' blocks;\n"
+      "                                        bilinear, x periodic, NaN outside its rows)\n"
+      "  speed_map_dem_CASE.dat                DEM mean/speed of the rheology file\n"
+      "  streamlines_continuum_CASE.dat        streamlines of the continuum (N seeds, default 15,\n"
+      "                                        3 below the lower of its top row and the DEM surface)\n"
+      "  continuum_vs_dem_profile_CASE.dat     incline: index 0 DEM 'y-y_base v_x se' (x-average of\n"
+      "                                        mean/v_x), index 1 continuum 'y v_x'\n"
+      "  continuum_vs_dem_summary.txt          all the numbers\n"
+      "and FILE.tex: \\contMassRateD<D>, \\contDemMassRateD<D> (+ Se), \\contMassRateRatioD<D>,\n"
+      "\\contMaxRelSpeedDiff and \\contMeanRelSpeedDiff (|v_c - v_d| / v_d over the DEM region of\n"
+      "interest of every outlet; per outlet with the suffix D<D>), \\contSurfaceVelocityA<theta>\n"
+      "and \\contDemSurfaceVelocityA<theta> (digits spelled, as plot-data macros names them).",
+      {"--continuum", "--bin-fields", "--bin-rheology", "--incline-rheology", "--out-dir", "--macros", "--published",
+       "--seeds"});
+  const std::vector<std::string> bin_fields = cli.getAll("--bin-fields"), bin_rheology = cli.getAll("--bin-rheology"),
+                                  incline_rheology = cli.getAll("--incline-rheology");
+  if (bin_fields.empty() || bin_fields.size() != bin_rheology.size())
+    throw std::runtime_error("give one --bin-rheology per --bin-fields (at least one)");
+  const std::string dir = cli.get("--out-dir");
+  const std::size_t seeds = static_cast<std::size_t>(parseNumber(cli.get("--seeds", "15"), "--seeds"));
+  const json published = cli.has("--published") ? readJsonFile(cli.get("--published")) : json::object();
+  const std::string continuum_path = resolveH5(cli.get("--continuum"));
+  const io::H5Reader continuum(continuum_path);
+  auto out = [&](const std::string& name) { return (std::filesystem::path(dir) / name).string(); };
+
+  std::ostringstream summary, tex, rates;
+  summary << "# continuum (" << continuum_path << ") vs DEM\n";
+  tex << "% generated by plot-data continuum-compare: the continuum section's numbers; do not edit\n";
+  auto command = [&](const std::string& key, double value, int digits) {
+    tex << "\\newcommand{\\" << macroName("cont", key) << "}{" << significant(value, digits) << "}\n";
+  };
+  rates << "# D_o continuum DEM DEM_se paper  (mass flow rate, units of the DEM's flow/mass_rate_mean; paper NaN if not published)\n";
+  summary << "# D_o  continuum  DEM +- se  paper  continuum/DEM  max|dv|/v  mean|dv|/v (ROI)  ROI points\n";
+  std::vector<double> all_model, all_reference;
+  std::vector<std::int64_t> all_mask;
+  for (std::size_t c = 0; c < bin_fields.size(); ++c) {
+    const io::H5Reader fields(resolveH5(bin_fields[c]));
+    const io::H5Reader rheology(resolveH5(bin_rheology[c]));
+    const double d = caseControl(fields);
+    if (caseControl(rheology) != d)
+      throw std::runtime_error(bin_fields[c] + " and " + bin_rheology[c] + " are different outlets");
+    const std::string group = "bin/D" + fmt(d), name = caseName(bin_fields[c]);
+    if (!continuum.has(group + "/velocity")) throw std::runtime_error(continuum_path + " has no " + group);
+    const plot::GriddedVelocity model = continuumBinVelocity(continuum, group);
+    const double rate = continuum.readScalar(group + "/mass_flow_rate"),
+                 dem_rate = fields.readScalar("flow/mass_rate_mean"), dem_se = fields.readScalar("flow/mass_rate_stderr"),
+                 paper = publishedValue(published, "mass_rate_D" + fmt(d));
+    rates << fmt(d) << " " << fmt(rate) << " " << fmt(dem_rate) << " " << fmt(dem_se) << " " << fmt(paper) << "\n";
+
+    // The DEM grid, its mean velocity and speed; the continuum resampled onto it.
+    const Grid2 g = readGrid(fields);
+    const std::size_t nx = g.x.size(), ny = g.y.size();
+    const std::vector<double> v = fields.readDoubles("mean/velocity"), v_se = fields.readDoubles("stderr/velocity");
+    const std::vector<double> dem_speed = rheology.readDoubles("mean/speed");
+    const std::vector<std::int64_t> roi = rheology.readInts("roi");
+    const Grid2 gr = readGrid(rheology);
+    if (v.size() != 3 * nx * ny || v_se.size() != v.size() || gr.x != g.x || gr.y != g.y ||
+        dem_speed.size() != nx * ny || roi.size() != nx * ny)
+      throw std::runtime_error(bin_fields[c] + " and " + bin_rheology[c] + " disagree on the [ny, nx] grid");
+    const plot::ResampledVelocity on_dem = plot::resampleVelocity(model, g.x, g.y);
+    io::writeTextAtomically(out("speed_map_continuum_" + name + ".dat"),
+                            formatMap(g.x, g.y, on_dem.speed, "x y |v| continuum on the DEM grid, D_o = " + fmt(d)));
+    io::writeTextAtomically(out("speed_map_dem_" + name + ".dat"),
+                            formatMap(g.x, g.y, dem_speed, "x y |v| DEM mean/speed, D_o = " + fmt(d)));
+    const plot::RelativeDifference diff = plot::relativeDifference(on_dem.speed, dem_speed, roi);
+    all_model.insert(all_model.end(), on_dem.speed.begin(), on_dem.speed.end());
+    all_reference.insert(all_reference.end(), dem_speed.begin(), dem_speed.end());
+    all_mask.insert(all_mask.end(), roi.begin(), roi.end());
+
+    // v_y at the lowest DEM row (the outlet plane), continuum at the same points.
+    std::ostringstream outlet;
+    outlet << "# x v_y(continuum) v_y(DEM) v_y_se(DEM) at y = " << fmt(g.y[0]) << ", D_o = " << fmt(d) << "\n";
+    for (std::size_t i = 0; i < nx; ++i)
+      outlet << fmt(g.x[i]) << " " << fmt(on_dem.v_y[i]) << " " << fmt(v[3 * i + 1]) << " " << fmt(v_se[3 * i + 1]) << "\n";
+    io::writeTextAtomically(out("continuum_vs_dem_outlet_" + name + ".dat"), outlet.str());
+
+    // v_y on the centreline x = 0: the DEM's v_y and se interpolated like the continuum.
+    plot::GriddedVelocity dem_vy, dem_vy_se;
+    dem_vy.grid = dem_vy_se.grid = {g.x.front(), uniformSpacing(g.x, "grid/x"), nx, g.y.front(),
+                                    uniformSpacing(g.y, "grid/y"), ny, true};
+    for (std::size_t k = 0; k < nx * ny; ++k) {
+      dem_vy.v_x.push_back(0.0);
+      dem_vy.v_y.push_back(v[3 * k + 1]);
+      dem_vy_se.v_x.push_back(0.0);
+      dem_vy_se.v_y.push_back(v_se[3 * k + 1]);
+    }
+    const plot::ResampledVelocity model_c = plot::resampleVelocity(model, {0.0}, g.y),
+                                  dem_c = plot::resampleVelocity(dem_vy, {0.0}, g.y),
+                                  dem_c_se = plot::resampleVelocity(dem_vy_se, {0.0}, g.y);
+    std::ostringstream centre;
+    centre << "# y v_y(continuum) v_y(DEM) v_y_se(DEM) at x = 0, D_o = " << fmt(d) << "\n";
+    for (std::size_t j = 0; j < ny; ++j)
+      if (std::isfinite(dem_c.v_y[j]) || std::isfinite(model_c.v_y[j]))
+        centre << fmt(g.y[j]) << " " << fmt(model_c.v_y[j]) << " " << fmt(dem_c.v_y[j]) << " " << fmt(dem_c_se.v_y[j])
+               << "\n";
+    io::writeTextAtomically(out("continuum_vs_dem_centreline_" + name + ".dat"), centre.str());
+
+    // Streamlines of the continuum, seeded like `plot-data streamlines` seeds the DEM's.
+    double max_speed = 0.0;
+    for (std::size_t k = 0; k < model.v_x.size(); ++k)
+      if (std::isfinite(model.v_x[k]) && std::isfinite(model.v_y[k]))
+        max_speed = std::max(max_speed, std::hypot(model.v_x[k], model.v_y[k]));
+    const plot::TraceDomain domain = plot::domainOf(model.grid);
+    plot::StreamlineSettings s;
+    s.step = 0.1 * model.grid.dx;
+    s.max_length = 4.0 * (domain.x_max - domain.x_min + domain.y_max - domain.y_min);
+    s.min_speed = 1e-3 * max_speed;
+    const double seed_y = std::min(domain.y_max, fields.readScalar("flow/free_surface_mean")) - 3.0;
+    const double width = domain.x_max - domain.x_min;
+    const std::vector<plot::Streamline> lines = plot::traceStreamlines(
+        plot::samplerOf(model), domain,
+        plot::seedsOnLine({domain.x_min + 0.5 * width / seeds, seed_y}, {domain.x_max - 0.5 * width / seeds, seed_y}, seeds),
+        s);
+    io::writeTextAtomically(out("streamlines_continuum_" + name + ".dat"), plot::formatStreamlines(lines));
+
+    summary << fmt(d) << "  " << fmt(rate, 5) << "  " << fmt(dem_rate, 5) << " +- " << fmt(dem_se, 2) << "  "
+            << fmt(paper, 5) << "  " << fmt(rate / dem_rate, 4) << "  " << fmt(diff.max, 3) << "  " << fmt(diff.mean, 3)
+            << "  " << diff.count << "\n";
+    const std::string key = "D" + fmt(d);
+    command("MassRate" + key, rate, 4);
+    command("DemMassRate" + key, dem_rate, 4);
+    command("DemMassRate" + key + "Se", dem_se, 2);
+    command("MassRateRatio" + key, rate / dem_rate, 3);
+    command("MaxRelSpeedDiff" + key, diff.max, 2);
+    command("MeanRelSpeedDiff" + key, diff.mean, 2);
+  }
+  const plot::RelativeDifference all = plot::relativeDifference(all_model, all_reference, all_mask);
+  summary << "# over the ROI of every outlet (" << all.count << " points): max |v_c - v_d|/v_d = " << fmt(all.max, 3)
+          << ", mean = " << fmt(all.mean, 3) << "\n";
+  command("MaxRelSpeedDiff", all.max, 2);
+  command("MeanRelSpeedDiff", all.mean, 2);
+  io::writeTextAtomically(out("continuum_vs_dem_mass_rate.dat"), rates.str());
+
+  // Inclined flow: the DEM's x-averaged v_x(y - y_base) beside the continuum profile.
+  const std::vector<double> angles = continuum.readDoubles("incline/angles_deg"), ys = continuum.readDoubles("incline/y");
+  const std::vector<double> profiles = continuum.readDoubles("incline/v_x");
+  if (profiles.size() != angles.size() * ys.size())
+    throw std::runtime_error(continuum_path + ": incline/v_x is not [angles, y]");
+  summary << "# theta  surface v_x continuum  DEM (top row with data)\n";
+  for (const std::string& input : incline_rheology) {
+    const io::H5Reader rheology(resolveH5(input));
+    const double theta = caseControl(rheology);
+    std::size_t a = angles.size();
+    for (std::size_t k = 0; k < angles.size(); ++k)
+      if (std::fabs(angles[k] - theta) < 1e-9) a = k;
+    if (a == angles.size()) throw std::runtime_error(continuum_path + " has no incline profile at " + fmt(theta) + " deg");
+    const Grid2 g = readGrid(rheology);
+    const double base = rheology.readScalar("base_height"), surface = rheology.readScalar("free_surface");
+    const plot::RowProfile p =
+        plot::rowAverage(rheology.readDoubles("mean/v_x"), rheology.readDoubles("stderr/v_x"), g.x.size(), g.y.size());
+    std::ostringstream text;
+    text << "# DEM: y-y_base v_x v_x_se (x-average of mean/v_x), theta = " << fmt(theta) << ", y_base = " << fmt(base)
+         << ", free surface at y-y_base = " << fmt(surface - base) << "\n";
+    double dem_top = kNaN;
+    for (std::size_t j = 0; j < g.y.size(); ++j) {
+      if (!std::isfinite(p.mean[j]) || g.y[j] < base || g.y[j] > surface) continue;
+      text << fmt(g.y[j] - base) << " " << fmt(p.mean[j]) << " " << fmt(p.se[j]) << "\n";
+      dem_top = p.mean[j];
+    }
+    text << "\n\n# continuum: y v_x\n";
+    for (std::size_t k = 0; k < ys.size(); ++k) text << fmt(ys[k]) << " " << fmt(profiles[a * ys.size() + k]) << "\n";
+    io::writeTextAtomically(out("continuum_vs_dem_profile_" + caseName(input) + ".dat"), text.str());
+    const double model_top = profiles[a * ys.size() + ys.size() - 1];
+    summary << fmt(theta) << "  " << fmt(model_top, 4) << "  " << fmt(dem_top, 4) << "\n";
+    command("SurfaceVelocityA" + fmt(theta), model_top, 3);
+    command("DemSurfaceVelocityA" + fmt(theta), dem_top, 3);
+  }
+  io::writeTextAtomically(out("continuum_vs_dem_summary.txt"), summary.str());
+  io::writeTextAtomically(cli.get("--macros"), tex.str());
+  std::cout << summary.str();
+  return 0;
+}
+
 int verifyManifests(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       "plot-data verify-manifests DIR\n"
@@ -972,7 +1193,8 @@ int main(int argc, char** argv) {
       {"flow-types", flowTypes},      {"histogram", histogram},
       {"roi-table", roiTable},        {"density-profile", densityProfile},
       {"phi-table", phiTable},        {"macros", macros},
-      {"verify", verify},             {"verify-manifests", verifyManifests}};
+      {"verify", verify},             {"verify-manifests", verifyManifests},
+      {"continuum-compare", continuumCompare}};
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;
     return argc < 2 ? 2 : 0;

@@ -1,0 +1,73 @@
+#include "plot/field_comparison.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace plot {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+ResampledVelocity resampleVelocity(const GriddedVelocity& field, const std::vector<double>& xs,
+                                   const std::vector<double>& ys) {
+  ResampledVelocity out;
+  out.v_x.reserve(xs.size() * ys.size());
+  for (const double y : ys)
+    for (const double x : xs) {
+      const std::optional<Point2> v = interpolateVelocity(field, {x, y});
+      out.v_x.push_back(v ? (*v)[0] : kNaN);
+      out.v_y.push_back(v ? (*v)[1] : kNaN);
+      out.speed.push_back(v ? std::hypot((*v)[0], (*v)[1]) : kNaN);
+    }
+  return out;
+}
+
+RelativeDifference relativeDifference(const std::vector<double>& model, const std::vector<double>& reference,
+                                      const std::vector<std::int64_t>& mask) {
+  if (model.size() != reference.size() || (!mask.empty() && mask.size() != model.size()))
+    throw std::invalid_argument("relativeDifference: model (" + std::to_string(model.size()) + "), reference (" +
+                                std::to_string(reference.size()) + ") and mask (" + std::to_string(mask.size()) +
+                                ") disagree in size");
+  RelativeDifference d;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < model.size(); ++k) {
+    if (!mask.empty() && mask[k] == 0) continue;
+    if (!std::isfinite(model[k]) || !std::isfinite(reference[k]) || reference[k] == 0.0) continue;
+    const double r = std::fabs(model[k] - reference[k]) / std::fabs(reference[k]);
+    d.max = d.count ? std::max(d.max, r) : r;
+    sum += r;
+    ++d.count;
+  }
+  d.mean = d.count ? sum / static_cast<double>(d.count) : kNaN;
+  if (!d.count) d.max = kNaN;
+  return d;
+}
+
+RowProfile rowAverage(const std::vector<double>& values, const std::vector<double>& se, std::size_t nx,
+                      std::size_t ny) {
+  if (values.size() != nx * ny || (!se.empty() && se.size() != values.size()))
+    throw std::invalid_argument("rowAverage: " + std::to_string(values.size()) + " values (" +
+                                std::to_string(se.size()) + " se) for a " + std::to_string(ny) + " x " +
+                                std::to_string(nx) + " map");
+  RowProfile p;
+  for (std::size_t j = 0; j < ny; ++j) {
+    double sum = 0.0, var = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::size_t k = j * nx + i;
+      if (!std::isfinite(values[k]) || (!se.empty() && !std::isfinite(se[k]))) continue;
+      sum += values[k];
+      if (!se.empty()) var += se[k] * se[k];
+      ++n;
+    }
+    const double count = static_cast<double>(n);
+    p.mean.push_back(n ? sum / count : kNaN);
+    if (!se.empty()) p.se.push_back(n ? std::sqrt(var) / count : kNaN);
+    p.count.push_back(n);
+  }
+  return p;
+}
+
+}  // namespace plot

@@ -1,0 +1,42 @@
+// A continuum solution set beside the DEM fields it models (issue 9, the continuum figure):
+// the continuum velocity resampled onto the DEM grid by bilinear interpolation between its
+// nodes (periodic in x, as the DEM boxes are), the relative difference of two speed maps
+// over a mask, |v_c - v_d| / |v_d|, and the x-average of a map as a profile in y.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "plot/streamlines.hpp"
+
+namespace plot {
+
+// The velocity of a field at the nodes xs x ys (row-major [ny, nx], x fastest), NaN where
+// the field is undefined: outside its node rows in y (x wraps when the field is periodic)
+// or next to a NaN node. speed = |(v_x, v_y)|.
+struct ResampledVelocity {
+  std::vector<double> v_x, v_y, speed;
+};
+ResampledVelocity resampleVelocity(const GriddedVelocity& field, const std::vector<double>& xs,
+                                   const std::vector<double>& ys);
+
+// Over the points with mask != 0 (empty mask = all) where both values are finite and the
+// reference is nonzero: max and mean of |model - reference| / |reference|.
+struct RelativeDifference {
+  double max = 0.0, mean = 0.0;  // NaN when count = 0
+  std::size_t count = 0;
+};
+// Throws std::invalid_argument if the sizes disagree.
+RelativeDifference relativeDifference(const std::vector<double>& model, const std::vector<double>& reference,
+                                      const std::vector<std::int64_t>& mask);
+
+// Row means of a [ny, nx] map over its finite values (NaN for a row with none), and the
+// standard error of each mean from per-point standard errors, sqrt(sum se^2) / n (points
+// taken as independent). se may be empty (then the returned se is empty).
+struct RowProfile {
+  std::vector<double> mean, se;
+  std::vector<std::size_t> count;
+};
+RowProfile rowAverage(const std::vector<double>& values, const std::vector<double>& se, std::size_t nx,
+                      std::size_t ny);
+
+}  // namespace plot
