@@ -123,13 +123,13 @@ all: $(ALL_OUTPUTS) fits continuum
 	@ls $(B)/figures 2>/dev/null | sed 's/^/   /' || true
 
 smoke:
-	$(MAKE) PROFILE=smoke all
+	$(MAKE) -j$(NPROC) PROFILE=smoke all
 
 # The README's test command: unit and integration tests, then the smoke pipeline end
 # to end, then every figure/table present and every manifest's hashes verified.
 test: $(BUILD_STAMP)
 	cd build && ctest --output-on-failure -j$(NPROC)
-	$(MAKE) PROFILE=smoke all
+	$(MAKE) -j$(NPROC) PROFILE=smoke all
 	bash tools/check-outputs.sh build/smoke
 
 help:
