@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scratch_dir.hpp"
+#include "small_bin.hpp"
 
 #include <filesystem>
 
@@ -15,16 +16,10 @@
 #include "io/h5_file.hpp"
 
 TEST(OfflineCoarseGraining, FramesGiveTheInSimulationSums) {
-  nlohmann::json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/bin.json");
-  j["particles"]["count"] = 300;
-  j["bin"]["width"] = 10.0;
-  j["bin"]["thickness"] = 6.0;
-  j["bin"]["outlet_width"] = 4.0;
-  j["run"]["steps"] = 8000;
-  j["run"]["sample_start_time"] = 0.05;  // samples at steps 500, 1000, ..., 8000: the frame steps
+  // samples at steps 500, 1000, ..., 8000: the frame steps
+  nlohmann::json j = smallBin(300, 8000, 0.05);
   j["run"]["sample_interval_steps"] = 500;
   j["run"]["frame_interval_steps"] = 500;
-  j["coarse_grain"]["y_max"] = 20.0;
   const std::string dir = scratch();
   const std::string config = dir + "/offline.json";
   std::ofstream(config) << j.dump(2);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scratch_dir.hpp"
+#include "small_bin.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -22,15 +23,8 @@ namespace {
 const std::string kSimulate = std::string(GR_BINARY_DIR) + "/bin/simulate";
 
 std::string tinyConfig() {
-  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/bin.json");
-  j["particles"]["count"] = 400;
-  j["bin"]["width"] = 10.0;
-  j["bin"]["thickness"] = 6.0;
-  j["bin"]["outlet_width"] = 4.0;
-  j["run"]["steps"] = 30000;
-  j["run"]["sample_start_time"] = 1.0;
+  json j = smallBin(400, 30000, 1.0);
   j["run"]["frame_interval_steps"] = 10000;
-  j["coarse_grain"]["y_max"] = 20.0;
   const std::string path = scratch() + "/resume.json";
   std::ofstream(path) << j.dump(2);
   return path;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scratch_dir.hpp"
+#include "small_bin.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,17 +20,7 @@ namespace {
 
 const std::string kSimulate = std::string(GR_BINARY_DIR) + "/bin/simulate";
 
-json tinyBin() {
-  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/bin.json");
-  j["particles"]["count"] = 300;
-  j["bin"]["width"] = 10.0;
-  j["bin"]["thickness"] = 6.0;
-  j["bin"]["outlet_width"] = 4.0;
-  j["run"]["steps"] = 4000;
-  j["run"]["sample_start_time"] = 0.2;
-  j["coarse_grain"]["y_max"] = 20.0;
-  return j;
-}
+json tinyBin() { return smallBin(300, 4000, 0.2); }
 
 std::string writeConfig(const json& j, const std::string& name) {
   const std::string path = scratch() + "/" + name;
