@@ -139,6 +139,13 @@ $(TABLE1) &: $(FITS) $(PUBLISHED) $(BUILD_STAMP)
 	  --latex $(TABLES)/phi_fit_parameters.tex --text $(TABLES)/phi_fit_parameters.txt
 table1: $(TABLE1)
 
+# Steadiness per case (DESIGN Sec. 4): drift of kinetic energy and mean speed across the window.
+STEADINESS := $(TABLES)/steadiness.tex $(TABLES)/steadiness.txt
+$(STEADINESS) &: $(BIN_FIELDS) $(INCLINE_FIELDS) $(BUILD_STAMP)
+	@mkdir -p $(TABLES)
+	$(PLOT_DATA) steadiness-table $(BIN_FIELDS) $(INCLINE_FIELDS) --latex $(TABLES)/steadiness.tex \
+	  --text $(TABLES)/steadiness.txt
+
 # ---------------------------------------------------------------- figures
 # gnuplot -e "term='pdf'|'png'; out=...; P=plots; FITS=fits; BIN=case; INCLINE=case" SCRIPT
 GNUPLOT_VARS = P='$(PLOTS)'; FITS='$(patsubst %/,%,$(dir $(FITS_BIN)))'; BIN='$(BIN_SHOWN)'; INCLINE='$(INCLINE_SHOWN)'; \
@@ -207,7 +214,7 @@ figures: $(FIGURE_FILES)
 # ---------------------------------------------------------------- the report
 # pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
 REPORT := $(REPORT_DIR)/report.pdf
-$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(VERIFY_TABLE) $(TABLE1) $(filter %.pdf,$(FIGURE_FILES))
+$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(filter %.pdf,$(FIGURE_FILES))
 	@mkdir -p $(REPORT_DIR)
 	cd $(REPORT_DIR) && for pass in 1 2; do \
 	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES): \
@@ -216,6 +223,6 @@ $(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(VERIFY_TABLE) $(TAB
 	mv $(REPORT_DIR)/report-build.pdf $@
 paper: $(REPORT)
 
-ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
+ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
 
 .PHONY: figures table1 paper verify
