@@ -64,10 +64,12 @@ runs_of = $(foreach S,$(2),$(B)/runs/$(1)/seed$(S).manifest.json)
 BIN_SEEDS := $(shell seq 1 $(BIN_RUNS))
 INCLINE_SEEDS := $(shell seq 1 $(INCLINE_RUNS))
 
+# RUN_SET (a profile's run-length overrides, from the file RUN_LENGTH) applies to
+# every member.
 define member_rule
-$(B)/runs/$(1)/seed$(2).manifest.json: $(3) | $(BUILD_STAMP)
+$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) | $(BUILD_STAMP)
 	@mkdir -p $$(@D)
-	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
+	$(LAUNCH) $(SIMULATE) --config $(3) $(4) $(RUN_SET) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
 endef
 $(foreach D,$(OUTLETS),$(foreach S,$(BIN_SEEDS),\
   $(eval $(call member_rule,bin_D$(D),$(S),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D)))))

@@ -488,7 +488,7 @@ Inputs readInputs(const io::CommandLine& cli) {
     for (const std::string& p : *list) {
       if (endsWith(p, ".manifest.json")) in.manifests.push_back(p);
     }
-  for (const std::string& opt : {"--fits-bin", "--fits-incline"})
+  for (const char* opt : {"--fits-bin", "--fits-incline"})
     if (endsWith(cli.get(opt), ".manifest.json")) in.manifests.push_back(cli.get(opt));
   in.fits_bin = readJsonFile(resolveJson(cli.get("--fits-bin")));
   in.fits_incline = readJsonFile(resolveJson(cli.get("--fits-incline")));

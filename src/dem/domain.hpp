@@ -17,7 +17,8 @@ struct Domain {
   // division. Equal to minimumImage except exactly at |d| = length/2.
   static double nearImage(double d, double length) {
     const double half = 0.5 * length;
-    return d > half ? d - length : (d < -half ? d + length : d);
+    // arithmetic, not branches: the hot pair loop stays branch-free
+    return d - length * (static_cast<double>(d > half) - static_cast<double>(d < -half));
   }
   Vec3 separation(Vec3 from, Vec3 to) const {
     return {minimumImage(to.x - from.x, x_length), to.y - from.y, minimumImage(to.z - from.z, z_length)};

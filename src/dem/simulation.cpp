@@ -190,7 +190,7 @@ void Simulation::rebuild() {
   const auto& nb = list_.neighbours();
   pair_damping_.resize(list_.pairCount());
   pair_touching_.assign(list_.pairCount(), 0);
-  neighbour_share_.resize(list_.pairCount());
+  neighbour_share_.assign(list_.pairCount(), NeighbourShare{});  // finite, for the branch-free gather
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p_.size(); ++i)
     for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
@@ -205,7 +205,7 @@ double Simulation::freeSurface() const {
 
 // Calls visit(Touch) for each pair owned by i that touches, then for the base.
 template <typename Visit>
-void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
+inline void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
   const Domain& d = spec_.domain;
   const double xi = p_.x[i], yi = p_.y[i], zi = p_.z[i];
   const double Ri = p_.radius[i];
@@ -234,7 +234,7 @@ void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
   }
 }
 
-PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
+inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
   const std::size_t j = static_cast<std::size_t>(c.j);
   const Vec3 rel = c.j >= 0 ? contactVelocity(p_.velocity(i), p_.velocity(j), p_.angularVelocity(i),
                                               p_.angularVelocity(j), p_.radius[i], c.R_j, c.n_ij)
@@ -243,25 +243,79 @@ PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
 }
 
 // Each pair once: i takes its force at once, j's share waits in the pair's slot.
+// Two passes per owner keep the hot loop free of unpredictable branches: a
+// branch-free distance test over all listed pairs that compacts the touching ones
+// (about a third of the list at skin 0.2), then the contact law on those alone.
 void Simulation::computePairForces() {
+  struct Hit {
+    double dx, dy, dz, r2;  // r_j - r_i in i's periodic frame, and its square
+    std::uint32_t slot;
+  };
   const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    // cleared for every owner, also one that has left since the build
-    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) pair_touching_[k] = 0;
-    if (!active_[i] || p_.fixed[i]) continue;
-    Vec3 f, t;
-    forEachContactOf(i, [&](const Touch& c) {
-      const PairForce pf = forceOn(i, c);
-      f += pf.force_on_i;
-      t += pf.torque_on_i;
-      if (c.slot >= 0) {
-        pair_touching_[c.slot] = 1;
-        neighbour_share_[c.slot] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
+  const double Lx = spec_.domain.x_length, Lz = spec_.domain.z_length;
+  const std::int32_t* nb = list_.neighbours().data();
+  const double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data(), *R = p_.radius.data();
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
+  const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  std::uint8_t* touching = pair_touching_.data();
+  NeighbourShare* share = neighbour_share_.data();
+  const double* gamma = pair_damping_.data();
+  const ContactCoefficients kc = coefficients_;
+#pragma omp parallel firstprivate(Lx, Lz, nb, x, y, z, R, vx, vy, vz, wx, wy, wz, touching, share, gamma, kc)
+  {
+    std::vector<Hit> hits;  // the touching slots of the current owner
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t b = list_.begin(i), e = list_.end(i);
+      // cleared for every owner, also one that has left since the build
+      for (std::size_t k = b; k < e; ++k) touching[k] = 0;
+      if (!active_[i] || p_.fixed[i]) continue;
+      const double xi = x[i], yi = y[i], zi = z[i], Ri = R[i];
+      if (hits.size() < e - b) hits.resize(e - b);
+      std::size_t nh = 0;
+      for (std::size_t k = b; k < e; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nb[k]);
+        const double dx = Domain::nearImage(x[j] - xi, Lx);
+        const double dy = y[j] - yi;
+        const double dz = Domain::nearImage(z[j] - zi, Lz);
+        const double rc = Ri + R[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        hits[nh] = Hit{dx, dy, dz, r2, static_cast<std::uint32_t>(k)};
+        nh += r2 < rc * rc ? 1 : 0;
       }
-    });
-    p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
-    p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
+      const Vec3 vi{vx[i], vy[i], vz[i]}, wi{wx[i], wy[i], wz[i]};
+      Vec3 f, t;
+      for (std::size_t h = 0; h < nh; ++h) {
+        const Hit& c = hits[h];
+        const std::size_t k = c.slot;
+        const std::size_t j = static_cast<std::size_t>(nb[k]);
+        const double inv_r = 1.0 / std::sqrt(c.r2);
+        const Vec3 n_ij{c.dx * inv_r, c.dy * inv_r, c.dz * inv_r};
+        const double Rj = R[j];
+        const Vec3 rel = contactVelocity(vi, {vx[j], vy[j], vz[j]}, wi, {wx[j], wy[j], wz[j]}, Ri, Rj, n_ij);
+        const PairForce pf = contactForce(kc, n_ij, Ri + Rj - c.r2 * inv_r, rel, Ri, Rj, gamma[k]);
+        f += pf.force_on_i;
+        t += pf.torque_on_i;
+        touching[k] = 1;
+        share[k] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
+      }
+      if (spec_.base && yi - spec_.base->height < Ri) {
+        const Vec3 ri{xi, yi, zi};
+        const Vec3 q = spec_.base->nearestSolidPoint(ri);
+        const Vec3 dq = q - ri;
+        const double r2 = dot(dq, dq);
+        if (r2 < Ri * Ri && r2 > 0.0) {
+          const double r = std::sqrt(r2);
+          const Vec3 n_iw = (1.0 / r) * dq;
+          const Vec3 rel = contactVelocity(vi, {}, wi, {}, Ri, 0.0, n_iw);
+          const PairForce pf = contactForce(kc, n_iw, Ri - r, rel, Ri, 0.0, normalDamping(kc, p_.inv_mass[i]));
+          f += pf.force_on_i;
+          t += pf.torque_on_i;
+        }
+      }
+      p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
+      p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
+    }
   }
 }
 
@@ -276,10 +330,11 @@ void Simulation::gatherForces(bool then_kick, double half_dt) {
     if (!active_[i] || p_.fixed[i]) continue;
     Vec3 f{p_.fx[i], p_.fy[i], p_.fz[i]}, t{p_.tx[i], p_.ty[i], p_.tz[i]};
     for (std::size_t m = list_.mirrorBegin(i); m < list_.mirrorEnd(i); ++m) {
+      // branch-free: a slot not touching holds a finite stale share times 0
       const auto k = static_cast<std::size_t>(slots[m]);
-      if (!pair_touching_[k]) continue;
-      f += neighbour_share_[k].force;
-      t += neighbour_share_[k].torque;
+      const double on = pair_touching_[k];
+      f += on * neighbour_share_[k].force;
+      t += on * neighbour_share_[k].torque;
     }
     p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
     p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;

@@ -114,8 +114,8 @@ class Simulation {
     double gamma_n;
   };
   template <typename Visit>
-  void forEachContactOf(std::size_t i, Visit&& visit) const;
-  PairForce forceOn(std::size_t i, const Touch& contact) const;
+  [[gnu::always_inline]] inline void forEachContactOf(std::size_t i, Visit&& visit) const;
+  [[gnu::always_inline]] inline PairForce forceOn(std::size_t i, const Touch& contact) const;
 
   SystemSpec spec_;
   ContactCoefficients coefficients_;

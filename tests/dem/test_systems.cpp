@@ -221,3 +221,60 @@ TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
     ASSERT_EQ(resumed.particles().wx[i], reference.particles().wx[i]) << i;
   }
 }
+
+// The engine's force pass (half list, compacted contacts, gathered shares) equals the
+// contact law summed over every pair by brute force, with periodic images and the base.
+TEST(Forces, EngineEqualsTheContactLawOverAllPairs) {
+  SystemSpec s;
+  s.domain = Domain{0.0, 6.0, 0.0, 6.0};
+  s.base = FlatBase{0.0, 3.0, 2.0};  // a slot outlet: edges and plane both touched
+  ParticleConfig pc;
+  pc.count = 200;
+  Particles p;
+  // spacing below one diameter: a dense, overlapping pack with many contacts
+  addRandomFill(p, FillRegion{s.domain, 0.0}, pc, 0.95, 3);
+  CounterRng rng(5, Stream::Reinsertion, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) (*v)[i] = 2.0 * rng.uniform() - 1.0;
+    p.y[i] = std::max(p.y[i], 0.2);  // some below a radius: base contacts
+  }
+  const Simulation sim(s, p);
+  const Particles& q = sim.particles();  // re-ordered by the engine: compare through ids
+  const ContactCoefficients k = makeCoefficients(s.contact);
+  std::size_t contacts = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    Vec3 f, t;
+    const Vec3 ri = q.position(i);
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (j == i) continue;
+      const Vec3 d = s.domain.separation(ri, q.position(j));
+      const double r = norm(d), overlap = q.radius[i] + q.radius[j] - r;
+      if (overlap <= 0.0) continue;
+      const Vec3 n = (1.0 / r) * d;
+      const Vec3 c = contactVelocity(q.velocity(i), q.velocity(j), q.angularVelocity(i), q.angularVelocity(j),
+                                     q.radius[i], q.radius[j], n);
+      const PairForce pf =
+          contactForce(k, n, overlap, c, q.radius[i], q.radius[j], normalDamping(k, q.inv_mass[i] + q.inv_mass[j]));
+      f += pf.force_on_i;
+      t += pf.torque_on_i;
+      ++contacts;
+    }
+    const Vec3 w = s.base->nearestSolidPoint(ri) - ri;
+    const double rw = norm(w);
+    if (rw < q.radius[i]) {
+      const Vec3 n = (1.0 / rw) * w;
+      const Vec3 c = contactVelocity(q.velocity(i), {}, q.angularVelocity(i), {}, q.radius[i], 0.0, n);
+      const PairForce pf = contactForce(k, n, q.radius[i] - rw, c, q.radius[i], 0.0, normalDamping(k, q.inv_mass[i]));
+      f += pf.force_on_i;
+      t += pf.torque_on_i;
+    }
+    const double scale = 1e-9 * (1.0 + norm(f));
+    EXPECT_NEAR(q.fx[i], f.x, scale) << i;
+    EXPECT_NEAR(q.fy[i], f.y, scale) << i;
+    EXPECT_NEAR(q.fz[i], f.z, scale) << i;
+    EXPECT_NEAR(q.tx[i], t.x, 1e-9 * (1.0 + norm(t))) << i;
+    EXPECT_NEAR(q.ty[i], t.y, 1e-9 * (1.0 + norm(t))) << i;
+    EXPECT_NEAR(q.tz[i], t.z, 1e-9 * (1.0 + norm(t))) << i;
+  }
+  EXPECT_GT(contacts, 2 * q.size());  // the test has teeth: many pairs touch
+}
