@@ -15,8 +15,9 @@ export OMP_NUM_THREADS=1
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$build/bench/lammps-input" --out-dir "$work" --steps "$steps" --cache "$build/bench" >/dev/null
 ours=$("$build/bench/engine-bench" --system bin --closed-base --steps "$steps" --threads 1 --cache "$build/bench" |
-       awk "/^threads 1/ {print \$9; exit}")
-echo "ours:   $ours particle-steps per CPU-second (closed-base bin, 1 thread, $steps steps)"
+       awk "/^threads 1/ {print \$6; exit}")
+# the engine's own time (engine-bench leaves the coarse-graining out of it: LAMMPS does none)
+echo "ours:   $ours particle-steps per second (closed-base bin, 1 thread, $steps steps, no coarse-graining)"
 
 lmp=$(command -v lmp || command -v lmp_serial || true)
 if [ -z "$lmp" ]; then

@@ -110,6 +110,24 @@ continuum::SolidFractionBranch fittedBranch(const json& params, const std::strin
   return {paramValue(params, "phi_m", where), paramValue(params, "r", where), paramValue(params, "s", where)};
 }
 
+// A fitted part of the law replaces the published one only when the law stays
+// admissible (continuum::validate): an unphysical fit (say s < 0 in phi = phi_m - r I^s,
+// from a noisy low-I branch) is reported in the sources and the published part kept,
+// so one bad fit does not stop the pipeline.
+void adoptIfAdmissible(continuum::ContinuumLaw* law, const continuum::ContinuumLaw& candidate, json* source,
+                       const std::string& part, const std::string& path) {
+  try {
+    continuum::validate(candidate);
+  } catch (const std::exception& e) {
+    (*source)[part] = "published (the fit in " + path + " was refused: " + e.what() + ")";
+    std::cerr << "continuum: warning: keeping the published " << part << " law; the fit in " << path
+              << " is not admissible: " << e.what() << "\n";
+    return;
+  }
+  *law = candidate;
+  (*source)[part] = path;
+}
+
 void applyFits(const std::string& path, Laws* laws) {
   const json j = json::parse(io::readText(path));
   const std::string family = j.value("family", "");
@@ -120,23 +138,27 @@ void applyFits(const std::string& path, Laws* laws) {
   continuum::ContinuumLaw& law = family == "bin" ? laws->bin : laws->incline;
   json& source = laws->sources[family];
   if (const json* p = usableParams(fits, "eta_hat")) {
-    law.viscosity = {paramValue(*p, "m", path + " eta_hat"), paramValue(*p, "n", path + " eta_hat")};
-    source["eta_hat"] = path;
+    continuum::ContinuumLaw candidate = law;
+    candidate.viscosity = {paramValue(*p, "m", path + " eta_hat"), paramValue(*p, "n", path + " eta_hat")};
+    adoptIfAdmissible(&law, candidate, &source, "eta_hat", path);
   }
+  continuum::ContinuumLaw candidate = law;
+  bool fitted_phi = false;
   if (family == "incline") {
     if (const json* p = usableParams(fits, "phi")) {
-      law.solid_fraction.low = law.solid_fraction.high = fittedBranch(*p, path + " phi");
-      source["phi"] = path;
+      candidate.solid_fraction.low = candidate.solid_fraction.high = fittedBranch(*p, path + " phi");
+      fitted_phi = true;
     }
   } else {
     const json* low = usableParams(fits, "phi_low_I");
     const json* high = usableParams(fits, "phi_high_I");
     if (low && high) {
-      law.solid_fraction.low = fittedBranch(*low, path + " phi_low_I");
-      law.solid_fraction.high = fittedBranch(*high, path + " phi_high_I");
-      source["phi"] = path;
+      candidate.solid_fraction.low = fittedBranch(*low, path + " phi_low_I");
+      candidate.solid_fraction.high = fittedBranch(*high, path + " phi_high_I");
+      fitted_phi = true;
     }
   }
+  if (fitted_phi) adoptIfAdmissible(&law, candidate, &source, "phi", path);
 }
 
 continuum::BinFlowSettings binSettings(const json& b, double outlet) {

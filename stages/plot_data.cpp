@@ -709,6 +709,15 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
+// The range part of a fit's filter description ("I > 0.02, se/|mu| < 0.2" gives
+// "$I > 0.02$"; "all I" gives "all $I$") in LaTeX.
+std::string latexRange(const std::string& description) {
+  std::string range = description.substr(0, description.find(", "));
+  if (range.rfind("all ", 0) == 0) return "all $" + range.substr(4) + "$";
+  range = replaceAll(replaceAll(range, "<=", "\\le"), ">=", "\\ge");
+  return "$" + range + "$";
+}
+
 // A LaTeX macro name from any key: letters kept, words capitalised, digits spelled.
 std::string macroName(const std::string& prefix, const std::string& key) {
   static const char* const kDigits[] = {"Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine"};
@@ -835,6 +844,12 @@ int macros(int argc, char** argv) {
     for (const auto& [name, fit] : all.items()) {
       const json used = at(fit, "n_used");
       command(macroName("rep", family + "." + name + ".nUsed"), used.is_number() ? used.dump() : "n/a");
+      // the fit's range and filter as the fit stage applied them, for the captions
+      const json description = at(fit, "filter.description");
+      command(macroName("rep", family + "." + name + ".range"),
+              description.is_string() ? latexRange(description.get<std::string>()) : "n/a");
+      command(macroName("rep", family + "." + name + ".maxRelativeSe"),
+              significant(numberOrNaN(at(fit, "filter.max_relative_se")), 3));
     }
   }
   const std::vector<Comparison> rows = compareAll(in);

@@ -20,6 +20,7 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   neighbours_.clear();
   mirror_offsets_.assign(n + 1, 0);
   mirror_slots_.clear();
+  mirror_positions_.clear();
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
   half_skin_sq_ = 0.25 * skin * skin;
   if (y_min > y_max) return;
@@ -111,8 +112,12 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   for (std::size_t j = 0; j < n; ++j) mirror_offsets_[j + 1] += mirror_offsets_[j];
   mirror_slots_.resize(neighbours_.size());
   std::vector<std::size_t> fill(mirror_offsets_.begin(), mirror_offsets_.end() - 1);
-  for (std::size_t k = 0; k < neighbours_.size(); ++k)
-    mirror_slots_[fill[static_cast<std::size_t>(neighbours_[k])]++] = static_cast<std::int32_t>(k);
+  mirror_positions_.resize(neighbours_.size());
+  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+    const std::size_t m = fill[static_cast<std::size_t>(neighbours_[k])]++;
+    mirror_slots_[m] = static_cast<std::int32_t>(k);
+    mirror_positions_[k] = static_cast<std::int32_t>(m);
+  }
 }
 
 bool NeighbourList::needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const {

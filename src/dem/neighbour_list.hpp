@@ -36,6 +36,9 @@ class NeighbourList {
   std::size_t mirrorBegin(std::size_t j) const { return mirror_offsets_[j]; }
   std::size_t mirrorEnd(std::size_t j) const { return mirror_offsets_[j + 1]; }
   const std::vector<std::int32_t>& mirrorSlots() const { return mirror_slots_; }
+  // The inverse: slot k is entry mirrorPositions()[k] of the mirror index, so a share
+  // written there is read back by j's gather in one sequential sweep.
+  const std::vector<std::int32_t>& mirrorPositions() const { return mirror_positions_; }
 
   // True once some particle has moved more than skin/2 since build().
   bool needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const;
@@ -50,6 +53,7 @@ class NeighbourList {
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> mirror_offsets_;
   std::vector<std::int32_t> mirror_slots_;
+  std::vector<std::int32_t> mirror_positions_;
   std::vector<double> x0_, y0_, z0_;  // positions at build time
   double half_skin_sq_ = 0.0;
   // cell list scratch

@@ -257,19 +257,21 @@ void Simulation::computePairForces() {
   const double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data(), *R = p_.radius.data();
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
   const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  const std::int32_t* mirror = list_.mirrorPositions().data();
   std::uint8_t* touching = pair_touching_.data();
   NeighbourShare* share = neighbour_share_.data();
   const double* gamma = pair_damping_.data();
   const ContactCoefficients kc = coefficients_;
-#pragma omp parallel firstprivate(Lx, Lz, nb, x, y, z, R, vx, vy, vz, wx, wy, wz, touching, share, gamma, kc)
+#pragma omp parallel firstprivate(Lx, Lz, nb, x, y, z, R, vx, vy, vz, wx, wy, wz, mirror, touching, share, gamma, kc)
   {
     std::vector<Hit> hits;  // the touching slots of the current owner
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t b = list_.begin(i), e = list_.end(i);
-      // cleared for every owner, also one that has left since the build
-      for (std::size_t k = b; k < e; ++k) touching[k] = 0;
-      if (!active_[i] || p_.fixed[i]) continue;
+      if (!active_[i] || p_.fixed[i]) {  // an owner that has left since the build
+        for (std::size_t k = b; k < e; ++k) touching[mirror[k]] = 0;
+        continue;
+      }
       const double xi = x[i], yi = y[i], zi = z[i], Ri = R[i];
       if (hits.size() < e - b) hits.resize(e - b);
       std::size_t nh = 0;
@@ -280,8 +282,10 @@ void Simulation::computePairForces() {
         const double dz = Domain::nearImage(z[j] - zi, Lz);
         const double rc = Ri + R[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
+        const bool hit = r2 < rc * rc;
+        touching[mirror[k]] = hit ? 1 : 0;
         hits[nh] = Hit{dx, dy, dz, r2, static_cast<std::uint32_t>(k)};
-        nh += r2 < rc * rc ? 1 : 0;
+        nh += hit ? 1 : 0;
       }
       const Vec3 vi{vx[i], vy[i], vz[i]}, wi{wx[i], wy[i], wz[i]};
       Vec3 f, t;
@@ -296,8 +300,7 @@ void Simulation::computePairForces() {
         const PairForce pf = contactForce(kc, n_ij, Ri + Rj - c.r2 * inv_r, rel, Ri, Rj, gamma[k]);
         f += pf.force_on_i;
         t += pf.torque_on_i;
-        touching[k] = 1;
-        share[k] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
+        share[mirror[k]] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
       }
       if (spec_.base && yi - spec_.base->height < Ri) {
         const Vec3 ri{xi, yi, zi};
@@ -324,17 +327,15 @@ void Simulation::computePairForces() {
 void Simulation::gatherForces(bool then_kick, double half_dt) {
   const std::size_t n = p_.size();
   const Vec3 g = spec_.gravity;
-  const auto& slots = list_.mirrorSlots();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i] || p_.fixed[i]) continue;
     Vec3 f{p_.fx[i], p_.fy[i], p_.fz[i]}, t{p_.tx[i], p_.ty[i], p_.tz[i]};
     for (std::size_t m = list_.mirrorBegin(i); m < list_.mirrorEnd(i); ++m) {
-      // branch-free: a slot not touching holds a finite stale share times 0
-      const auto k = static_cast<std::size_t>(slots[m]);
-      const double on = pair_touching_[k];
-      f += on * neighbour_share_[k].force;
-      t += on * neighbour_share_[k].torque;
+      // sequential and branch-free: a pair not in contact holds a finite stale share times 0
+      const double on = pair_touching_[m];
+      f += on * neighbour_share_[m].force;
+      t += on * neighbour_share_[m].torque;
     }
     p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
     p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;

@@ -123,8 +123,11 @@ class Simulation {
   std::vector<std::uint8_t> active_;
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
-  std::vector<std::uint8_t> pair_touching_;    // per slot: in contact this step
-  std::vector<NeighbourShare> neighbour_share_;  // per slot, valid where touching
+  // Per pair, in mirror order (entry m = mirrorPositions()[k] of slot k), so that
+  // j's gather reads its shares in one sequential sweep: in contact this step, and
+  // j's share (valid where in contact, finite everywhere).
+  std::vector<std::uint8_t> pair_touching_;
+  std::vector<NeighbourShare> neighbour_share_;
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;

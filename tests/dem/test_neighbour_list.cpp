@@ -55,6 +55,7 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
     for (std::size_t m = list.mirrorBegin(j); m < list.mirrorEnd(j); ++m) {
       const std::int32_t k = list.mirrorSlots()[m];
       EXPECT_EQ(list.neighbours()[k], static_cast<std::int32_t>(j));
+      EXPECT_EQ(list.mirrorPositions()[static_cast<std::size_t>(k)], static_cast<std::int32_t>(m));
       if (m > list.mirrorBegin(j)) {
         EXPECT_LT(list.mirrorSlots()[m - 1], k);
       }
