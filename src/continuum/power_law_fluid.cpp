@@ -1,5 +1,7 @@
 #include "continuum/power_law_fluid.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace continuum {
@@ -14,10 +16,22 @@ void require(bool ok, const std::string& field, double value, const std::string&
   throw std::invalid_argument(message.str());
 }
 
-void validateBranch(const SolidFractionBranch& b, const std::string& name) {
+// phi falls with I (r >= 0, s > 0), so its least value on a branch's range is at the
+// range's top. The continuum meets I up to O(1) near the outlet (the DEM's largest I in
+// the region of interest is ~0.2): a branch must keep phi a dense granular solid fraction
+// there, or the solver divides by a vanishing density (a fit of noisy data, r = 4.8 and
+// s = 2, gives phi < 0 at I = 0.36).
+constexpr double kLargestCheckedI = 1.0;
+constexpr double kLeastSolidFraction = 0.3;
+
+void validateBranch(const SolidFractionBranch& b, const std::string& name, double top_of_range) {
   require(b.phi_m > 0.0 && b.phi_m <= 1.0, name + ".phi_m", b.phi_m, "(0, 1]");
   require(b.r >= 0.0, name + ".r", b.r, "[0, inf)");
   require(b.s > 0.0, name + ".s", b.s, "(0, inf)");
+  const double least = b.phi_m - b.r * std::pow(top_of_range, b.s);
+  std::ostringstream at;
+  at << name << " phi(I = " << top_of_range << ")";
+  require(least >= kLeastSolidFraction, at.str(), least, "[0.3, 1]");
 }
 
 }  // namespace
@@ -29,8 +43,12 @@ void validate(const ContinuumLaw& law) {
   require(law.viscosity.m > 0.0, "viscosity.m", law.viscosity.m, "(0, inf)");
   // mu = I^(2-n)/m must increase with I, or tan(theta) fixes no I: 0 < n < 2.
   require(law.viscosity.n > 0.0 && law.viscosity.n < 2.0, "viscosity.n", law.viscosity.n, "(0, 2)");
-  validateBranch(law.solid_fraction.low, "solid_fraction.low");
-  validateBranch(law.solid_fraction.high, "solid_fraction.high");
+  const bool split = !(law.solid_fraction.low.phi_m == law.solid_fraction.high.phi_m &&
+                       law.solid_fraction.low.r == law.solid_fraction.high.r &&
+                       law.solid_fraction.low.s == law.solid_fraction.high.s);
+  validateBranch(law.solid_fraction.low, "solid_fraction.low",
+                 split ? std::min(law.solid_fraction.split, kLargestCheckedI) : kLargestCheckedI);
+  validateBranch(law.solid_fraction.high, "solid_fraction.high", kLargestCheckedI);
   require(law.solid_fraction.split >= 0.0, "solid_fraction.split", law.solid_fraction.split,
           "[0, inf)");
 }

@@ -222,16 +222,19 @@ inline void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
     visit(Touch{static_cast<long>(k), static_cast<long>(j), Vec3{dx * inv_r, dy * inv_r, dz * inv_r},
                 rc - r2 * inv_r, Vec3{xi + dx, yi + dy, zi + dz}, p_.radius[j], pair_damping_[k]});
   }
-  if (spec_.base && yi - spec_.base->height < Ri) {
-    const Vec3 ri{xi, yi, zi};
-    const Vec3 q = spec_.base->nearestSolidPoint(ri);
-    const Vec3 dq = q - ri;
-    const double r2 = dot(dq, dq);
-    if (r2 < Ri * Ri && r2 > 0.0) {
-      const double r = std::sqrt(r2);
-      visit(Touch{-1L, -1L, (1.0 / r) * dq, Ri - r, q, 0.0, normalDamping(coefficients_, p_.inv_mass[i])});
-    }
-  }
+  if (const std::optional<Touch> c = baseTouch(i)) visit(*c);
+}
+
+inline std::optional<Simulation::Touch> Simulation::baseTouch(std::size_t i) const {
+  const double Ri = p_.radius[i];
+  if (!spec_.base || p_.y[i] - spec_.base->height >= Ri) return std::nullopt;
+  const Vec3 ri = p_.position(i);
+  const Vec3 q = spec_.base->nearestSolidPoint(ri);
+  const Vec3 dq = q - ri;
+  const double r2 = dot(dq, dq);
+  if (r2 >= Ri * Ri || r2 <= 0.0) return std::nullopt;
+  const double r = std::sqrt(r2);
+  return Touch{-1L, -1L, (1.0 / r) * dq, Ri - r, q, 0.0, normalDamping(coefficients_, p_.inv_mass[i])};
 }
 
 inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
@@ -302,19 +305,10 @@ void Simulation::computePairForces() {
         t += pf.torque_on_i;
         share[mirror[k]] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
       }
-      if (spec_.base && yi - spec_.base->height < Ri) {
-        const Vec3 ri{xi, yi, zi};
-        const Vec3 q = spec_.base->nearestSolidPoint(ri);
-        const Vec3 dq = q - ri;
-        const double r2 = dot(dq, dq);
-        if (r2 < Ri * Ri && r2 > 0.0) {
-          const double r = std::sqrt(r2);
-          const Vec3 n_iw = (1.0 / r) * dq;
-          const Vec3 rel = contactVelocity(vi, {}, wi, {}, Ri, 0.0, n_iw);
-          const PairForce pf = contactForce(kc, n_iw, Ri - r, rel, Ri, 0.0, normalDamping(kc, p_.inv_mass[i]));
-          f += pf.force_on_i;
-          t += pf.torque_on_i;
-        }
+      if (const std::optional<Touch> c = baseTouch(i)) {
+        const PairForce pf = forceOn(i, *c);
+        f += pf.force_on_i;
+        t += pf.torque_on_i;
       }
       p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
       p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;

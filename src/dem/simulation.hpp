@@ -116,6 +116,8 @@ class Simulation {
   template <typename Visit>
   [[gnu::always_inline]] inline void forEachContactOf(std::size_t i, Visit&& visit) const;
   [[gnu::always_inline]] inline PairForce forceOn(std::size_t i, const Touch& contact) const;
+  // i's contact with the base, if it touches it (slot = j = -1).
+  [[gnu::always_inline]] inline std::optional<Touch> baseTouch(std::size_t i) const;
 
   SystemSpec spec_;
   ContactCoefficients coefficients_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "continuum/inclined_flow.hpp"
+#include "continuum/power_law_fluid.hpp"
 
 namespace continuum {
 namespace {
@@ -68,6 +69,27 @@ TEST(InclinedFlow, RejectsAnAngleOutsideTheRange) {
   bad.viscosity.n = 2.5;  // mu = I^(2-n)/m would fall with I
   s.angle_deg = 20.0;
   EXPECT_THROW(solveInclinedFlow(bad, s), std::invalid_argument);
+}
+
+TEST(ContinuumLaw, RefusesASolidFractionThatVanishesWhereTheSolverGoes) {
+  EXPECT_NO_THROW(validate(paperLaw()));
+  ContinuumLaw bad = paperLaw();
+  bad.solid_fraction.high = {0.6266, 4.78, 2.0};  // a noisy fit's branch: phi < 0 at I = 0.36
+  bad.solid_fraction.split = 0.03;
+  try {
+    validate(bad);
+    ADD_FAILURE() << "accepted a branch with phi(1) < 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("solid_fraction.high phi(I = 1)"), std::string::npos) << e.what();
+  }
+  // the low branch is checked only up to the split, where it applies
+  ContinuumLaw split = paperLaw();
+  split.solid_fraction.low = {0.644, 0.256, 0.481};  // Table 1, bin I <= 0.03: phi(1) = 0.388
+  split.solid_fraction.high = {0.662, 0.112, 0.169};
+  split.solid_fraction.split = 0.03;
+  EXPECT_NO_THROW(validate(split));
+  split.solid_fraction.low = {0.644, 20.0, 0.5};  // phi(0.03) = -2.8
+  EXPECT_THROW(validate(split), std::invalid_argument);
 }
 
 }  // namespace
