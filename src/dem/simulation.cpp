@@ -205,7 +205,7 @@ double Simulation::freeSurface() const {
 
 // Calls visit(Touch) for each pair owned by i that touches, then for the base.
 template <typename Visit>
-inline void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
+void Simulation::forEachContactOf(std::size_t i, Visit&& visit) const {
   const Domain& d = spec_.domain;
   const double xi = p_.x[i], yi = p_.y[i], zi = p_.z[i];
   const double Ri = p_.radius[i];
@@ -265,6 +265,7 @@ void Simulation::computePairForces() {
   NeighbourShare* share = neighbour_share_.data();
   const double* gamma = pair_damping_.data();
   const ContactCoefficients kc = coefficients_;
+  // firstprivate: each thread holds its own copies, not re-read through the shared frame
 #pragma omp parallel firstprivate(Lx, Lz, nb, x, y, z, R, vx, vy, vz, wx, wy, wz, mirror, touching, share, gamma, kc)
   {
     std::vector<Hit> hits;  // the touching slots of the current owner

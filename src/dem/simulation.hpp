@@ -113,8 +113,10 @@ class Simulation {
     double R_j;       // 0 for the base
     double gamma_n;
   };
+  // The diagnostics' view of the contacts (energies, contact lists); the force pass
+  // has its own branch-free loop.
   template <typename Visit>
-  [[gnu::always_inline]] inline void forEachContactOf(std::size_t i, Visit&& visit) const;
+  void forEachContactOf(std::size_t i, Visit&& visit) const;
   [[gnu::always_inline]] inline PairForce forceOn(std::size_t i, const Touch& contact) const;
   // i's contact with the base, if it touches it (slot = j = -1).
   [[gnu::always_inline]] inline std::optional<Touch> baseTouch(std::size_t i) const;
