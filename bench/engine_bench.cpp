@@ -90,7 +90,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
                 nt, load, rate, per_cpu_second, cpu, wall);
     if (nt != 1 && one_thread_rate > 0.0) std::printf("  scaling vs 1 thread: %.2fx\n", rate / one_thread_rate);
     auto share = [&](double seconds) { return 100.0 * seconds / engine; };
-    std::printf("  per step: neighbour %.1f us (%.1f%%), forces+gather+kick %.1f us (%.1f%%), kick+drift %.1f us"
+    std::printf("  per step: neighbour %.1f us (%.1f%%), forces+kick %.1f us (%.1f%%), kick+drift %.1f us"
                 " (%.1f%%), outlet %.1f us (%.1f%%)\n",
                 1e6 * (t.neighbour - before.neighbour) / steps, share(t.neighbour - before.neighbour),
                 1e6 * (t.forces - before.forces) / steps, share(t.forces - before.forces),
@@ -104,6 +104,13 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
                 rebuilds ? static_cast<double>(steps) / rebuilds : 0.0,
                 static_cast<double>(sim.contactCount()) / mobile,
                 static_cast<double>(sim.neighbourList().pairCount()) / mobile);
+    const dem::NeighbourList& list = sim.neighbourList();
+    std::size_t largest = 0;
+    for (std::size_t c = 0; c < list.chunkCount(); ++c)
+      largest = std::max(largest, list.chunkBegin(c + 1) - list.chunkBegin(c));
+    std::printf("  force chunks: %zu (mean %.0f particles, largest %zu): %zu tasks per parity to share among threads\n",
+                list.chunkCount(), static_cast<double>(sim.particles().size()) / list.chunkCount(), largest,
+                list.chunkCount() / 2);
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));
 }

@@ -18,12 +18,13 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   }
   offsets_.assign(n + 1, 0);
   neighbours_.clear();
-  mirror_offsets_.assign(n + 1, 0);
-  mirror_slots_.clear();
-  mirror_positions_.clear();
+  owners_.clear();
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
   half_skin_sq_ = 0.25 * skin * skin;
-  if (y_min > y_max) return;
+  if (y_min > y_max) {
+    buildChunks(p);
+    return;
+  }
 
   // Cells at least as wide as the largest cut-off, 2 R_max + skin.
   const double cut = 2.0 * r_max + skin;
@@ -97,27 +98,42 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts[i];
   neighbours_.resize(offsets_[n]);
+  owners_.resize(offsets_[n]);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!active[i] || p.fixed[i]) continue;
     std::size_t k = offsets_[i];
     visit(i, [&](std::int32_t j) { neighbours_[k++] = j; });
+    std::fill(owners_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
+              owners_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]), static_cast<std::int32_t>(i));
     // Ascending neighbour index: the summation order does not depend on cell layout.
     std::sort(neighbours_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
               neighbours_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]));
   }
 
-  // The mirror index, a counting sort of the slots by neighbour: ascending k per j.
-  for (const std::int32_t j : neighbours_) ++mirror_offsets_[static_cast<std::size_t>(j) + 1];
-  for (std::size_t j = 0; j < n; ++j) mirror_offsets_[j + 1] += mirror_offsets_[j];
-  mirror_slots_.resize(neighbours_.size());
-  std::vector<std::size_t> fill(mirror_offsets_.begin(), mirror_offsets_.end() - 1);
-  mirror_positions_.resize(neighbours_.size());
-  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
-    const std::size_t m = fill[static_cast<std::size_t>(neighbours_[k])]++;
-    mirror_slots_[m] = static_cast<std::int32_t>(k);
-    mirror_positions_[k] = static_cast<std::int32_t>(m);
+  buildChunks(p);
+}
+
+// Greedy, smallest chunks first: chunk c + 2 starts past the farthest mobile neighbour
+// of chunk c (and past chunk c + 1), so chunk c's writes stay in chunks c and c + 1.
+void NeighbourList::buildChunks(const Particles& p) {
+  const std::size_t n = p.size();
+  auto reach = [&](std::size_t lo, std::size_t hi) {  // farthest particle [lo, hi) writes to
+    std::size_t far = hi == lo ? lo : hi - 1;
+    for (std::size_t k = offsets_[lo]; k < offsets_[hi]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(neighbours_[k]);
+      if (!p.fixed[j]) far = std::max(far, j);  // fixed neighbours receive nothing
+    }
+    return far;
+  };
+  chunk_begin_.assign(1, 0);
+  if (n > 0) chunk_begin_.push_back(std::min(n, reach(0, 1) + 1));
+  while (chunk_begin_.back() < n) {
+    const std::size_t c = chunk_begin_.size() - 2;  // the chunk before the one being closed
+    const std::size_t next = std::max(chunk_begin_.back() + 1, reach(chunk_begin_[c], chunk_begin_[c + 1]) + 1);
+    chunk_begin_.push_back(std::min(n, next));
   }
+  while (chunk_begin_.size() < 3) chunk_begin_.push_back(n);
 }
 
 bool NeighbourList::needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const {

@@ -1,9 +1,16 @@
 // Half Verlet neighbour list built from a cell list (DESIGN Sec. 2, issue #7). Each
 // pair appears once, in the list of its "owner" i: the mobile member of lower index,
-// or the mobile member when the other is fixed. The force loop computes a pair once,
-// adds it to i at once and leaves j's share in the pair's slot k; j gathers its slots
-// (mirrorSlots) afterwards in ascending k. Both sums run in a fixed order: no atomics,
-// bitwise the same for any thread count.
+// or the mobile member when the other is fixed. The force loop computes a pair once
+// and adds it to both spheres at once.
+//
+// The owners are cut into chunks, contiguous index ranges, such that every mobile
+// neighbour of an owner in chunk c lies in chunk c or c + 1. Owners of even chunks then
+// never write to the same sphere as each other, nor do those of odd chunks: the force
+// loop runs the even chunks in parallel, then the odd ones, with no atomics, and each
+// sphere's sum runs in an order fixed by the chunks alone, bitwise the same for any
+// thread count. The chunks follow from the list itself (no assumption on the
+// spatial order), about one layer of particles each when the particles are sorted
+// by height.
 //
 // A pair (i, j) is listed when |r_ij| < R_i + R_j + skin. The list stays valid while no
 // particle has moved more than skin/2 since it was built.
@@ -29,16 +36,15 @@ class NeighbourList {
   std::size_t begin(std::size_t i) const { return offsets_[i]; }
   std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
   const std::vector<std::int32_t>& neighbours() const { return neighbours_; }
+  // owners()[k] = i for k in [begin(i), end(i)): a loop may run over the slots of many
+  // owners at once, with no inner loop of a few iterations to mispredict.
+  const std::vector<std::int32_t>& owners() const { return owners_; }
   std::size_t pairCount() const { return neighbours_.size(); }
 
-  // Slots mirrorSlots()[m], m in [mirrorBegin(j), mirrorEnd(j)), are the pairs in which
-  // j is the neighbour, in ascending k.
-  std::size_t mirrorBegin(std::size_t j) const { return mirror_offsets_[j]; }
-  std::size_t mirrorEnd(std::size_t j) const { return mirror_offsets_[j + 1]; }
-  const std::vector<std::int32_t>& mirrorSlots() const { return mirror_slots_; }
-  // The inverse: slot k is entry mirrorPositions()[k] of the mirror index, so a share
-  // written there is read back by j's gather in one sequential sweep.
-  const std::vector<std::int32_t>& mirrorPositions() const { return mirror_positions_; }
+  // Chunk c holds the particles [chunkBegin(c), chunkBegin(c + 1)); there are at least
+  // two (some may be empty) and they cover all particles.
+  std::size_t chunkCount() const { return chunk_begin_.size() - 1; }
+  std::size_t chunkBegin(std::size_t c) const { return chunk_begin_[c]; }
 
   // True once some particle has moved more than skin/2 since build().
   bool needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const;
@@ -49,11 +55,12 @@ class NeighbourList {
   }
 
  private:
+  void buildChunks(const Particles& p);
+
   std::vector<std::size_t> offsets_;
   std::vector<std::int32_t> neighbours_;
-  std::vector<std::size_t> mirror_offsets_;
-  std::vector<std::int32_t> mirror_slots_;
-  std::vector<std::int32_t> mirror_positions_;
+  std::vector<std::int32_t> owners_;
+  std::vector<std::size_t> chunk_begin_;
   std::vector<double> x0_, y0_, z0_;  // positions at build time
   double half_skin_sq_ = 0.0;
   // cell list scratch

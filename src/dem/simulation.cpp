@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -59,10 +60,7 @@ void Simulation::initialise(bool compute_forces) {
     spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
   coefficients_ = makeCoefficients(spec_.contact);
   rebuild();
-  if (compute_forces) {
-    computePairForces();
-    gatherForces(/*then_kick=*/false, 0.0);
-  }
+  if (compute_forces) computeForces(/*then_kick=*/false, 0.0);
 }
 
 SimulationState Simulation::state() const {
@@ -93,35 +91,37 @@ void Simulation::step() {
   }
   {
     ScopedTimer t(timers_.forces);
-    computePairForces();
-    gatherForces(/*then_kick=*/true, half_dt);
+    computeForces(/*then_kick=*/true, half_dt);
   }
   ++steps_;
   time_ = steps_ * spec_.dt;
 }
 
 Simulation::DriftSummary Simulation::kickAndDrift(double half_dt) {
-  const std::size_t n = p_.size();
   const Vec3 g = spec_.gravity;
   const double dt = spec_.dt;
   bool expired = false;
   double lowest = 1e300;
-#pragma omp parallel for schedule(static) reduction(|| : expired) reduction(min : lowest)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active_[i] || p_.fixed[i]) continue;
-    const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
-    // gravity enters as an acceleration so it is exact for any mass
-    p_.vx[i] += a * p_.fx[i] + half_dt * g.x;
-    p_.vy[i] += a * p_.fy[i] + half_dt * g.y;
-    p_.vz[i] += a * p_.fz[i] + half_dt * g.z;
-    p_.wx[i] += b * p_.tx[i];
-    p_.wy[i] += b * p_.ty[i];
-    p_.wz[i] += b * p_.tz[i];
-    p_.x[i] += dt * p_.vx[i];
-    p_.y[i] += dt * p_.vy[i];
-    p_.z[i] += dt * p_.vz[i];
-    if (list_.movedTooFar(i, p_.x[i], p_.y[i], p_.z[i])) expired = true;
-    lowest = std::min(lowest, p_.y[i]);
+#pragma omp parallel reduction(|| : expired) reduction(min : lowest)
+  {
+    // the particles of this thread's chunks, as in the force pass: they stay in its cache
+    const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = list_.chunkBegin(mine.first); i < list_.chunkBegin(mine.last); ++i) {
+      if (!active_[i] || p_.fixed[i]) continue;
+      const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
+      // gravity enters as an acceleration so it is exact for any mass
+      p_.vx[i] += a * p_.fx[i] + half_dt * g.x;
+      p_.vy[i] += a * p_.fy[i] + half_dt * g.y;
+      p_.vz[i] += a * p_.fz[i] + half_dt * g.z;
+      p_.wx[i] += b * p_.tx[i];
+      p_.wy[i] += b * p_.ty[i];
+      p_.wz[i] += b * p_.tz[i];
+      p_.x[i] += dt * p_.vx[i];
+      p_.y[i] += dt * p_.vy[i];
+      p_.z[i] += dt * p_.vz[i];
+      if (list_.movedTooFar(i, p_.x[i], p_.y[i], p_.z[i])) expired = true;
+      lowest = std::min(lowest, p_.y[i]);
+    }
   }
   return DriftSummary{expired, lowest};
 }
@@ -189,12 +189,15 @@ void Simulation::rebuild() {
   // gamma_n depends on the pair only: once per build, not once per step
   const auto& nb = list_.neighbours();
   pair_damping_.resize(list_.pairCount());
-  pair_touching_.assign(list_.pairCount(), 0);
-  neighbour_share_.assign(list_.pairCount(), NeighbourShare{});  // finite, for the branch-free gather
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p_.size(); ++i)
     for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
       pair_damping_[k] = normalDamping(coefficients_, p_.inv_mass[i] + p_.inv_mass[static_cast<std::size_t>(nb[k])]);
+  chunk_cost_.assign(list_.chunkCount() + 1, 0);  // prefix sums, for threadChunks()
+  for (std::size_t c = 0; c < list_.chunkCount(); ++c) {
+    const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
+    chunk_cost_[c + 1] = chunk_cost_[c] + (e - b) + (list_.begin(e) - list_.begin(b));
+  }
   steps_since_build_ = 0;
   ++rebuilds_;
 }
@@ -245,104 +248,138 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
   return contactForce(coefficients_, c.n_ij, c.overlap, rel, p_.radius[i], c.R_j, c.gamma_n);
 }
 
-// Each pair once: i takes its force at once, j's share waits in the pair's slot.
-// Two passes per owner keep the hot loop free of unpredictable branches: a
+// Each pair once, added to both spheres at once. The chunks of the list (see
+// NeighbourList) make this safe without atomics: the even chunks run in parallel,
+// then the odd ones. Two passes keep the hot loop free of unpredictable branches: a
 // branch-free distance test over all listed pairs that compacts the touching ones
 // (about a third of the list at skin 0.2), then the contact law on those alone.
-void Simulation::computePairForces() {
+//
+// A sphere's sum is complete once its own chunk and the one before have run: the
+// task of odd chunk c then gives the second half kick to chunks c and c + 1 (and
+// chunk 1's task to chunk 0), which no task still running reads.
+void Simulation::computeForces(bool then_kick, double half_dt) {
   struct Hit {
     double dx, dy, dz, r2;  // r_j - r_i in i's periodic frame, and its square
     std::uint32_t slot;
   };
-  const std::size_t n = p_.size();
+  const std::size_t chunks = list_.chunkCount();
   const double Lx = spec_.domain.x_length, Lz = spec_.domain.z_length;
   const std::int32_t* nb = list_.neighbours().data();
+  const std::int32_t* own = list_.owners().data();
   const double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data(), *R = p_.radius.data();
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
   const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
-  const std::int32_t* mirror = list_.mirrorPositions().data();
-  std::uint8_t* touching = pair_touching_.data();
-  NeighbourShare* share = neighbour_share_.data();
+  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
+  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  const std::uint8_t* fixed = p_.fixed.data();
+  const std::uint8_t* active = active_.data();
   const double* gamma = pair_damping_.data();
   const ContactCoefficients kc = coefficients_;
-  // firstprivate: each thread holds its own copies, not re-read through the shared frame
-#pragma omp parallel firstprivate(Lx, Lz, nb, x, y, z, R, vx, vy, vz, wx, wy, wz, mirror, touching, share, gamma, kc)
-  {
-    std::vector<Hit> hits;  // the touching slots of the current owner
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t b = list_.begin(i), e = list_.end(i);
-      if (!active_[i] || p_.fixed[i]) {  // an owner that has left since the build
-        for (std::size_t k = b; k < e; ++k) touching[mirror[k]] = 0;
-        continue;
-      }
-      const double xi = x[i], yi = y[i], zi = z[i], Ri = R[i];
+
+  auto clear = [&](std::size_t c) {
+    for (std::size_t i = list_.chunkBegin(c); i < list_.chunkBegin(c + 1); ++i)
+      fx[i] = fy[i] = fz[i] = tx[i] = ty[i] = tz[i] = 0.0;
+  };
+  // The owners of chunk c, a block of kBlock at a time. Each of the two loops runs
+  // flat over the block's slots (then its contacts), not per owner: an inner loop of
+  // one or two contacts would end in a mispredicted branch per owner, and the core
+  // could not overlap the long dependent chain of one contact law with the next.
+  auto owners = [&](std::size_t c, std::vector<Hit>& hits) {
+    constexpr std::size_t kBlock = 64;
+    for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kBlock) {
+      const std::size_t i1 = std::min(i0 + kBlock, list_.chunkBegin(c + 1));
+      // Branch-free distance test over the listed pairs, compacting the touching ones.
+      // Fixed owners own no slot; an owner that has left (parked far below) touches nothing.
+      const std::size_t b = list_.begin(i0), e = list_.begin(i1);
       if (hits.size() < e - b) hits.resize(e - b);
       std::size_t nh = 0;
       for (std::size_t k = b; k < e; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nb[k]);
-        const double dx = Domain::nearImage(x[j] - xi, Lx);
-        const double dy = y[j] - yi;
-        const double dz = Domain::nearImage(z[j] - zi, Lz);
-        const double rc = Ri + R[j];
+        const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
+        const double dx = Domain::nearImage(x[j] - x[i], Lx);
+        const double dy = y[j] - y[i];
+        const double dz = Domain::nearImage(z[j] - z[i], Lz);
+        const double rc = R[i] + R[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const bool hit = r2 < rc * rc;
-        touching[mirror[k]] = hit ? 1 : 0;
         hits[nh] = Hit{dx, dy, dz, r2, static_cast<std::uint32_t>(k)};
-        nh += hit ? 1 : 0;
+        nh += r2 < rc * rc ? 1 : 0;
       }
-      const Vec3 vi{vx[i], vy[i], vz[i]}, wi{wx[i], wy[i], wz[i]};
-      Vec3 f, t;
+      // The contact law on each touching pair, added to both spheres.
       for (std::size_t h = 0; h < nh; ++h) {
-        const Hit& c = hits[h];
-        const std::size_t k = c.slot;
-        const std::size_t j = static_cast<std::size_t>(nb[k]);
-        const double inv_r = 1.0 / std::sqrt(c.r2);
-        const Vec3 n_ij{c.dx * inv_r, c.dy * inv_r, c.dz * inv_r};
-        const double Rj = R[j];
-        const Vec3 rel = contactVelocity(vi, {vx[j], vy[j], vz[j]}, wi, {wx[j], wy[j], wz[j]}, Ri, Rj, n_ij);
-        const PairForce pf = contactForce(kc, n_ij, Ri + Rj - c.r2 * inv_r, rel, Ri, Rj, gamma[k]);
-        f += pf.force_on_i;
-        t += pf.torque_on_i;
-        share[mirror[k]] = NeighbourShare{-pf.force_on_i, pf.torque_on_j};
+        const Hit& hit = hits[h];
+        const std::size_t k = hit.slot;
+        const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
+        const double inv_r = 1.0 / std::sqrt(hit.r2);
+        const Vec3 n_ij{hit.dx * inv_r, hit.dy * inv_r, hit.dz * inv_r};
+        const double Ri = R[i], Rj = R[j];
+        const Vec3 rel = contactVelocity({vx[i], vy[i], vz[i]}, {vx[j], vy[j], vz[j]}, {wx[i], wy[i], wz[i]},
+                                         {wx[j], wy[j], wz[j]}, Ri, Rj, n_ij);
+        const PairForce pf = contactForce(kc, n_ij, Ri + Rj - hit.r2 * inv_r, rel, Ri, Rj, gamma[k]);
+        fx[i] += pf.force_on_i.x; fy[i] += pf.force_on_i.y; fz[i] += pf.force_on_i.z;
+        tx[i] += pf.torque_on_i.x; ty[i] += pf.torque_on_i.y; tz[i] += pf.torque_on_i.z;
+        if (fixed[j]) continue;  // the base holds still: predictable, only the lowest layer has these
+        fx[j] -= pf.force_on_i.x; fy[j] -= pf.force_on_i.y; fz[j] -= pf.force_on_i.z;
+        tx[j] += pf.torque_on_j.x; ty[j] += pf.torque_on_j.y; tz[j] += pf.torque_on_j.z;
       }
-      if (const std::optional<Touch> c = baseTouch(i)) {
-        const PairForce pf = forceOn(i, *c);
-        f += pf.force_on_i;
-        t += pf.torque_on_i;
+      if (!spec_.base) continue;
+      for (std::size_t i = i0; i < i1; ++i) {
+        if (!active[i] || fixed[i]) continue;
+        if (const std::optional<Touch> t = baseTouch(i)) {
+          const PairForce pf = forceOn(i, *t);
+          fx[i] += pf.force_on_i.x; fy[i] += pf.force_on_i.y; fz[i] += pf.force_on_i.z;
+          tx[i] += pf.torque_on_i.x; ty[i] += pf.torque_on_i.y; tz[i] += pf.torque_on_i.z;
+        }
       }
-      p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
-      p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
+    }
+  };
+  auto kick = [&](std::size_t c) {
+    const Vec3 g = spec_.gravity;
+    for (std::size_t i = list_.chunkBegin(c); i < list_.chunkBegin(c + 1); ++i) {
+      if (!active[i] || fixed[i]) continue;
+      const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
+      p_.vx[i] += a * fx[i] + half_dt * g.x;
+      p_.vy[i] += a * fy[i] + half_dt * g.y;
+      p_.vz[i] += a * fz[i] + half_dt * g.z;
+      p_.wx[i] += b * tx[i];
+      p_.wy[i] += b * ty[i];
+      p_.wz[i] += b * tz[i];
+    }
+  };
+
+  // Chunks of one parity touch disjoint spheres, so which thread runs each changes
+  // nothing in the result; each thread keeps the same run of chunks (threadChunks) in
+  // both phases and in the drift, so its particles stay in its own cache.
+#pragma omp parallel
+  {
+    std::vector<Hit> hits;  // the touching slots of the current block of owners
+    const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t c = mine.first + mine.first % 2; c < mine.last; c += 2) {
+      clear(c);  // and the odd chunk after it, which only this one writes to in this phase
+      if (c + 1 < chunks) clear(c + 1);
+      owners(c, hits);
+    }
+#pragma omp barrier
+    for (std::size_t c = mine.first + 1 - mine.first % 2; c < mine.last; c += 2) {
+      owners(c, hits);
+      if (!then_kick) continue;
+      if (c == 1) kick(0);
+      kick(c);
+      if (c + 1 < chunks) kick(c + 1);
     }
   }
 }
 
-// Adds to each particle its share of the pairs it does not own, in ascending slot
-// order, then (in the same pass) the second half kick.
-void Simulation::gatherForces(bool then_kick, double half_dt) {
-  const std::size_t n = p_.size();
-  const Vec3 g = spec_.gravity;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active_[i] || p_.fixed[i]) continue;
-    Vec3 f{p_.fx[i], p_.fy[i], p_.fz[i]}, t{p_.tx[i], p_.ty[i], p_.tz[i]};
-    for (std::size_t m = list_.mirrorBegin(i); m < list_.mirrorEnd(i); ++m) {
-      // sequential and branch-free: a pair not in contact holds a finite stale share times 0
-      const double on = pair_touching_[m];
-      f += on * neighbour_share_[m].force;
-      t += on * neighbour_share_[m].torque;
-    }
-    p_.fx[i] = f.x; p_.fy[i] = f.y; p_.fz[i] = f.z;
-    p_.tx[i] = t.x; p_.ty[i] = t.y; p_.tz[i] = t.z;
-    if (!then_kick) continue;
-    const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
-    p_.vx[i] += a * f.x + half_dt * g.x;
-    p_.vy[i] += a * f.y + half_dt * g.y;
-    p_.vz[i] += a * f.z + half_dt * g.z;
-    p_.wx[i] += b * t.x;
-    p_.wy[i] += b * t.y;
-    p_.wz[i] += b * t.z;
-  }
+// Thread t of nt takes a contiguous run of chunks of about equal cost (listed pairs
+// plus particles, counted at the build).
+Simulation::ChunkRange Simulation::threadChunks(int t, int nt) const {
+  const std::size_t chunks = list_.chunkCount();
+  const double total = static_cast<double>(chunk_cost_.back());
+  auto boundary = [&](int k) -> std::size_t {
+    if (k >= nt) return chunks;
+    const double target = total * k / nt;
+    return static_cast<std::size_t>(std::lower_bound(chunk_cost_.begin(), chunk_cost_.end() - 1, target) -
+                                    chunk_cost_.begin());
+  };
+  return ChunkRange{boundary(t), boundary(t + 1)};
 }
 
 double Simulation::kineticEnergy() const {

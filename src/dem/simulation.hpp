@@ -3,8 +3,8 @@
 //   r += dt v                               drift             }
 //   outlet, re-insertion, neighbour list    bookkeeping
 //   f, T = forces(r, v, w)                  contact law + walls + gravity: each pair once
-//   v += (dt/2) f/m,  w += (dt/2) T/I       second half kick, in the pass that gathers
-//                                           each particle's share of its pairs
+//   v += (dt/2) f/m,  w += (dt/2) T/I       second half kick, in the force pass as soon
+//                                           as a sphere's sum is complete
 // The damping forces use the half-step velocities, as is usual for DEM.
 #pragma once
 #include <cstdint>
@@ -36,8 +36,8 @@ struct SystemSpec {
 };
 
 // Wall-clock seconds per phase of the loop, for the manifest and the benchmark.
-// integrate: first half kick and drift; forces: pairs, walls, the gather and the
-// second half kick fused with it.
+// integrate: first half kick and drift; forces: pairs, walls and the second half
+// kick fused with them.
 struct PhaseTimers {
   double neighbour = 0.0, forces = 0.0, integrate = 0.0, outlet = 0.0;
 };
@@ -94,13 +94,13 @@ class Simulation {
     bool list_expired = false;
     double lowest_y = 0.0;
   };
-  // j's share of a pair, left in the pair's slot for j's gather.
-  struct NeighbourShare {
-    Vec3 force, torque;
+  struct ChunkRange {
+    std::size_t first, last;  // chunks [first, last) of the list
   };
+  ChunkRange threadChunks(int thread, int threads) const;
   DriftSummary kickAndDrift(double half_dt);
-  void computePairForces();
-  void gatherForces(bool then_kick, double half_dt);
+  // Pairs and walls, then (then_kick) the second half kick.
+  void computeForces(bool then_kick, double half_dt);
   void handleOutlet();
   void rebuild();
   void initialise(bool compute_forces);
@@ -127,11 +127,7 @@ class Simulation {
   std::vector<std::uint8_t> active_;
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
-  // Per pair, in mirror order (entry m = mirrorPositions()[k] of slot k), so that
-  // j's gather reads its shares in one sequential sweep: in contact this step, and
-  // j's share (valid where in contact, finite everywhere).
-  std::vector<std::uint8_t> pair_touching_;
-  std::vector<NeighbourShare> neighbour_share_;
+  std::vector<std::size_t> chunk_cost_;         // prefix sums of each chunk's work
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;
