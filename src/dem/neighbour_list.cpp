@@ -37,13 +37,18 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
                                 std::to_string(cut) + " in x and z");
   const std::size_t ncells = static_cast<std::size_t>(ncx) * ncy * ncz;
 
+  std::vector<double> xw(n), zw(n);  // wrapped into the box: cells and images use these
+  for (std::size_t i = 0; i < n; ++i) {
+    xw[i] = domain.wrapX(p.x[i]);
+    zw[i] = domain.wrapZ(p.z[i]);
+  }
   // Counting sort of the particles into cells (ascending index within a cell).
   particle_cell_.assign(n, -1);
   cell_start_.assign(ncells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!active[i]) continue;
-    int cx = static_cast<int>(std::floor((domain.wrapX(p.x[i]) - domain.x_lo) / hx));
-    int cz = static_cast<int>(std::floor((domain.wrapZ(p.z[i]) - domain.z_lo) / hz));
+    int cx = static_cast<int>(std::floor((xw[i] - domain.x_lo) / hx));
+    int cz = static_cast<int>(std::floor((zw[i] - domain.z_lo) / hz));
     int cy = static_cast<int>(std::floor((p.y[i] - y_min) / hy));
     cx = std::clamp(cx, 0, ncx - 1);
     cz = std::clamp(cz, 0, ncz - 1);
@@ -60,55 +65,92 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
       if (particle_cell_[i] >= 0) cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::int32_t>(i);
   }
 
-  // Two passes over the 27 neighbouring cells: count, then fill, so the list is one
-  // contiguous array in a fixed order whatever the thread count.
-  auto visit = [&](std::size_t i, auto&& emit) {
-    const int c = particle_cell_[i];
-    const int cx = c % ncx, cz = (c / ncx) % ncz, cy = c / (ncx * ncz);
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int yy = cy + dy;
-      if (yy < 0 || yy >= ncy) continue;
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int zz = (cz + dz + ncz) % ncz;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xx = (cx + dx + ncx) % ncx;
-          const int cell = (yy * ncz + zz) * ncx + xx;
-          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-            const std::int32_t j = cell_particles_[k];
-            // owned by i: j of higher index, or fixed (i itself is mobile)
-            if (static_cast<std::size_t>(j) <= i && !p.fixed[j]) continue;
-            const double ddx = Domain::minimumImage(p.x[j] - p.x[i], domain.x_length);
-            const double ddy = p.y[j] - p.y[i];
-            const double ddz = Domain::minimumImage(p.z[j] - p.z[i], domain.z_length);
-            const double rc = p.radius[i] + p.radius[j] + skin;
-            if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) emit(j);
+  // Per cell, the particles of its 27 neighbouring cells are copied once into a
+  // candidate buffer, shifted to the periodic image next to the cell, and each
+  // particle of the cell then tests them all in one flat, branch-free loop (a loop per
+  // neighbouring cell would end in a mispredicted branch every two or three
+  // particles). Its neighbours go to a scratch row of `row` slots (a dense packing
+  // has about 6 owned pairs within the cut-off); if one has more, the search runs
+  // again with longer rows.
+  std::vector<std::size_t> counts(n, 0);
+  std::size_t row = 32, longest = 0;
+  for (;;) {
+    const std::size_t stride = row + 1;  // one spare slot for the writes of candidates that miss
+    row_scratch_.resize(n * stride);
+    longest = 0;
+#pragma omp parallel reduction(max : longest)
+    {
+      struct Candidate {
+        double x, y, z, reach;  // image position, R_j + skin
+        std::int32_t j;
+        std::int32_t always;  // fixed: owned by any mobile neighbour, whatever the index
+      };
+      std::vector<Candidate> cand;
+#pragma omp for schedule(static)
+      for (std::size_t c = 0; c < ncells; ++c) {
+        if (cell_start_[c] == cell_start_[c + 1]) continue;
+        const int cx = static_cast<int>(c % ncx), cz = static_cast<int>((c / ncx) % ncz),
+                  cy = static_cast<int>(c / (static_cast<std::size_t>(ncx) * ncz));
+        cand.clear();
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int yy = cy + dy;
+          if (yy < 0 || yy >= ncy) continue;
+          for (int dz = -1; dz <= 1; ++dz) {
+            int zz = cz + dz;
+            const double sz = zz < 0 ? -domain.z_length : zz >= ncz ? domain.z_length : 0.0;
+            zz = (zz + ncz) % ncz;
+            for (int dx = -1; dx <= 1; ++dx) {
+              int xx = cx + dx;
+              const double sx = xx < 0 ? -domain.x_length : xx >= ncx ? domain.x_length : 0.0;
+              xx = (xx + ncx) % ncx;
+              const int cell = (yy * ncz + zz) * ncx + xx;
+              for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+                const std::int32_t j = cell_particles_[k];
+                cand.push_back(Candidate{xw[j] + sx, p.y[j], zw[j] + sz, p.radius[j] + skin, j, p.fixed[j] ? 1 : 0});
+              }
+            }
           }
+        }
+        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const std::size_t i = static_cast<std::size_t>(cell_particles_[k]);
+          if (p.fixed[i]) continue;  // fixed particles own no pair
+          const double xi = xw[i], yi = p.y[i], zi = zw[i], Ri = p.radius[i];
+          std::int32_t* out = row_scratch_.data() + i * stride;
+          std::size_t count = 0;
+          for (const Candidate& q : cand) {
+            const double ddx = q.x - xi, ddy = q.y - yi, ddz = q.z - zi;
+            const double rc = Ri + q.reach;
+            // owned by i: j of higher index, or fixed (i itself is mobile)
+            const bool owned = (q.j > static_cast<std::int32_t>(i)) | (q.always != 0);
+            const bool near = ddx * ddx + ddy * ddy + ddz * ddz < rc * rc;
+            out[std::min(count, row)] = q.j;
+            count += (owned & near) ? 1 : 0;
+          }
+          counts[i] = count;
+          longest = std::max(longest, count);
         }
       }
     }
-  };
-
-  std::vector<std::size_t> counts(n, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i] || p.fixed[i]) continue;
-    std::size_t count = 0;
-    visit(i, [&](std::int32_t) { ++count; });
-    counts[i] = count;
+    if (longest <= row) break;
+    row = longest;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts[i];
   neighbours_.resize(offsets_[n]);
   owners_.resize(offsets_[n]);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i] || p.fixed[i]) continue;
-    std::size_t k = offsets_[i];
-    visit(i, [&](std::int32_t j) { neighbours_[k++] = j; });
-    std::fill(owners_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
-              owners_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]), static_cast<std::int32_t>(i));
-    // Ascending neighbour index: the summation order does not depend on cell layout.
-    std::sort(neighbours_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
-              neighbours_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]));
+    std::int32_t* out = neighbours_.data() + offsets_[i];
+    const std::size_t count = counts[i];
+    std::copy_n(row_scratch_.data() + i * (row + 1), count, out);
+    // Ascending neighbour index, so the summation order does not depend on the cell
+    // layout: an insertion sort, as the rows are short.
+    for (std::size_t a = 1; a < count; ++a) {
+      const std::int32_t v = out[a];
+      std::size_t b = a;
+      for (; b > 0 && out[b - 1] > v; --b) out[b] = out[b - 1];
+      out[b] = v;
+    }
+    std::fill_n(owners_.data() + offsets_[i], count, static_cast<std::int32_t>(i));
   }
 
   buildChunks(p);

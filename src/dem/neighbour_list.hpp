@@ -64,7 +64,7 @@ class NeighbourList {
   std::vector<double> x0_, y0_, z0_;  // positions at build time
   double half_skin_sq_ = 0.0;
   // cell list scratch
-  std::vector<std::int32_t> cell_start_, cell_particles_, particle_cell_;
+  std::vector<std::int32_t> cell_start_, cell_particles_, particle_cell_, row_scratch_;
 };
 
 }  // namespace dem

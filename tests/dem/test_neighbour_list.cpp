@@ -2,6 +2,7 @@
 // and polydispersity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -46,7 +47,10 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
     p.add({domain.x_lo + rng.uniform() * domain.x_length, rng.uniform(0.0, 9.0), rng.uniform() * domain.z_length},
           rng.uniform(0.9, 1.1), 1.0, /*is_fixed=*/k < 50);
   const std::vector<std::uint8_t> active(p.size(), 1);
-  const double skin = 0.3;
+  // 0.3: the usual case; 1.2: over 32 owned pairs per particle, so the search runs
+  // again with longer rows
+  for (const double skin : {0.3, 1.2}) {
+  SCOPED_TRACE(skin);
   NeighbourList list;
   list.build(p, active, domain, skin);
 
@@ -82,6 +86,10 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
   int crossing = 0;
   for (auto [i, j] : expected) crossing += std::fabs(p.x[i] - p.x[j]) > 6.0;
   EXPECT_GT(crossing, 0);
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) longest = std::max(longest, list.end(i) - list.begin(i));
+  if (skin > 1.0) EXPECT_GT(longest, 32u);  // the longer rows were needed
+  }
 }
 
 // Sorted by height, as the engine keeps them, the chunks are thin (about a layer
