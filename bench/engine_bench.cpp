@@ -69,9 +69,10 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const long rebuilds_before = sim.rebuildCount();
     const double load = loadAverage();
     const double wall0 = omp_get_wtime(), cpu0 = cpuSeconds();
+    const long start_step = sim.stepCount();
     double observe_seconds = 0.0;
-    for (long s = 0; s < steps; ++s) {
-      sim.step();
+    while (sim.stepCount() < start_step + steps) {  // as the simulate stage runs: advance() between looks
+      sim.advance(std::min(sampler.nextObservation(sim.stepCount()), start_step + steps) - sim.stepCount());
       const double o0 = omp_get_wtime();
       sampler.observe(sim);
       observe_seconds += omp_get_wtime() - o0;

@@ -1,4 +1,5 @@
 // simulate: one ensemble member, config + seed -> run.h5 + run.manifest.json (DESIGN Sec. 1).
+#include <algorithm>
 #include <omp.h>
 
 #include <chrono>
@@ -91,8 +92,15 @@ int main(int argc, char** argv) {
     const std::size_t mobile = sim.particles().countMobile();
     io::Progress progress(config.run.steps, mobile, !cli.has("--quiet"));
     long last_checkpoint = sim.stepCount();
+    // Steps with nothing to look at between them run as one advance().
+    auto nextMultiple = [](long step, long every) { return (step / every + 1) * every; };
     while (sim.stepCount() < config.run.steps) {
-      sim.step();
+      const long now = sim.stepCount();
+      long target = std::min({config.run.steps, sampler.nextObservation(now), nextMultiple(now, guard_interval)});
+      if (config.run.frame_interval_steps > 0) target = std::min(target, nextMultiple(now, config.run.frame_interval_steps));
+      if (checkpoint_interval > 0)  // once due, every step is looked at until one follows a rebuild
+        target = std::min(target, std::max(now + 1, last_checkpoint + checkpoint_interval));
+      sim.advance(target - now);
       sampler.observe(sim);
       const long step = sim.stepCount();
       if (config.run.frame_interval_steps > 0 && step % config.run.frame_interval_steps == 0)

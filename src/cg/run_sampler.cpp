@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cg {
@@ -31,6 +32,15 @@ void RunSampler::observe(const dem::Simulation& sim) {
     sample(sim);
     sampling_seconds_ += omp_get_wtime() - start;
   }
+}
+
+long RunSampler::nextObservation(long step) const {
+  const long series = config_.run.timeseries_interval_steps, every = config_.run.sample_interval_steps;
+  const long next_series = (step / series + 1) * series;
+  const long next_sample = step < first_sample_step_
+                               ? first_sample_step_
+                               : first_sample_step_ + ((step - first_sample_step_) / every + 1) * every;
+  return std::min(next_series, next_sample);
 }
 
 void RunSampler::sample(const dem::Simulation& sim) {

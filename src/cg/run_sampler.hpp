@@ -37,8 +37,12 @@ class RunSampler {
  public:
   RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain);
 
-  // Call after every step; samples when the step number says so.
+  // Call after every step, or at least at every step nextObservation() names; samples
+  // when the step number says so.
   void observe(const dem::Simulation& sim);
+  // The first step after `step` at which observe() records or samples: the steps
+  // between may run as one Simulation::advance().
+  long nextObservation(long step) const;
 
   const MomentAccumulator& moments() const { return moments_; }
   const HeightHistogram& profile() const { return profile_; }

@@ -60,7 +60,7 @@ void Simulation::initialise(bool compute_forces) {
     spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
   coefficients_ = makeCoefficients(spec_.contact);
   rebuild();
-  if (compute_forces) computeForces(/*then_kick=*/false, 0.0);
+  if (compute_forces) computeForces(AfterForces::Nothing);
 }
 
 SimulationState Simulation::state() const {
@@ -69,59 +69,78 @@ SimulationState Simulation::state() const {
 }
 
 void Simulation::advance(long steps) {
-  for (long s = 0; s < steps; ++s) step();
+  // Between two steps of one call nobody looks, so the first half kick and drift of
+  // the next step run in the force pass of this one, while its particles are in cache.
+  std::optional<DriftSummary> drifted;
+  for (long s = 0; s < steps; ++s) drifted = step(drifted, /*drift_next=*/s + 1 < steps);
 }
 
-void Simulation::step() {
-  const double half_dt = 0.5 * spec_.dt;
-  DriftSummary drifted;
-  {
+void Simulation::step() { step(std::nullopt, /*drift_next=*/false); }
+
+std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSummary> drifted, bool drift_next) {
+  if (!drifted) {
     ScopedTimer t(timers_.integrate);
-    drifted = kickAndDrift(half_dt);
+    drifted = kickAndDrift();
   }
-  if (spec_.outlet && spec_.base && drifted.lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
+  if (spec_.outlet && spec_.base && drifted->lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
   }
   ++steps_since_build_;
   const bool due = !pending_.empty() && steps_since_build_ >= spec_.rebuild_delay_steps;
-  if (due || drifted.list_expired) {
+  if (due || drifted->list_expired) {
     ScopedTimer t(timers_.neighbour);
     rebuild();
   }
+  std::optional<DriftSummary> next;
   {
     ScopedTimer t(timers_.forces);
-    computeForces(/*then_kick=*/true, half_dt);
+    next = computeForces(drift_next ? AfterForces::KickAndDriftAhead : AfterForces::Kick);
   }
   ++steps_;
   time_ = steps_ * spec_.dt;
+  return next;
 }
 
-Simulation::DriftSummary Simulation::kickAndDrift(double half_dt) {
-  const Vec3 g = spec_.gravity;
+// Velocity Verlet's half kick, v += (dt/2) (f/m + g), w += (dt/2) T/I, and drift,
+// r += dt v. Written with explicit fma so that the fused and the separate passes give
+// the same bits whatever the compiler contracts.
+inline void Simulation::halfKick(std::size_t i) {
+  const double h = 0.5 * spec_.dt;
+  const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
+  // gravity enters as an acceleration so it is exact for any mass
+  p_.vx[i] = p_.vx[i] + std::fma(a, p_.fx[i], h * spec_.gravity.x);
+  p_.vy[i] = p_.vy[i] + std::fma(a, p_.fy[i], h * spec_.gravity.y);
+  p_.vz[i] = p_.vz[i] + std::fma(a, p_.fz[i], h * spec_.gravity.z);
+  p_.wx[i] = std::fma(b, p_.tx[i], p_.wx[i]);
+  p_.wy[i] = std::fma(b, p_.ty[i], p_.wy[i]);
+  p_.wz[i] = std::fma(b, p_.tz[i], p_.wz[i]);
+}
+
+inline void Simulation::drift(std::size_t i, DriftSummary& summary) {
   const double dt = spec_.dt;
+  p_.x[i] = std::fma(dt, p_.vx[i], p_.x[i]);
+  p_.y[i] = std::fma(dt, p_.vy[i], p_.y[i]);
+  p_.z[i] = std::fma(dt, p_.vz[i], p_.z[i]);
+  summary.list_expired = summary.list_expired || list_.movedTooFar(i, p_.x[i], p_.y[i], p_.z[i]);
+  summary.lowest_y = std::min(summary.lowest_y, p_.y[i]);
+}
+
+Simulation::DriftSummary Simulation::kickAndDrift() {
   bool expired = false;
   double lowest = 1e300;
 #pragma omp parallel reduction(|| : expired) reduction(min : lowest)
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    DriftSummary mine_summary{false, 1e300};
     for (std::size_t i = list_.chunkBegin(mine.first); i < list_.chunkBegin(mine.last); ++i) {
       if (!active_[i] || p_.fixed[i]) continue;
-      const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
-      // gravity enters as an acceleration so it is exact for any mass
-      p_.vx[i] += a * p_.fx[i] + half_dt * g.x;
-      p_.vy[i] += a * p_.fy[i] + half_dt * g.y;
-      p_.vz[i] += a * p_.fz[i] + half_dt * g.z;
-      p_.wx[i] += b * p_.tx[i];
-      p_.wy[i] += b * p_.ty[i];
-      p_.wz[i] += b * p_.tz[i];
-      p_.x[i] += dt * p_.vx[i];
-      p_.y[i] += dt * p_.vy[i];
-      p_.z[i] += dt * p_.vz[i];
-      if (list_.movedTooFar(i, p_.x[i], p_.y[i], p_.z[i])) expired = true;
-      lowest = std::min(lowest, p_.y[i]);
+      halfKick(i);
+      drift(i, mine_summary);
     }
+    expired = mine_summary.list_expired;
+    lowest = mine_summary.lowest_y;
   }
   return DriftSummary{expired, lowest};
 }
@@ -257,7 +276,7 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
 // A sphere's sum is complete once its own chunk and the one before have run: the
 // task of odd chunk c then gives the second half kick to chunks c and c + 1 (and
 // chunk 1's task to chunk 0), which no task still running reads.
-void Simulation::computeForces(bool then_kick, double half_dt) {
+std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces after) {
   struct Hit {
     double dx, dy, dz, r2;  // r_j - r_i in i's periodic frame, and its square
     std::uint32_t slot;
@@ -331,24 +350,24 @@ void Simulation::computeForces(bool then_kick, double half_dt) {
       }
     }
   };
-  auto kick = [&](std::size_t c) {
-    const Vec3 g = spec_.gravity;
+  // The second half kick, and (KickAndDriftAhead) the next step's first half kick
+  // and drift, of the spheres of chunk c, whose sums are complete.
+  auto finish = [&](std::size_t c, DriftSummary& summary) {
     for (std::size_t i = list_.chunkBegin(c); i < list_.chunkBegin(c + 1); ++i) {
       if (!active[i] || fixed[i]) continue;
-      const double a = half_dt * p_.inv_mass[i], b = half_dt * p_.inv_inertia[i];
-      p_.vx[i] += a * fx[i] + half_dt * g.x;
-      p_.vy[i] += a * fy[i] + half_dt * g.y;
-      p_.vz[i] += a * fz[i] + half_dt * g.z;
-      p_.wx[i] += b * tx[i];
-      p_.wy[i] += b * ty[i];
-      p_.wz[i] += b * tz[i];
+      halfKick(i);
+      if (after != AfterForces::KickAndDriftAhead) continue;
+      halfKick(i);
+      drift(i, summary);
     }
   };
 
   // Chunks of one parity touch disjoint spheres, so which thread runs each changes
   // nothing in the result; each thread keeps the same run of chunks (threadChunks) in
   // both phases and in the drift, so its particles stay in its own cache.
-#pragma omp parallel
+  bool expired = false;
+  double lowest = 1e300;
+#pragma omp parallel reduction(|| : expired) reduction(min : lowest)
   {
     std::vector<Hit> hits;  // the touching slots of the current block of owners
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
@@ -358,14 +377,19 @@ void Simulation::computeForces(bool then_kick, double half_dt) {
       owners(c, hits);
     }
 #pragma omp barrier
+    DriftSummary summary{false, 1e300};
     for (std::size_t c = mine.first + 1 - mine.first % 2; c < mine.last; c += 2) {
       owners(c, hits);
-      if (!then_kick) continue;
-      if (c == 1) kick(0);
-      kick(c);
-      if (c + 1 < chunks) kick(c + 1);
+      if (after == AfterForces::Nothing) continue;
+      if (c == 1) finish(0, summary);
+      finish(c, summary);
+      if (c + 1 < chunks) finish(c + 1, summary);
     }
+    expired = summary.list_expired;
+    lowest = summary.lowest_y;
   }
+  if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
+  return DriftSummary{expired, lowest};
 }
 
 // Thread t of nt takes a contiguous run of chunks of about equal cost (listed pairs

@@ -69,6 +69,8 @@ class Simulation {
   SimulationState state() const;
 
   void step();
+  // `steps` steps with no look at the state in between: the same result as as many
+  // calls of step(), bit for bit, faster (one pass over the particles fewer per step).
   void advance(long steps);
 
   double time() const { return time_; }
@@ -98,9 +100,16 @@ class Simulation {
     std::size_t first, last;  // chunks [first, last) of the list
   };
   ChunkRange threadChunks(int thread, int threads) const;
-  DriftSummary kickAndDrift(double half_dt);
-  // Pairs and walls, then (then_kick) the second half kick.
-  void computeForces(bool then_kick, double half_dt);
+  // One step; the first half kick and drift are done already when `drifted` holds
+  // their summary. drift_next: do those of the next step in this one's force pass and
+  // return their summary.
+  std::optional<DriftSummary> step(std::optional<DriftSummary> drifted, bool drift_next);
+  void halfKick(std::size_t i);
+  void drift(std::size_t i, DriftSummary& summary);
+  DriftSummary kickAndDrift();
+  enum class AfterForces { Nothing, Kick, KickAndDriftAhead };
+  // Pairs and walls, then what `after` says; returns the drift's summary if it drifted.
+  std::optional<DriftSummary> computeForces(AfterForces after);
   void handleOutlet();
   void rebuild();
   void initialise(bool compute_forces);

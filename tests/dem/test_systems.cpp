@@ -202,6 +202,31 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
   }
 }
 
+// advance(n) does the next step's first half kick and drift inside this step's
+// force pass; that must change no bit against n single steps, across rebuilds, exits
+// and re-insertions.
+TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
+  SimulationConfig c;
+  c.particles.count = 600;
+  c.bin.width = 12.0;
+  c.bin.thickness = 6.0;
+  c.bin.outlet_width = 4.0;
+  BuiltSystem b = buildSystem(c, 9);
+  Simulation at_once(b.spec, b.particles), single(b.spec, b.particles);
+  at_once.advance(30000);
+  for (int s = 0; s < 30000; ++s) single.step();
+  EXPECT_GT(single.reinsertionCount(), 0);
+  EXPECT_GT(single.rebuildCount(), 20);
+  EXPECT_EQ(at_once.reinsertionCount(), single.reinsertionCount());
+  EXPECT_EQ(at_once.dischargedMass(), single.dischargedMass());
+  for (std::size_t i = 0; i < single.particles().size(); ++i) {
+    ASSERT_EQ(at_once.particles().x[i], single.particles().x[i]) << i;
+    ASSERT_EQ(at_once.particles().vy[i], single.particles().vy[i]) << i;
+    ASSERT_EQ(at_once.particles().wz[i], single.particles().wz[i]) << i;
+    ASSERT_EQ(at_once.particles().fx[i], single.particles().fx[i]) << i;
+  }
+}
+
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
   SimulationConfig c;
   c.particles.count = 600;
