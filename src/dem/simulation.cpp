@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dem/contact_block.hpp"
 #include "dem/spatial_order.hpp"
 
 namespace dem {
@@ -303,7 +304,7 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // flat over the block's slots (then its contacts), not per owner: an inner loop of
   // one or two contacts would end in a mispredicted branch per owner, and the core
   // could not overlap the long dependent chain of one contact law with the next.
-  auto owners = [&](std::size_t c, std::vector<Hit>& hits) {
+  auto owners = [&](std::size_t c, std::vector<Hit>& hits, ContactBlock& block) {
     constexpr std::size_t kBlock = 64;
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kBlock) {
       const std::size_t i1 = std::min(i0 + kBlock, list_.chunkBegin(c + 1));
@@ -322,22 +323,29 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
         hits[nh] = Hit{dx, dy, dz, r2, static_cast<std::uint32_t>(k)};
         nh += r2 < rc * rc ? 1 : 0;
       }
-      // The contact law on each touching pair, added to both spheres.
+      // The contact law on each touching pair, added to both spheres, in three flat
+      // passes: gather each pair's kinematics, the law itself as one vector loop over
+      // the block's contacts, then add the results to both spheres.
+      ContactBlock& q = block;
+      q.resize(nh);
       for (std::size_t h = 0; h < nh; ++h) {
-        const Hit& hit = hits[h];
-        const std::size_t k = hit.slot;
+        const std::size_t k = hits[h].slot;
         const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
-        const double inv_r = 1.0 / std::sqrt(hit.r2);
-        const Vec3 n_ij{hit.dx * inv_r, hit.dy * inv_r, hit.dz * inv_r};
         const double Ri = R[i], Rj = R[j];
-        const Vec3 rel = contactVelocity({vx[i], vy[i], vz[i]}, {vx[j], vy[j], vz[j]}, {wx[i], wy[i], wz[i]},
-                                         {wx[j], wy[j], wz[j]}, Ri, Rj, n_ij);
-        const PairForce pf = contactForce(kc, n_ij, Ri + Rj - hit.r2 * inv_r, rel, Ri, Rj, gamma[k]);
-        fx[i] += pf.force_on_i.x; fy[i] += pf.force_on_i.y; fz[i] += pf.force_on_i.z;
-        tx[i] += pf.torque_on_i.x; ty[i] += pf.torque_on_i.y; tz[i] += pf.torque_on_i.z;
+        q.dx[h] = hits[h].dx; q.dy[h] = hits[h].dy; q.dz[h] = hits[h].dz; q.r2[h] = hits[h].r2;
+        q.dvx[h] = vx[i] - vx[j]; q.dvy[h] = vy[i] - vy[j]; q.dvz[h] = vz[i] - vz[j];
+        q.swx[h] = Ri * wx[i] + Rj * wx[j]; q.swy[h] = Ri * wy[i] + Rj * wy[j]; q.swz[h] = Ri * wz[i] + Rj * wz[j];
+        q.ri[h] = Ri; q.rj[h] = Rj; q.gamma[h] = gamma[k];
+      }
+      applyContactLaw(kc, q);
+      for (std::size_t h = 0; h < nh; ++h) {
+        const std::size_t k = hits[h].slot;
+        const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
+        fx[i] += q.fx[h]; fy[i] += q.fy[h]; fz[i] += q.fz[h];
+        tx[i] += q.ti_x[h]; ty[i] += q.ti_y[h]; tz[i] += q.ti_z[h];
         if (fixed[j]) continue;  // the base holds still: predictable, only the lowest layer has these
-        fx[j] -= pf.force_on_i.x; fy[j] -= pf.force_on_i.y; fz[j] -= pf.force_on_i.z;
-        tx[j] += pf.torque_on_j.x; ty[j] += pf.torque_on_j.y; tz[j] += pf.torque_on_j.z;
+        fx[j] -= q.fx[h]; fy[j] -= q.fy[h]; fz[j] -= q.fz[h];
+        tx[j] += q.tj_x[h]; ty[j] += q.tj_y[h]; tz[j] += q.tj_z[h];
       }
       if (!spec_.base) continue;
       for (std::size_t i = i0; i < i1; ++i) {
@@ -370,16 +378,17 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
 #pragma omp parallel reduction(|| : expired) reduction(min : lowest)
   {
     std::vector<Hit> hits;  // the touching slots of the current block of owners
+    ContactBlock block;     // their kinematics and forces, for the vector loop
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t c = mine.first + mine.first % 2; c < mine.last; c += 2) {
       clear(c);  // and the odd chunk after it, which only this one writes to in this phase
       if (c + 1 < chunks) clear(c + 1);
-      owners(c, hits);
+      owners(c, hits, block);
     }
 #pragma omp barrier
     DriftSummary summary{false, 1e300};
     for (std::size_t c = mine.first + 1 - mine.first % 2; c < mine.last; c += 2) {
-      owners(c, hits);
+      owners(c, hits, block);
       if (after == AfterForces::Nothing) continue;
       if (c == 1) finish(0, summary);
       finish(c, summary);

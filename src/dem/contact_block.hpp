@@ -1,0 +1,32 @@
+// The contact law (contact_law.hpp) over a block of touching pairs at once, one array
+// per quantity, as one vector loop: the pair loop's own gathers and scatters stay in
+// scalar passes around it, and the law's arithmetic (two sqrt, two divisions, ~90
+// flops) runs eight pairs to an AVX-512 instruction.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+
+namespace dem {
+
+struct ContactBlock {
+  // in: r_j - r_i and its square, v_i - v_j, R_i w_i + R_j w_j, R_i, R_j, gamma_n
+  std::vector<double> dx, dy, dz, r2, dvx, dvy, dvz, swx, swy, swz, ri, rj, gamma;
+  // out: the force on i, the torques on i and j
+  std::vector<double> fx, fy, fz, ti_x, ti_y, ti_z, tj_x, tj_y, tj_z;
+  std::size_t size = 0;
+
+  void resize(std::size_t n) {
+    size = n;
+    if (dx.size() >= n) return;
+    for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &swx, &swy, &swz, &ri, &rj, &gamma, &fx, &fy, &fz, &ti_x,
+                    &ti_y, &ti_z, &tj_x, &tj_y, &tj_z})
+      v->resize(n);
+  }
+};
+
+// Fills the outputs of the block's first `size` pairs.
+void applyContactLaw(const ContactCoefficients& k, ContactBlock& block);
+
+}  // namespace dem
