@@ -61,7 +61,10 @@ void Simulation::initialise(bool compute_forces) {
     spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
   coefficients_ = makeCoefficients(spec_.contact);
   rebuild();
-  if (compute_forces) computeForces(AfterForces::Nothing);
+  if (compute_forces) {
+    for (auto* f : {&p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz}) std::fill(f->begin(), f->end(), 0.0);
+    computeForces(AfterForces::Nothing);
+  }
 }
 
 SimulationState Simulation::state() const {
@@ -118,6 +121,13 @@ inline void Simulation::halfKick(std::size_t i) {
   p_.wz[i] = std::fma(b, p_.tz[i], p_.wz[i]);
 }
 
+// After the first half kick the forces are spent: zero, so that the force pass can
+// add every pair to both spheres at once.
+inline void Simulation::spend(std::size_t i) {
+  p_.fx[i] = p_.fy[i] = p_.fz[i] = 0.0;
+  p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+}
+
 inline void Simulation::drift(std::size_t i, DriftSummary& summary) {
   const double dt = spec_.dt;
   p_.x[i] = std::fma(dt, p_.vx[i], p_.x[i]);
@@ -138,6 +148,7 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
     for (std::size_t i = list_.chunkBegin(mine.first); i < list_.chunkBegin(mine.last); ++i) {
       if (!active_[i] || p_.fixed[i]) continue;
       halfKick(i);
+      spend(i);
       drift(i, mine_summary);
     }
     expired = mine_summary.list_expired;
@@ -278,10 +289,6 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
 // task of odd chunk c then gives the second half kick to chunks c and c + 1 (and
 // chunk 1's task to chunk 0), which no task still running reads.
 std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces after) {
-  struct Hit {
-    double dx, dy, dz, r2;  // r_j - r_i in i's periodic frame, and its square
-    std::uint32_t slot;
-  };
   const std::size_t chunks = list_.chunkCount();
   const double Lx = spec_.domain.x_length, Lz = spec_.domain.z_length;
   const std::int32_t* nb = list_.neighbours().data();
@@ -296,22 +303,20 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   const double* gamma = pair_damping_.data();
   const ContactCoefficients kc = coefficients_;
 
-  auto clear = [&](std::size_t c) {
-    for (std::size_t i = list_.chunkBegin(c); i < list_.chunkBegin(c + 1); ++i)
-      fx[i] = fy[i] = fz[i] = tx[i] = ty[i] = tz[i] = 0.0;
-  };
   // The owners of chunk c, a block of kBlock at a time. Each of the two loops runs
   // flat over the block's slots (then its contacts), not per owner: an inner loop of
   // one or two contacts would end in a mispredicted branch per owner, and the core
   // could not overlap the long dependent chain of one contact law with the next.
-  auto owners = [&](std::size_t c, std::vector<Hit>& hits, ContactBlock& block) {
+  auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& block) {
     constexpr std::size_t kBlock = 64;
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kBlock) {
       const std::size_t i1 = std::min(i0 + kBlock, list_.chunkBegin(c + 1));
       // Branch-free distance test over the listed pairs, compacting the touching ones.
       // Fixed owners own no slot; an owner that has left (parked far below) touches nothing.
       const std::size_t b = list_.begin(i0), e = list_.begin(i1);
-      if (hits.size() < e - b) hits.resize(e - b);
+      ContactBlock& q = block;
+      q.resize(e - b);  // room for every slot: the compaction writes before it knows
+      if (slot.size() < e - b) slot.resize(e - b);
       std::size_t nh = 0;
       for (std::size_t k = b; k < e; ++k) {
         const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
@@ -320,26 +325,25 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
         const double dz = Domain::nearImage(z[j] - z[i], Lz);
         const double rc = R[i] + R[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        hits[nh] = Hit{dx, dy, dz, r2, static_cast<std::uint32_t>(k)};
+        q.dx[nh] = dx; q.dy[nh] = dy; q.dz[nh] = dz; q.r2[nh] = r2;
+        slot[nh] = static_cast<std::uint32_t>(k);
         nh += r2 < rc * rc ? 1 : 0;
       }
+      q.size = nh;
       // The contact law on each touching pair, added to both spheres, in three flat
       // passes: gather each pair's kinematics, the law itself as one vector loop over
       // the block's contacts, then add the results to both spheres.
-      ContactBlock& q = block;
-      q.resize(nh);
       for (std::size_t h = 0; h < nh; ++h) {
-        const std::size_t k = hits[h].slot;
+        const std::size_t k = slot[h];
         const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
         const double Ri = R[i], Rj = R[j];
-        q.dx[h] = hits[h].dx; q.dy[h] = hits[h].dy; q.dz[h] = hits[h].dz; q.r2[h] = hits[h].r2;
         q.dvx[h] = vx[i] - vx[j]; q.dvy[h] = vy[i] - vy[j]; q.dvz[h] = vz[i] - vz[j];
         q.swx[h] = Ri * wx[i] + Rj * wx[j]; q.swy[h] = Ri * wy[i] + Rj * wy[j]; q.swz[h] = Ri * wz[i] + Rj * wz[j];
         q.ri[h] = Ri; q.rj[h] = Rj; q.gamma[h] = gamma[k];
       }
       applyContactLaw(kc, q);
       for (std::size_t h = 0; h < nh; ++h) {
-        const std::size_t k = hits[h].slot;
+        const std::size_t k = slot[h];
         const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
         fx[i] += q.fx[h]; fy[i] += q.fy[h]; fz[i] += q.fz[h];
         tx[i] += q.ti_x[h]; ty[i] += q.ti_y[h]; tz[i] += q.ti_z[h];
@@ -366,6 +370,7 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       halfKick(i);
       if (after != AfterForces::KickAndDriftAhead) continue;
       halfKick(i);
+      spend(i);
       drift(i, summary);
     }
   };
@@ -377,18 +382,14 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   double lowest = 1e300;
 #pragma omp parallel reduction(|| : expired) reduction(min : lowest)
   {
-    std::vector<Hit> hits;  // the touching slots of the current block of owners
-    ContactBlock block;     // their kinematics and forces, for the vector loop
+    std::vector<std::uint32_t> slot;  // the touching slots of the current block of owners
+    ContactBlock block;               // their geometry, kinematics and forces
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
-    for (std::size_t c = mine.first + mine.first % 2; c < mine.last; c += 2) {
-      clear(c);  // and the odd chunk after it, which only this one writes to in this phase
-      if (c + 1 < chunks) clear(c + 1);
-      owners(c, hits, block);
-    }
+    for (std::size_t c = mine.first + mine.first % 2; c < mine.last; c += 2) owners(c, slot, block);  // even
 #pragma omp barrier
     DriftSummary summary{false, 1e300};
     for (std::size_t c = mine.first + 1 - mine.first % 2; c < mine.last; c += 2) {
-      owners(c, hits, block);
+      owners(c, slot, block);
       if (after == AfterForces::Nothing) continue;
       if (c == 1) finish(0, summary);
       finish(c, summary);

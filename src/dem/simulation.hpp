@@ -105,6 +105,7 @@ class Simulation {
   // return their summary.
   std::optional<DriftSummary> step(std::optional<DriftSummary> drifted, bool drift_next);
   void halfKick(std::size_t i);
+  void spend(std::size_t i);
   void drift(std::size_t i, DriftSummary& summary);
   DriftSummary kickAndDrift();
   enum class AfterForces { Nothing, Kick, KickAndDriftAhead };
