@@ -112,6 +112,16 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     std::printf("  force chunks: %zu (mean %.0f particles, largest %zu): %zu tasks per parity to share among threads\n",
                 list.chunkCount(), static_cast<double>(sim.particles().size()) / list.chunkCount(), largest,
                 list.chunkCount() / 2);
+    const dem::ThreadBalance& balance = sim.threadBalance();
+    if (balance.threads() > 1) {
+      std::printf("  thread shares of the work (last pass's busy time):");
+      for (int phase = 0; phase < 2; ++phase) {
+        std::printf(phase == 0 ? " even chunks" : "; odd chunks and kicks");
+        for (int t = 0; t < balance.threads(); ++t)
+          std::printf(" %.3f (%.0f us)", balance.share(phase, t), 1e6 * balance.seconds(phase, t));
+      }
+      std::printf("\n");
+    }
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));
 }

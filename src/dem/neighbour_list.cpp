@@ -19,6 +19,7 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   offsets_.assign(n + 1, 0);
   neighbours_.clear();
   owners_.clear();
+  touching_.assign(n, 0);
   x0_ = p.x; y0_ = p.y; z0_ = p.z;
   half_skin_sq_ = 0.25 * skin * skin;
   if (y_min > y_max) {
@@ -73,6 +74,7 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   // has about 6 owned pairs within the cut-off); if one has more, the search runs
   // again with longer rows.
   std::vector<std::size_t> counts(n, 0);
+  touching_.assign(n, 0);
   std::size_t row = 32, longest = 0;
   for (;;) {
     const std::size_t stride = row + 1;  // one spare slot for the writes of candidates that miss
@@ -116,17 +118,20 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
           if (p.fixed[i]) continue;  // fixed particles own no pair
           const double xi = xw[i], yi = p.y[i], zi = zw[i], Ri = p.radius[i];
           std::int32_t* out = row_scratch_.data() + i * stride;
-          std::size_t count = 0;
+          std::size_t count = 0, touching = 0;
           for (const Candidate& q : cand) {
             const double ddx = q.x - xi, ddy = q.y - yi, ddz = q.z - zi;
             const double rc = Ri + q.reach;
             // owned by i: j of higher index, or fixed (i itself is mobile)
             const bool owned = (q.j > static_cast<std::int32_t>(i)) | (q.always != 0);
             const bool near = ddx * ddx + ddy * ddy + ddz * ddz < rc * rc;
+            const bool touch = ddx * ddx + ddy * ddy + ddz * ddz < (rc - skin) * (rc - skin);
             out[std::min(count, row)] = q.j;
             count += (owned & near) ? 1 : 0;
+            touching += (owned & touch) ? 1 : 0;
           }
           counts[i] = count;
+          touching_[i] = static_cast<std::int32_t>(touching);
           longest = std::max(longest, count);
         }
       }

@@ -39,6 +39,9 @@ class NeighbourList {
   // owners()[k] = i for k in [begin(i), end(i)): a loop may run over the slots of many
   // owners at once, with no inner loop of a few iterations to mispredict.
   const std::vector<std::int32_t>& owners() const { return owners_; }
+  // Owned pairs of i in contact when the list was built: the force pass's work, to
+  // share it among threads.
+  std::size_t touchingAtBuild(std::size_t i) const { return static_cast<std::size_t>(touching_[i]); }
   std::size_t pairCount() const { return neighbours_.size(); }
 
   // Chunk c holds the particles [chunkBegin(c), chunkBegin(c + 1)); there are at least
@@ -60,6 +63,7 @@ class NeighbourList {
   std::vector<std::size_t> offsets_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::int32_t> owners_;
+  std::vector<std::int32_t> touching_;
   std::vector<std::size_t> chunk_begin_;
   std::vector<double> x0_, y0_, z0_;  // positions at build time
   double half_skin_sq_ = 0.0;

@@ -143,7 +143,7 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
 #pragma omp parallel reduction(|| : expired) reduction(min : lowest)
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
-    const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
     DriftSummary mine_summary{false, 1e300};
     for (std::size_t i = list_.chunkBegin(mine.first); i < list_.chunkBegin(mine.last); ++i) {
       if (!active_[i] || p_.fixed[i]) continue;
@@ -224,10 +224,17 @@ void Simulation::rebuild() {
   for (std::size_t i = 0; i < p_.size(); ++i)
     for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
       pair_damping_[k] = normalDamping(coefficients_, p_.inv_mass[i] + p_.inv_mass[static_cast<std::size_t>(nb[k])]);
-  chunk_cost_.assign(list_.chunkCount() + 1, 0);  // prefix sums, for threadChunks()
+  // Work per chunk and phase, prefix sums for threadChunks(), in units of one listed
+  // pair's distance test (profile of the bin): a contact about 4, the kicks and drift
+  // of a sphere about 2.
+  for (auto& cost : phase_cost_) cost.assign(list_.chunkCount() + 1, 0);
   for (std::size_t c = 0; c < list_.chunkCount(); ++c) {
     const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
-    chunk_cost_[c + 1] = chunk_cost_[c] + (e - b) + (list_.begin(e) - list_.begin(b));
+    std::size_t touching = 0;
+    for (std::size_t i = b; i < e; ++i) touching += list_.touchingAtBuild(i);
+    const std::size_t pairs = (list_.begin(e) - list_.begin(b)) + 4 * touching, spheres = 2 * (e - b);
+    phase_cost_[0][c + 1] = phase_cost_[0][c] + (c % 2 == 0 ? pairs : 0);
+    phase_cost_[1][c + 1] = phase_cost_[1][c] + (c % 2 == 1 ? pairs : 0) + spheres;
   }
   steps_since_build_ = 0;
   ++rebuilds_;
@@ -376,19 +383,25 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   };
 
   // Chunks of one parity touch disjoint spheres, so which thread runs each changes
-  // nothing in the result; each thread keeps the same run of chunks (threadChunks) in
-  // both phases and in the drift, so its particles stay in its own cache.
+  // nothing in the result; each thread keeps about the same run of chunks
+  // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
   bool expired = false;
   double lowest = 1e300;
+  balance_.resize(omp_get_max_threads());
 #pragma omp parallel reduction(|| : expired) reduction(min : lowest)
   {
     std::vector<std::uint32_t> slot;  // the touching slots of the current block of owners
     ContactBlock block;               // their geometry, kinematics and forces
-    const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads());
-    for (std::size_t c = mine.first + mine.first % 2; c < mine.last; c += 2) owners(c, slot, block);  // even
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const double start = omp_get_wtime();
+    const ChunkRange even = threadChunks(t, nt, 0);
+    for (std::size_t c = even.first + even.first % 2; c < even.last; c += 2) owners(c, slot, block);
+    const double even_done = omp_get_wtime();
 #pragma omp barrier
+    const double odd_start = omp_get_wtime();
     DriftSummary summary{false, 1e300};
-    for (std::size_t c = mine.first + 1 - mine.first % 2; c < mine.last; c += 2) {
+    const ChunkRange odd = threadChunks(t, nt, 1);
+    for (std::size_t c = odd.first + 1 - odd.first % 2; c < odd.last; c += 2) {
       owners(c, slot, block);
       if (after == AfterForces::Nothing) continue;
       if (c == 1) finish(0, summary);
@@ -397,21 +410,24 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     }
     expired = summary.list_expired;
     lowest = summary.lowest_y;
+    if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
   }
+  balance_.update();
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
   return DriftSummary{expired, lowest};
 }
 
-// Thread t of nt takes a contiguous run of chunks of about equal cost (listed pairs
-// plus particles, counted at the build).
-Simulation::ChunkRange Simulation::threadChunks(int t, int nt) const {
+// Thread t of nt takes a contiguous run of chunks of the given phase (0: the even
+// chunks; 1: the odd ones and the kicks): its share of the work counted at the build,
+// corrected by the times the threads took (ThreadBalance).
+Simulation::ChunkRange Simulation::threadChunks(int t, int nt, int phase) const {
+  const std::vector<std::size_t>& cost = phase_cost_[phase];
   const std::size_t chunks = list_.chunkCount();
-  const double total = static_cast<double>(chunk_cost_.back());
+  const double total = static_cast<double>(cost.back());
   auto boundary = [&](int k) -> std::size_t {
     if (k >= nt) return chunks;
-    const double target = total * k / nt;
-    return static_cast<std::size_t>(std::lower_bound(chunk_cost_.begin(), chunk_cost_.end() - 1, target) -
-                                    chunk_cost_.begin());
+    const double target = total * balance_.shareBefore(phase, k, nt);
+    return static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end() - 1, target) - cost.begin());
   };
   return ChunkRange{boundary(t), boundary(t + 1)};
 }

@@ -19,6 +19,7 @@
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/reinsertion.hpp"
+#include "dem/thread_balance.hpp"
 
 namespace dem {
 
@@ -88,6 +89,7 @@ class Simulation {
   ContactList contacts() const;      // each pair once, wall contacts included
   const PhaseTimers& timers() const { return timers_; }
   const NeighbourList& neighbourList() const { return list_; }  // for diagnostics
+  const ThreadBalance& threadBalance() const { return balance_; }
 
  private:
   // What the drift pass learns on the way: whether the list has expired and the
@@ -99,7 +101,7 @@ class Simulation {
   struct ChunkRange {
     std::size_t first, last;  // chunks [first, last) of the list
   };
-  ChunkRange threadChunks(int thread, int threads) const;
+  ChunkRange threadChunks(int thread, int threads, int phase) const;
   // One step; the first half kick and drift are done already when `drifted` holds
   // their summary. drift_next: do those of the next step in this one's force pass and
   // return their summary.
@@ -137,7 +139,8 @@ class Simulation {
   std::vector<std::uint8_t> active_;
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
-  std::vector<std::size_t> chunk_cost_;         // prefix sums of each chunk's work
+  std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase
+  ThreadBalance balance_;                       // each thread's share of that work
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;

@@ -39,7 +39,9 @@ namespace {
 template <typename T>
 void permute(const std::vector<std::size_t>& order, std::vector<T>& v, std::vector<T>& scratch) {
   scratch.resize(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
+  const std::size_t n = order.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
   v.swap(scratch);
 }
 

@@ -88,7 +88,9 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
   EXPECT_GT(crossing, 0);
   std::size_t longest = 0;
   for (std::size_t i = 0; i < p.size(); ++i) longest = std::max(longest, list.end(i) - list.begin(i));
-  if (skin > 1.0) EXPECT_GT(longest, 32u);  // the longer rows were needed
+  if (skin > 1.0) {
+    EXPECT_GT(longest, 32u);  // the longer rows were needed
+  }
   }
 }
 
