@@ -5,7 +5,9 @@
 //   f, T = forces(r, v, w)                  contact law + walls + gravity: each pair once
 //   v += (dt/2) f/m,  w += (dt/2) T/I       second half kick, in the force pass as soon
 //                                           as a sphere's sum is complete
-// The damping forces use the half-step velocities, as is usual for DEM.
+// Within one advance(n), the first half kick and drift of a step run in the force pass
+// of the step before, with the same bits. The damping forces use the half-step
+// velocities, as is usual for DEM.
 #pragma once
 #include <cstdint>
 #include <optional>

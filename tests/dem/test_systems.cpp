@@ -17,6 +17,17 @@ using namespace dem;
 
 namespace {
 
+// A small discharging bin, 12 x 6 with a slot of 4: exits and re-insertions within
+// a few time units.
+SimulationConfig smallOpenBin(int particles) {
+  SimulationConfig c;
+  c.particles.count = particles;
+  c.bin.width = 12.0;
+  c.bin.thickness = 6.0;
+  c.bin.outlet_width = 4.0;
+  return c;
+}
+
 // An elastic frictionless gas (e = 1, mu = 0) between a floor and free space.
 double maxEnergyDrift(double dt) {
   SystemSpec s;
@@ -124,11 +135,7 @@ TEST(Reinsertion, AFullBandGivesNoSite) {
 }
 
 TEST(Reinsertion, OpenBinKeepsItsParticlesAndCountsTheDischarge) {
-  SimulationConfig c;
-  c.particles.count = 800;
-  c.bin.width = 12.0;
-  c.bin.thickness = 6.0;
-  c.bin.outlet_width = 4.0;
+  const SimulationConfig c = smallOpenBin(800);
   BuiltSystem b = buildSystem(c, 9);
   Simulation sim(b.spec, b.particles);
   sim.advance(60000);  // t = 6
@@ -180,11 +187,7 @@ TEST(BumpyBase, SliceIsThinPeriodicAndFreeOfOverlaps) {
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
-  SimulationConfig c;
-  c.particles.count = 1000;
-  c.bin.width = 12.0;
-  c.bin.thickness = 6.0;
-  c.bin.outlet_width = 4.0;
+  const SimulationConfig c = smallOpenBin(1000);
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     BuiltSystem b = buildSystem(c, 21);
@@ -206,11 +209,7 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
 // force pass; that must change no bit against n single steps, across rebuilds, exits
 // and re-insertions.
 TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
-  SimulationConfig c;
-  c.particles.count = 600;
-  c.bin.width = 12.0;
-  c.bin.thickness = 6.0;
-  c.bin.outlet_width = 4.0;
+  const SimulationConfig c = smallOpenBin(600);
   BuiltSystem b = buildSystem(c, 9);
   Simulation at_once(b.spec, b.particles), single(b.spec, b.particles);
   at_once.advance(30000);
@@ -228,11 +227,7 @@ TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
 }
 
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
-  SimulationConfig c;
-  c.particles.count = 600;
-  c.bin.width = 12.0;
-  c.bin.thickness = 6.0;
-  c.bin.outlet_width = 4.0;
+  const SimulationConfig c = smallOpenBin(600);
   BuiltSystem b = buildSystem(c, 5);
   Simulation reference(b.spec, b.particles);
   Simulation first(b.spec, b.particles);
@@ -254,7 +249,7 @@ TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
   }
 }
 
-// The engine's force pass (half list, compacted contacts, gathered shares) equals the
+// The engine's force pass (half list, chunks, compacted contacts, vector law) equals the
 // contact law summed over every pair by brute force, with periodic images and the base.
 TEST(Forces, EngineEqualsTheContactLawOverAllPairs) {
   SystemSpec s;
@@ -270,11 +265,20 @@ TEST(Forces, EngineEqualsTheContactLawOverAllPairs) {
     for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) (*v)[i] = 2.0 * rng.uniform() - 1.0;
     p.y[i] = std::max(p.y[i], 0.2);  // some below a radius: base contacts
   }
+  // a layer of fixed spheres, as in a bumpy base: they push on the mobile ones and take nothing
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) p.add({0.5 + a, 0.45, 0.5 + b}, 1.0, 1.0, /*is_fixed=*/true);
   const Simulation sim(s, p);
   const Particles& q = sim.particles();  // re-ordered by the engine: compare through ids
   const ContactCoefficients k = makeCoefficients(s.contact);
   std::size_t contacts = 0;
+  std::size_t fixed_contacts = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.fixed[i]) {  // nothing is ever added to a fixed sphere
+      EXPECT_EQ(q.fx[i], 0.0);
+      EXPECT_EQ(q.ty[i], 0.0);
+      continue;
+    }
     Vec3 f, t;
     const Vec3 ri = q.position(i);
     for (std::size_t j = 0; j < q.size(); ++j) {
@@ -290,6 +294,7 @@ TEST(Forces, EngineEqualsTheContactLawOverAllPairs) {
       f += pf.force_on_i;
       t += pf.torque_on_i;
       ++contacts;
+      fixed_contacts += q.fixed[j];
     }
     const Vec3 w = s.base->nearestSolidPoint(ri) - ri;
     const double rw = norm(w);
@@ -309,4 +314,5 @@ TEST(Forces, EngineEqualsTheContactLawOverAllPairs) {
     EXPECT_NEAR(q.tz[i], t.z, 1e-9 * (1.0 + norm(t))) << i;
   }
   EXPECT_GT(contacts, 2 * q.size());  // the test has teeth: many pairs touch
+  EXPECT_GT(fixed_contacts, 20u);     // and many of them with a fixed sphere
 }
