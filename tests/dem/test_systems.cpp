@@ -28,6 +28,21 @@ SimulationConfig smallOpenBin(int particles) {
   return c;
 }
 
+// Two runs that must agree bit for bit: the outlet's count and mass, and each
+// particle's position, velocity, angular velocity and force.
+void expectIdenticalStates(const Simulation& a, const Simulation& b) {
+  EXPECT_EQ(a.reinsertionCount(), b.reinsertionCount());
+  EXPECT_EQ(a.dischargedMass(), b.dischargedMass());
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
+    ASSERT_EQ(a.particles().vy[i], b.particles().vy[i]) << i;
+    ASSERT_EQ(a.particles().wx[i], b.particles().wx[i]) << i;
+    ASSERT_EQ(a.particles().wz[i], b.particles().wz[i]) << i;
+    ASSERT_EQ(a.particles().fx[i], b.particles().fx[i]) << i;
+  }
+}
+
 // An elastic frictionless gas (e = 1, mu = 0) between a floor and free space.
 double maxEnergyDrift(double dt) {
   SystemSpec s;
@@ -216,14 +231,7 @@ TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
   for (int s = 0; s < 30000; ++s) single.step();
   EXPECT_GT(single.reinsertionCount(), 0);
   EXPECT_GT(single.rebuildCount(), 20);
-  EXPECT_EQ(at_once.reinsertionCount(), single.reinsertionCount());
-  EXPECT_EQ(at_once.dischargedMass(), single.dischargedMass());
-  for (std::size_t i = 0; i < single.particles().size(); ++i) {
-    ASSERT_EQ(at_once.particles().x[i], single.particles().x[i]) << i;
-    ASSERT_EQ(at_once.particles().vy[i], single.particles().vy[i]) << i;
-    ASSERT_EQ(at_once.particles().wz[i], single.particles().wz[i]) << i;
-    ASSERT_EQ(at_once.particles().fx[i], single.particles().fx[i]) << i;
-  }
+  expectIdenticalStates(at_once, single);
 }
 
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
@@ -240,13 +248,7 @@ TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
   reference.advance(30000);
   ASSERT_EQ(resumed.stepCount(), reference.stepCount());
   EXPECT_GT(reference.reinsertionCount(), 0);  // the outlet and re-insertion were exercised
-  EXPECT_EQ(resumed.reinsertionCount(), reference.reinsertionCount());
-  EXPECT_EQ(resumed.dischargedMass(), reference.dischargedMass());
-  for (std::size_t i = 0; i < reference.particles().size(); ++i) {
-    ASSERT_EQ(resumed.particles().x[i], reference.particles().x[i]) << i;
-    ASSERT_EQ(resumed.particles().vy[i], reference.particles().vy[i]) << i;
-    ASSERT_EQ(resumed.particles().wx[i], reference.particles().wx[i]) << i;
-  }
+  expectIdenticalStates(resumed, reference);
 }
 
 // The engine's force pass (half list, chunks, compacted contacts, vector law) equals the
