@@ -15,10 +15,10 @@ struct ContactBlock {
   std::vector<double> dx, dy, dz, r2, dvx, dvy, dvz, swx, swy, swz, ri, rj, gamma;
   // out: the force on i, the torques on i and j
   std::vector<double> fx, fy, fz, ti_x, ti_y, ti_z, tj_x, tj_y, tj_z;
-  std::size_t size = 0;
+  std::size_t size = 0;  // pairs in use, at most the capacity
 
-  void resize(std::size_t n) {
-    size = n;
+  // Room for n pairs in every array (size is left as it is).
+  void reserve(std::size_t n) {
     if (dx.size() >= n) return;
     for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &swx, &swy, &swz, &ri, &rj, &gamma, &fx, &fy, &fz, &ti_x,
                     &ti_y, &ti_z, &tj_x, &tj_y, &tj_z})

@@ -74,10 +74,9 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   // has about 6 owned pairs within the cut-off); if one has more, the search runs
   // again with longer rows.
   std::vector<std::size_t> counts(n, 0);
-  touching_.assign(n, 0);
-  std::size_t row = 32, longest = 0;
+  std::size_t row = 32, stride = 0, longest = 0;
   for (;;) {
-    const std::size_t stride = row + 1;  // one spare slot for the writes of candidates that miss
+    stride = row + 1;  // one spare slot for the writes of candidates that miss
     row_scratch_.resize(n * stride);
     longest = 0;
 #pragma omp parallel reduction(max : longest)
@@ -124,8 +123,9 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
             const double rc = Ri + q.reach;
             // owned by i: j of higher index, or fixed (i itself is mobile)
             const bool owned = (q.j > static_cast<std::int32_t>(i)) | (q.always != 0);
-            const bool near = ddx * ddx + ddy * ddy + ddz * ddz < rc * rc;
-            const bool touch = ddx * ddx + ddy * ddy + ddz * ddz < (rc - skin) * (rc - skin);
+            const double r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+            const bool near = r2 < rc * rc;
+            const bool touch = r2 < (rc - skin) * (rc - skin);
             out[std::min(count, row)] = q.j;
             count += (owned & near) ? 1 : 0;
             touching += (owned & touch) ? 1 : 0;
@@ -146,7 +146,7 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t* out = neighbours_.data() + offsets_[i];
     const std::size_t count = counts[i];
-    std::copy_n(row_scratch_.data() + i * (row + 1), count, out);
+    std::copy_n(row_scratch_.data() + i * stride, count, out);
     // Ascending neighbour index, so the summation order does not depend on the cell
     // layout: an insertion sort, as the rows are short.
     for (std::size_t a = 1; a < count; ++a) {

@@ -314,15 +314,14 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // flat over the block's slots (then its contacts), not per owner: an inner loop of
   // one or two contacts would end in a mispredicted branch per owner, and the core
   // could not overlap the long dependent chain of one contact law with the next.
-  auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& block) {
+  auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& q) {
     constexpr std::size_t kBlock = 64;
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kBlock) {
       const std::size_t i1 = std::min(i0 + kBlock, list_.chunkBegin(c + 1));
       // Branch-free distance test over the listed pairs, compacting the touching ones.
       // Fixed owners own no slot; an owner that has left (parked far below) touches nothing.
       const std::size_t b = list_.begin(i0), e = list_.begin(i1);
-      ContactBlock& q = block;
-      q.resize(e - b);  // room for every slot: the compaction writes before it knows
+      q.reserve(e - b);  // room for every slot: the compaction writes before it knows
       if (slot.size() < e - b) slot.resize(e - b);
       std::size_t nh = 0;
       for (std::size_t k = b; k < e; ++k) {
