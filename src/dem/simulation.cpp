@@ -106,55 +106,31 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
   return next;
 }
 
-// Velocity Verlet's half kick, v += (dt/2) (f/m + g), w += (dt/2) T/I, and drift,
-// r += dt v. Written with explicit fma so that the fused and the separate passes give
-// the same bits whatever the compiler contracts.
-inline void Simulation::halfKick(std::size_t i) {
-  const double h = 0.5 * spec_.dt;
-  const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
-  // gravity enters as an acceleration so it is exact for any mass
-  p_.vx[i] = p_.vx[i] + std::fma(a, p_.fx[i], h * spec_.gravity.x);
-  p_.vy[i] = p_.vy[i] + std::fma(a, p_.fy[i], h * spec_.gravity.y);
-  p_.vz[i] = p_.vz[i] + std::fma(a, p_.fz[i], h * spec_.gravity.z);
-  p_.wx[i] = std::fma(b, p_.tx[i], p_.wx[i]);
-  p_.wy[i] = std::fma(b, p_.ty[i], p_.wy[i]);
-  p_.wz[i] = std::fma(b, p_.tz[i], p_.wz[i]);
+VerletArrays Simulation::verletArrays() {
+  return VerletArrays{p_.x.data(),  p_.y.data(),  p_.z.data(),  p_.vx.data(),       p_.vy.data(),
+                      p_.vz.data(), p_.wx.data(), p_.wy.data(), p_.wz.data(),       p_.fx.data(),
+                      p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(),       p_.tz.data(),
+                      p_.inv_mass.data(), p_.inv_inertia.data(), mobile_.data(), list_.builtX(),
+                      list_.builtY(), list_.builtZ()};
 }
 
-// After the first half kick the forces are spent: zero, so that the force pass can
-// add every pair to both spheres at once.
-inline void Simulation::spend(std::size_t i) {
-  p_.fx[i] = p_.fy[i] = p_.fz[i] = 0.0;
-  p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
-}
-
-inline void Simulation::drift(std::size_t i, DriftSummary& summary) {
-  const double dt = spec_.dt;
-  p_.x[i] = std::fma(dt, p_.vx[i], p_.x[i]);
-  p_.y[i] = std::fma(dt, p_.vy[i], p_.y[i]);
-  p_.z[i] = std::fma(dt, p_.vz[i], p_.z[i]);
-  summary.list_expired = summary.list_expired || list_.movedTooFar(i, p_.x[i], p_.y[i], p_.z[i]);
-  summary.lowest_y = std::min(summary.lowest_y, p_.y[i]);
+Simulation::DriftSummary Simulation::summarise(const DriftResult& r) const {
+  return DriftSummary{r.max_move_sq > list_.halfSkinSquared(), r.lowest_y};
 }
 
 Simulation::DriftSummary Simulation::kickAndDrift() {
-  bool expired = false;
-  double lowest = 1e300;
-#pragma omp parallel reduction(|| : expired) reduction(min : lowest)
+  const VerletArrays a = verletArrays();
+  const VerletConstants vc{spec_.dt, spec_.gravity};
+  double max_move_sq = 0.0, lowest = 1e300;
+#pragma omp parallel reduction(max : max_move_sq) reduction(min : lowest)
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
-    DriftSummary mine_summary{false, 1e300};
-    for (std::size_t i = list_.chunkBegin(mine.first); i < list_.chunkBegin(mine.last); ++i) {
-      if (!active_[i] || p_.fixed[i]) continue;
-      halfKick(i);
-      spend(i);
-      drift(i, mine_summary);
-    }
-    expired = mine_summary.list_expired;
-    lowest = mine_summary.lowest_y;
+    const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(mine.first), list_.chunkBegin(mine.last));
+    max_move_sq = r.max_move_sq;
+    lowest = r.lowest_y;
   }
-  return DriftSummary{expired, lowest};
+  return summarise(DriftResult{max_move_sq, lowest});
 }
 
 void Simulation::handleOutlet() {
@@ -164,6 +140,7 @@ void Simulation::handleOutlet() {
     if (!active_[i] || p_.fixed[i] || p_.y[i] >= exit_y) continue;
     discharged_mass_ += p_.mass[i];
     active_[i] = 0;
+    mobile_[i] = 0.0;
     p_.y[i] = kParkedHeight;
     p_.vx[i] = p_.vy[i] = p_.vz[i] = 0.0;
     p_.wx[i] = p_.wy[i] = p_.wz[i] = 0.0;
@@ -211,6 +188,8 @@ void Simulation::rebuild() {
   // Near in space, near in memory; the exits still waiting follow their particles.
   const std::vector<std::size_t> order = spatialOrder(p_, active_, d, kSortCellSize);
   reorder(order, p_, active_);
+  mobile_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) mobile_[i] = active_[i] && !p_.fixed[i] ? 1.0 : 0.0;
   if (!pending_.empty()) {
     std::vector<std::size_t> new_index(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
@@ -370,24 +349,22 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   };
   // The second half kick, and (KickAndDriftAhead) the next step's first half kick
   // and drift, of the spheres of chunk c, whose sums are complete.
-  auto finish = [&](std::size_t c, DriftSummary& summary) {
-    for (std::size_t i = list_.chunkBegin(c); i < list_.chunkBegin(c + 1); ++i) {
-      if (!active[i] || fixed[i]) continue;
-      halfKick(i);
-      if (after != AfterForces::KickAndDriftAhead) continue;
-      halfKick(i);
-      spend(i);
-      drift(i, summary);
-    }
+  const VerletArrays va = verletArrays();
+  const VerletConstants vc{spec_.dt, spec_.gravity};
+  auto finish = [&](std::size_t c, DriftResult& summary) {
+    const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
+    if (after != AfterForces::KickAndDriftAhead) return halfKicks(va, vc, b, e);
+    const DriftResult r = dem::kickAndDrift(va, vc, 2, b, e);
+    summary.max_move_sq = std::max(summary.max_move_sq, r.max_move_sq);
+    summary.lowest_y = std::min(summary.lowest_y, r.lowest_y);
   };
 
   // Chunks of one parity touch disjoint spheres, so which thread runs each changes
   // nothing in the result; each thread keeps about the same run of chunks
   // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
-  bool expired = false;
-  double lowest = 1e300;
+  double max_move_sq = 0.0, lowest = 1e300;
   balance_.resize(omp_get_max_threads());
-#pragma omp parallel reduction(|| : expired) reduction(min : lowest)
+#pragma omp parallel reduction(max : max_move_sq) reduction(min : lowest)
   {
     std::vector<std::uint32_t> slot;  // the touching slots of the current block of owners
     ContactBlock block;               // their geometry, kinematics and forces
@@ -398,7 +375,7 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     const double even_done = omp_get_wtime();
 #pragma omp barrier
     const double odd_start = omp_get_wtime();
-    DriftSummary summary{false, 1e300};
+    DriftResult summary;
     const ChunkRange odd = threadChunks(t, nt, 1);
     for (std::size_t c = odd.first + 1 - odd.first % 2; c < odd.last; c += 2) {
       owners(c, slot, block);
@@ -407,13 +384,13 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       finish(c, summary);
       if (c + 1 < chunks) finish(c + 1, summary);
     }
-    expired = summary.list_expired;
+    max_move_sq = summary.max_move_sq;
     lowest = summary.lowest_y;
     if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
   }
   balance_.update();
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
-  return DriftSummary{expired, lowest};
+  return summarise(DriftResult{max_move_sq, lowest});
 }
 
 // Thread t of nt takes a contiguous run of chunks of the given phase (0: the even

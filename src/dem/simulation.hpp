@@ -22,6 +22,7 @@
 #include "dem/particles.hpp"
 #include "dem/reinsertion.hpp"
 #include "dem/thread_balance.hpp"
+#include "dem/verlet.hpp"
 
 namespace dem {
 
@@ -108,9 +109,8 @@ class Simulation {
   // their summary. drift_next: do those of the next step in this one's force pass and
   // return their summary.
   std::optional<DriftSummary> step(std::optional<DriftSummary> drifted, bool drift_next);
-  void halfKick(std::size_t i);
-  void spend(std::size_t i);
-  void drift(std::size_t i, DriftSummary& summary);
+  VerletArrays verletArrays();
+  DriftSummary summarise(const DriftResult& drift) const;
   DriftSummary kickAndDrift();
   enum class AfterForces { Nothing, Kick, KickAndDriftAhead };
   // Pairs and walls, then what `after` says; returns the drift's summary if it drifted.
@@ -139,6 +139,7 @@ class Simulation {
   ContactCoefficients coefficients_;
   Particles p_;
   std::vector<std::uint8_t> active_;
+  std::vector<double> mobile_;  // 1: active and not fixed, 0: otherwise (VerletArrays)
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
   std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase

@@ -1,0 +1,49 @@
+// Velocity Verlet's per-sphere updates (paper Sec. II) over a range of spheres,
+//   half kick:  v += (dt/2) (f/m + g),  w += (dt/2) T/I
+//   drift:      r += dt v
+// as flat loops with no branch, which the compiler vectorises. Each sphere carries a
+// mask, mobile = 1 (active and free) or 0 (fixed, or parked after leaving): it masks
+// gravity and the drift's summary. A masked sphere does not move anyway: a fixed one
+// has 1/m = 1/I = 0, a parked one zero velocity and zero force.
+//
+// Written with explicit fma, so that any split of the same updates into passes (the
+// fused and the separate steps of Simulation) gives the same bits.
+#pragma once
+#include <cstddef>
+
+#include "dem/vec3.hpp"
+
+namespace dem {
+
+struct VerletArrays {
+  double *x, *y, *z;     // position
+  double *vx, *vy, *vz;  // velocity
+  double *wx, *wy, *wz;  // angular velocity
+  double *fx, *fy, *fz;  // force
+  double *tx, *ty, *tz;  // torque
+  const double *inv_mass, *inv_inertia, *mobile;
+  const double *x0, *y0, *z0;  // positions when the neighbour list was built
+};
+
+struct VerletConstants {
+  double dt;
+  Vec3 gravity;
+};
+
+// What a drift learns on the way: the largest squared move since the list's build and
+// the lowest centre, over the mobile spheres.
+struct DriftResult {
+  double max_move_sq = 0.0;
+  double lowest_y = 1e300;
+};
+
+// The second half kick of spheres [begin, end).
+void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end);
+
+// `kicks` half kicks (1: a step's first; 2: a step's second and the next one's first),
+// then the forces are zeroed (spent: the force pass adds each pair to both spheres)
+// and the spheres drift.
+DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
+                         std::size_t end);
+
+}  // namespace dem

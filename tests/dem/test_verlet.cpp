@@ -1,0 +1,100 @@
+// Velocity Verlet's vectorised per-sphere updates (dem/verlet.hpp): exact for a
+// constant acceleration, masked spheres stay put and stay out of the drift's summary.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "dem/verlet.hpp"
+
+using namespace dem;
+
+namespace {
+
+// n spheres in arrays of their own, at rest at the origin, list built there.
+struct Spheres {
+  explicit Spheres(std::size_t n)
+      : x(n), y(n), z(n), vx(n), vy(n), vz(n), wx(n), wy(n), wz(n), fx(n), fy(n), fz(n), tx(n), ty(n), tz(n),
+        inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0), x0(n), y0(n), z0(n) {}
+  VerletArrays arrays() {
+    return VerletArrays{x.data(),  y.data(),  z.data(),  vx.data(), vy.data(),       vz.data(),          wx.data(),
+                        wy.data(), wz.data(), fx.data(), fy.data(), fz.data(),       tx.data(),          ty.data(),
+                        tz.data(), inv_mass.data(), inv_inertia.data(), mobile.data(), x0.data(), y0.data(),
+                        z0.data()};
+  }
+  std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, inv_mass, inv_inertia, mobile, x0, y0,
+      z0;
+};
+
+}  // namespace
+
+// Under a constant acceleration a = f/m + g velocity Verlet is exact:
+// y(t) = v0 t + a t^2 / 2, v(t) = v0 + a t, and w(t) = T t / I.
+TEST(Verlet, ConstantAccelerationIsIntegratedExactly) {
+  const std::size_t n = 13;  // not a multiple of the vector width: the loops' remainders count too
+  Spheres s(n);
+  const VerletConstants c{1e-3, {0.0, -1.0, 0.0}};
+  for (std::size_t i = 0; i < n; ++i) {
+    s.inv_mass[i] = 1.0 / (1.0 + i);
+    s.vx[i] = 0.1 * i;
+  }
+  const double fy = 0.5, torque = 2.0;
+  const int steps = 1000;
+  for (int k = 0; k < steps; ++k) {
+    // the force pass would add the pair forces here: a constant force and torque
+    for (std::size_t i = 0; i < n; ++i) {
+      s.fy[i] = fy;
+      s.tz[i] = torque;
+    }
+    halfKicks(s.arrays(), c, 0, n);  // second half kick of step k
+    if (k + 1 == steps) break;
+    // the first half kick of step k+1 needs the same forces again: the force pass
+    // spends them, so put them back
+    for (std::size_t i = 0; i < n; ++i) {
+      s.fy[i] = fy;
+      s.tz[i] = torque;
+    }
+    kickAndDrift(s.arrays(), c, 1, 0, n);
+    if (k == 0) {
+      EXPECT_EQ(s.fy[0], 0.0) << "the forces are spent after the drift";
+      EXPECT_EQ(s.tz[0], 0.0);
+    }
+  }
+  // 2 steps - 1 half kicks and steps - 1 drifts; drift k (from 0) moves with
+  // v = (k + 1) a dt, so y = a dt^2 (steps - 1) steps / 2.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = fy * s.inv_mass[i] - 1.0;
+    EXPECT_NEAR(s.vy[i], a * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
+    EXPECT_NEAR(s.vx[i], 0.1 * i, 1e-15);
+    EXPECT_NEAR(s.x[i], 0.1 * i * (steps - 1) * c.dt, 1e-12);
+    EXPECT_NEAR(s.y[i], a * c.dt * c.dt * (steps - 1) * steps / 2.0, 1e-12);
+    EXPECT_NEAR(s.wz[i], torque * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
+  }
+}
+
+// Fixed (1/m = 0) and parked (at rest, far below) spheres are masked: gravity does not
+// move them and the summary sees only the mobile ones.
+TEST(Verlet, MaskedSpheresStayPutAndOutOfTheSummary) {
+  Spheres s(3);
+  const VerletConstants c{1e-2, {0.0, -1.0, 0.0}};
+  s.inv_mass[0] = s.inv_inertia[0] = 0.0;  // fixed
+  s.mobile[0] = 0.0;
+  s.y[1] = s.y0[1] = -1e6;  // parked: masked, and moved far from where the list saw it
+  s.y0[1] = 5.0;
+  s.mobile[1] = 0.0;
+  s.y[2] = s.y0[2] = 3.0;  // mobile, falls
+  s.vx[2] = 2.0;
+  DriftResult r;
+  for (int k = 0; k < 50; ++k) {
+    const DriftResult d = kickAndDrift(s.arrays(), c, 2, 0, 3);
+    r.max_move_sq = std::max(r.max_move_sq, d.max_move_sq);
+    r.lowest_y = d.lowest_y;
+  }
+  EXPECT_EQ(s.y[0], 0.0);
+  EXPECT_EQ(s.vy[0], 0.0);
+  EXPECT_EQ(s.y[1], -1e6);
+  EXPECT_EQ(s.vy[1], 0.0);
+  EXPECT_LT(s.y[2], 3.0);
+  EXPECT_DOUBLE_EQ(r.lowest_y, s.y[2]) << "the lowest mobile centre, not the parked one";
+  const double dx = s.x[2], dy = s.y[2] - 3.0;
+  EXPECT_DOUBLE_EQ(r.max_move_sq, dx * dx + dy * dy) << "only the mobile sphere's move counts";
+}
