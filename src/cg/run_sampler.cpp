@@ -56,6 +56,7 @@ void RunSampler::sample(const dem::Simulation& sim) {
 void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile) {
   const dem::Particles& p = sim.particles();
   std::vector<double> x, y, z, vx, vy, vz, r, m;
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &r, &m}) v->reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!sim.active()[i] || p.fixed[i]) continue;
     x.push_back(p.x[i]); y.push_back(p.y[i]); z.push_back(p.z[i]);

@@ -439,6 +439,8 @@ std::size_t Simulation::contactCount() const {
 
 ContactList Simulation::contacts() const {
   ContactList out;
+  // every contact is a listed pair or one sphere's contact with the base: no regrowth
+  out.reserve(list_.pairCount() + p_.size());
   const Domain& d = spec_.domain;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (!active_[i] || p_.fixed[i]) continue;
