@@ -29,6 +29,8 @@ usage: engine-bench [options]
   --settle-time T     time run to reach steady flow when no state is cached (default 20)
   --threads LIST      thread counts to time, comma separated (default 1,2)
   --skin S            override run.skin (the cached state does not depend on it)
+  --near-skin G       the gap below which a listed pair is tested every step (default
+                      SystemSpec's; a speed setting: no result depends on it)
   --closed-base       close the bin's outlet (the LAMMPS comparison's system))";
 
 double cpuSeconds() {
@@ -55,8 +57,8 @@ double loadAverage() {
 
 void timeSystem(const std::string& name, const bench::SteadySystem& sys, long steps, const std::vector<int>& threads) {
   const std::size_t mobile = sys.state.particles.countMobile();
-  std::printf("\n== %s: %zu mobile particles, steady state at t = %.1f, dt = %g, skin = %g\n", name.c_str(), mobile,
-              sys.state.time, sys.built.spec.dt, sys.built.spec.skin);
+  std::printf("\n== %s: %zu mobile particles, steady state at t = %.1f, dt = %g, skin = %g, near skin = %g\n",
+              name.c_str(), mobile, sys.state.time, sys.built.spec.dt, sys.built.spec.skin, sys.built.spec.near_skin);
   double one_thread_rate = 0.0;
   for (const int nt : threads) {
     omp_set_num_threads(nt);
@@ -66,7 +68,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     cg::RunSampler sampler(sampled, sys.built.spec.domain);
     sim.advance(200);  // warm the caches and the thread pool
     const dem::PhaseTimers before = sim.timers();
-    const long rebuilds_before = sim.rebuildCount();
+    const long rebuilds_before = sim.rebuildCount(), near_before = sim.nearRefreshCount();
     const double load = loadAverage();
     const double wall0 = omp_get_wtime(), cpu0 = cpuSeconds();
     const long start_step = sim.stepCount();
@@ -82,7 +84,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const double engine = wall - observe_seconds;
     const double rate = mobile * static_cast<double>(steps) / engine;
     if (nt == 1) one_thread_rate = rate;
-    const long rebuilds = sim.rebuildCount() - rebuilds_before;
+    const long rebuilds = sim.rebuildCount() - rebuilds_before, near = sim.nearRefreshCount() - near_before;
     const double samples = static_cast<double>(sampler.moments().samples());
     // On a shared machine the CPU time is the fairer figure: per core = per CPU-second.
     const double per_cpu_second = mobile * static_cast<double>(steps) / cpu;
@@ -100,11 +102,12 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     std::printf("  coarse-graining: %.0f samples, %.2f ms per sample, %.2f%% of the step time at one sample per %d steps\n",
                 samples, samples ? 1e3 * sampler.samplingSeconds() / samples : 0.0,
                 100.0 * sampler.samplingSeconds() / engine, sys.config.run.sample_interval_steps);
-    std::printf("  rebuild every %.1f steps; contacts/particle %.2f (each pair once); listed pairs/particle %.2f"
-                " (half list)\n",
-                rebuilds ? static_cast<double>(steps) / rebuilds : 0.0,
+    std::printf("  rebuild every %.1f steps, near slots refreshed every %.1f; contacts/particle %.2f (each pair"
+                " once); listed pairs/particle %.2f (half list), near %.2f\n",
+                rebuilds ? static_cast<double>(steps) / rebuilds : 0.0, near ? static_cast<double>(steps) / near : 0.0,
                 static_cast<double>(sim.contactCount()) / mobile,
-                static_cast<double>(sim.neighbourList().pairCount()) / mobile);
+                static_cast<double>(sim.neighbourList().pairCount()) / mobile,
+                static_cast<double>(sim.nearSlotCount()) / mobile);
     const dem::NeighbourList& list = sim.neighbourList();
     std::size_t largest = 0;
     for (std::size_t c = 0; c < list.chunkCount(); ++c)
@@ -137,7 +140,8 @@ std::vector<int> parseThreads(const std::string& list) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  io::CommandLine cli(argc, argv, kUsage, {"--data", "--cache", "--system", "--steps", "--settle-time", "--threads", "--skin"},
+  io::CommandLine cli(argc, argv, kUsage, {"--data", "--cache", "--system", "--steps", "--settle-time", "--threads", "--skin",
+                                              "--near-skin"},
                       {"--closed-base"});
   try {
     const std::string data = cli.get("--data", std::string(GR_SOURCE_DIR) + "/data/default");
@@ -160,6 +164,7 @@ int main(int argc, char** argv) {
       omp_set_num_threads(settle_threads);
       bench::SteadySystem sys = bench::steadySystem(j, settle, cache + "/steady_" + label + ".h5");
       if (cli.has("--skin")) sys.built.spec.skin = std::stod(cli.get("--skin"));
+      if (cli.has("--near-skin")) sys.built.spec.near_skin = std::stod(cli.get("--near-skin"));
       timeSystem(label + (name == std::string("bin") ? " D_o = 8" : " theta = 22.5"), sys, steps, threads);
     }
 

@@ -17,6 +17,8 @@ constexpr double kParkedHeight = -1.0e6;
 // Cell of the spatial order: about one list cut-off (2 R_max + skin), so a particle's
 // neighbours lie in the cells next to its own.
 constexpr double kSortCellSize = 1.3;
+// Owners per block of the force pass (see computeForces).
+constexpr std::size_t kOwnerBlock = 64;
 
 class ScopedTimer {
  public:
@@ -86,6 +88,11 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
     ScopedTimer t(timers_.integrate);
     drifted = kickAndDrift();
   }
+  // No sphere has moved further than the sum of the largest speeds times dt since the
+  // near slots were refreshed, so no pair has closed more than twice that (the margin
+  // covers the rounding of the positions).
+  near_travel_ += spec_.dt * drifted->max_speed;
+  if (2.0 * near_travel_ + 1e-9 >= spec_.near_skin) near_refresh_ = true;
   if (spec_.outlet && spec_.base && drifted->lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
@@ -115,22 +122,23 @@ VerletArrays Simulation::verletArrays() {
 }
 
 Simulation::DriftSummary Simulation::summarise(const DriftResult& r) const {
-  return DriftSummary{r.max_move_sq > list_.halfSkinSquared(), r.lowest_y};
+  return DriftSummary{r.max_move_sq > list_.halfSkinSquared(), r.lowest_y, std::sqrt(r.max_speed_sq)};
 }
 
 Simulation::DriftSummary Simulation::kickAndDrift() {
   const VerletArrays a = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
-  double max_move_sq = 0.0, lowest = 1e300;
-#pragma omp parallel reduction(max : max_move_sq) reduction(min : lowest)
+  double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
+#pragma omp parallel reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
     const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(mine.first), list_.chunkBegin(mine.last));
     max_move_sq = r.max_move_sq;
     lowest = r.lowest_y;
+    max_speed_sq = r.max_speed_sq;
   }
-  return summarise(DriftResult{max_move_sq, lowest});
+  return summarise(DriftResult{max_move_sq, lowest, max_speed_sq});
 }
 
 void Simulation::handleOutlet() {
@@ -196,6 +204,9 @@ void Simulation::rebuild() {
     for (std::size_t& i : pending_) i = new_index[i];
   }
   list_.build(p_, active_, d, spec_.skin);
+  near_slots_.resize(list_.pairCount());
+  near_end_.resize(p_.size());
+  near_refresh_ = true;
   // gamma_n depends on the pair only: once per build, not once per step
   const auto& nb = list_.neighbours();
   pair_damping_.resize(list_.pairCount());
@@ -293,26 +304,45 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // flat over the block's slots (then its contacts), not per owner: an inner loop of
   // one or two contacts would end in a mispredicted branch per owner, and the core
   // could not overlap the long dependent chain of one contact law with the next.
+  // The near slots (see near_slots_) are refreshed in this pass when the spheres may
+  // have closed the near gap since the last refresh.
+  const bool refresh = near_refresh_;
+  const double near_gap = spec_.near_skin;
+  std::uint32_t* near = near_slots_.data();
   auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& q) {
-    constexpr std::size_t kBlock = 64;
-    for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kBlock) {
-      const std::size_t i1 = std::min(i0 + kBlock, list_.chunkBegin(c + 1));
-      // Branch-free distance test over the listed pairs, compacting the touching ones.
+    for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
+      const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
+      // Branch-free distance test over the block's slots, compacting the touching ones.
       // Fixed owners own no slot; an owner that has left (parked far below) touches nothing.
       const std::size_t b = list_.begin(i0), e = list_.begin(i1);
       q.reserve(e - b);  // room for every slot: the compaction writes before it knows
       if (slot.size() < e - b) slot.resize(e - b);
       std::size_t nh = 0;
-      for (std::size_t k = b; k < e; ++k) {
+      // r_ij of slot k into the block at nh; returns R_i + R_j
+      auto separation = [&](std::size_t k) __attribute__((always_inline)) {
         const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
         const double dx = Domain::nearImage(x[j] - x[i], Lx);
         const double dy = y[j] - y[i];
         const double dz = Domain::nearImage(z[j] - z[i], Lz);
-        const double rc = R[i] + R[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        q.dx[nh] = dx; q.dy[nh] = dy; q.dz[nh] = dz; q.r2[nh] = r2;
+        q.dx[nh] = dx; q.dy[nh] = dy; q.dz[nh] = dz; q.r2[nh] = dx * dx + dy * dy + dz * dz;
         slot[nh] = static_cast<std::uint32_t>(k);
-        nh += r2 < rc * rc ? 1 : 0;
+        return R[i] + R[j];
+      };
+      if (refresh) {
+        // every slot, keeping the near ones in place, from b on
+        std::size_t nn = b;
+        for (std::size_t k = b; k < e; ++k) {
+          const double rc = separation(k), r2 = q.r2[nh], rn = rc + near_gap;
+          near[nn] = static_cast<std::uint32_t>(k);
+          nn += r2 < rn * rn ? 1 : 0;
+          nh += r2 < rc * rc ? 1 : 0;
+        }
+        near_end_[i0] = static_cast<std::uint32_t>(nn);
+      } else {
+        for (std::size_t h = b; h < near_end_[i0]; ++h) {
+          const double rc = separation(near[h]);
+          nh += q.r2[nh] < rc * rc ? 1 : 0;
+        }
       }
       q.size = nh;
       // The contact law on each touching pair, added to both spheres, in three flat
@@ -357,14 +387,15 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     const DriftResult r = dem::kickAndDrift(va, vc, 2, b, e);
     summary.max_move_sq = std::max(summary.max_move_sq, r.max_move_sq);
     summary.lowest_y = std::min(summary.lowest_y, r.lowest_y);
+    summary.max_speed_sq = std::max(summary.max_speed_sq, r.max_speed_sq);
   };
 
   // Chunks of one parity touch disjoint spheres, so which thread runs each changes
   // nothing in the result; each thread keeps about the same run of chunks
   // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
-  double max_move_sq = 0.0, lowest = 1e300;
+  double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
   balance_.resize(omp_get_max_threads());
-#pragma omp parallel reduction(max : max_move_sq) reduction(min : lowest)
+#pragma omp parallel reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
   {
     std::vector<std::uint32_t> slot;  // the touching slots of the current block of owners
     ContactBlock block;               // their geometry, kinematics and forces
@@ -386,11 +417,17 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     }
     max_move_sq = summary.max_move_sq;
     lowest = summary.lowest_y;
+    max_speed_sq = summary.max_speed_sq;
     if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
   }
   balance_.update();
+  if (refresh) {
+    near_refresh_ = false;
+    near_travel_ = 0.0;
+    ++near_refreshes_;
+  }
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
-  return summarise(DriftResult{max_move_sq, lowest});
+  return summarise(DriftResult{max_move_sq, lowest, max_speed_sq});
 }
 
 // Thread t of nt takes a contiguous run of chunks of the given phase (0: the even
@@ -406,6 +443,14 @@ Simulation::ChunkRange Simulation::threadChunks(int t, int nt, int phase) const 
     return static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end() - 1, target) - cost.begin());
   };
   return ChunkRange{boundary(t), boundary(t + 1)};
+}
+
+std::size_t Simulation::nearSlotCount() const {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < list_.chunkCount(); ++c)
+    for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock)
+      n += near_end_[i0] - list_.begin(i0);
+  return n;
 }
 
 double Simulation::kineticEnergy() const {

@@ -35,6 +35,9 @@ struct SystemSpec {
   FreeSurfaceDefinition free_surface;
   double dt = 1e-4;
   double skin = 0.2;       // Verlet-list skin
+  // Gap below which a listed pair is tested every step (Simulation's near slots): a
+  // speed setting only, no result depends on it; 0 tests every listed pair every step.
+  double near_skin = 0.02;
   std::uint64_t seed = 0;  // keys the re-insertion stream
   int rebuild_delay_steps = 100;  // at most this long before a pending exit is re-inserted
 };
@@ -85,6 +88,8 @@ class Simulation {
   double dischargedMass() const { return discharged_mass_; }
   long reinsertionCount() const { return reinsertions_; }
   long rebuildCount() const { return rebuilds_; }
+  long nearRefreshCount() const { return near_refreshes_; }  // for the benchmark
+  std::size_t nearSlotCount() const;                         // at the last refresh
   double freeSurface() const;
   double kineticEnergy() const;    // translational + rotational, mobile particles
   double elasticEnergy() const;    // sum of k_n delta^2 / 2 over contacts
@@ -100,6 +105,7 @@ class Simulation {
   struct DriftSummary {
     bool list_expired = false;
     double lowest_y = 0.0;
+    double max_speed = 0.0;  // of the mobile spheres, as they drifted
   };
   struct ChunkRange {
     std::size_t first, last;  // chunks [first, last) of the list
@@ -142,6 +148,14 @@ class Simulation {
   std::vector<double> mobile_;  // 1: active and not fixed, 0: otherwise (VerletArrays)
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
+  // Near slots: the list's slots whose gap was below spec_.near_skin when last
+  // refreshed; the force pass tests those alone until the spheres may have closed
+  // that gap. Kept per block of owners, in place from the block's first slot:
+  // near_slots_[begin(i0), near_end_[i0]) for the block that starts at owner i0.
+  std::vector<std::uint32_t> near_slots_, near_end_;
+  bool near_refresh_ = true;
+  double near_travel_ = 0.0;  // sum of dt times the largest speed since the refresh
+  long near_refreshes_ = 0;
   std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase
   ThreadBalance balance_;                       // each thread's share of that work
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion

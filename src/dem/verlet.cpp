@@ -37,8 +37,8 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
   DEM_VERLET_UNALIAS(a);
   const double dt = c.dt, h = 0.5 * c.dt;
   const Vec3 hg = h * c.gravity;
-  double max_move_sq = 0.0, lowest = 1e300;
-#pragma omp simd reduction(max : max_move_sq) reduction(min : lowest)
+  double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
+#pragma omp simd reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
   for (std::size_t i = begin; i < end; ++i) {
     for (int k = 0; k < Kicks; ++k) DEM_VERLET_KICK(i);
     fx[i] = fy[i] = fz[i] = 0.0;
@@ -50,8 +50,10 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
     const bool is_mobile = mobile[i] != 0.0;
     max_move_sq = std::max(max_move_sq, is_mobile ? dx * dx + dy * dy + dz * dz : 0.0);
     lowest = std::min(lowest, is_mobile ? y[i] : 1e300);
+    const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+    max_speed_sq = std::max(max_speed_sq, is_mobile ? v2 : 0.0);
   }
-  return DriftResult{max_move_sq, lowest};
+  return DriftResult{max_move_sq, lowest, max_speed_sq};
 }
 
 }  // namespace

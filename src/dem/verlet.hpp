@@ -30,11 +30,12 @@ struct VerletConstants {
   Vec3 gravity;
 };
 
-// What a drift learns on the way: the largest squared move since the list's build and
-// the lowest centre, over the mobile spheres.
+// What a drift learns on the way, over the mobile spheres: the largest squared move
+// since the list's build, the lowest centre and the largest speed.
 struct DriftResult {
   double max_move_sq = 0.0;
   double lowest_y = 1e300;
+  double max_speed_sq = 0.0;  // the largest |v|^2 of the drift
 };
 
 // The second half kick of spheres [begin, end).

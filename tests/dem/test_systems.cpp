@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "dem/bumpy_base.hpp"
 #include "dem/initial_fill.hpp"
@@ -232,6 +233,28 @@ TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
   EXPECT_GT(single.reinsertionCount(), 0);
   EXPECT_GT(single.rebuildCount(), 20);
   expectIdenticalStates(at_once, single);
+}
+
+// Between refreshes the force pass tests only the listed pairs that were near; if it
+// ever missed a contact, the runs would part. Any near skin must give the same bits as
+// testing every listed pair every step (near skin 0).
+TEST(NearSlots, TheNearSkinChangesNoBit) {
+  const SimulationConfig c = smallOpenBin(600);
+  BuiltSystem b = buildSystem(c, 13);
+  auto run = [&](double near_skin) {
+    SystemSpec spec = b.spec;
+    spec.near_skin = near_skin;
+    auto sim = std::make_unique<Simulation>(spec, b.particles);
+    sim->advance(30000);
+    return sim;
+  };
+  const auto every = run(0.0), near = run(0.02), wide = run(0.15);
+  EXPECT_EQ(every->nearRefreshCount(), 30000 + 1) << "near skin 0: every pass refreshes";
+  EXPECT_LT(near->nearRefreshCount(), 30000 / 3) << "the near slots must serve several steps";
+  EXPECT_GT(near->nearRefreshCount(), 2 * near->rebuildCount()) << "the moves, not only the rebuilds, refresh";
+  EXPECT_GT(near->reinsertionCount(), 0);
+  expectIdenticalStates(*near, *every);
+  expectIdenticalStates(*wide, *every);
 }
 
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
