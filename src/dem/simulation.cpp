@@ -204,7 +204,9 @@ void Simulation::rebuild() {
     for (std::size_t& i : pending_) i = new_index[i];
   }
   list_.build(p_, active_, d, spec_.skin);
-  near_slots_.resize(list_.pairCount());
+  near_i_.resize(list_.pairCount());
+  near_j_.resize(list_.pairCount());
+  near_gamma_.resize(list_.pairCount());
   near_end_.resize(p_.size());
   near_refresh_ = true;
   // gamma_n depends on the pair only: once per build, not once per step
@@ -304,43 +306,48 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // flat over the block's slots (then its contacts), not per owner: an inner loop of
   // one or two contacts would end in a mispredicted branch per owner, and the core
   // could not overlap the long dependent chain of one contact law with the next.
-  // The near slots (see near_slots_) are refreshed in this pass when the spheres may
-  // have closed the near gap since the last refresh.
+  // The near pairs (see near_i_) are refreshed in this pass when the spheres may have
+  // closed the near gap since the last refresh.
   const bool refresh = near_refresh_;
   const double near_gap = spec_.near_skin;
-  std::uint32_t* near = near_slots_.data();
+  std::int32_t *near_i = near_i_.data(), *near_j = near_j_.data();
+  double* near_gamma = near_gamma_.data();
   auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& q) {
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
       const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
-      // Branch-free distance test over the block's slots, compacting the touching ones.
-      // Fixed owners own no slot; an owner that has left (parked far below) touches nothing.
+      // Branch-free distance test over the block's pairs, compacting the touching ones
+      // (slot: their place among the near pairs). Fixed owners own no pair; an owner
+      // that has left (parked far below) touches nothing.
       const std::size_t b = list_.begin(i0), e = list_.begin(i1);
-      q.reserve(e - b);  // room for every slot: the compaction writes before it knows
+      q.reserve(e - b);  // room for every pair: the compaction writes before it knows
       if (slot.size() < e - b) slot.resize(e - b);
       std::size_t nh = 0;
-      // r_ij of slot k into the block at nh; returns R_i + R_j
-      auto separation = [&](std::size_t k) __attribute__((always_inline)) {
-        const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
+      // r_j - r_i into the block at nh; returns R_i + R_j
+      auto separation = [&](std::size_t i, std::size_t j) __attribute__((always_inline)) {
         const double dx = Domain::nearImage(x[j] - x[i], Lx);
         const double dy = y[j] - y[i];
         const double dz = Domain::nearImage(z[j] - z[i], Lz);
         q.dx[nh] = dx; q.dy[nh] = dy; q.dz[nh] = dz; q.r2[nh] = dx * dx + dy * dy + dz * dz;
-        slot[nh] = static_cast<std::uint32_t>(k);
         return R[i] + R[j];
       };
       if (refresh) {
-        // every slot, keeping the near ones in place, from b on
+        // every listed pair, keeping the near ones in place from b on (a touching pair
+        // is near)
         std::size_t nn = b;
         for (std::size_t k = b; k < e; ++k) {
-          const double rc = separation(k), r2 = q.r2[nh], rn = rc + near_gap;
-          near[nn] = static_cast<std::uint32_t>(k);
+          const std::int32_t i = own[k], j = nb[k];
+          const double rc = separation(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+          const double r2 = q.r2[nh], rn = rc + near_gap;
+          near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
+          slot[nh] = static_cast<std::uint32_t>(nn);
           nn += r2 < rn * rn ? 1 : 0;
           nh += r2 < rc * rc ? 1 : 0;
         }
         near_end_[i0] = static_cast<std::uint32_t>(nn);
       } else {
         for (std::size_t h = b; h < near_end_[i0]; ++h) {
-          const double rc = separation(near[h]);
+          const double rc = separation(static_cast<std::size_t>(near_i[h]), static_cast<std::size_t>(near_j[h]));
+          slot[nh] = static_cast<std::uint32_t>(h);
           nh += q.r2[nh] < rc * rc ? 1 : 0;
         }
       }
@@ -349,17 +356,17 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       // passes: gather each pair's kinematics, the law itself as one vector loop over
       // the block's contacts, then add the results to both spheres.
       for (std::size_t h = 0; h < nh; ++h) {
-        const std::size_t k = slot[h];
-        const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
+        const std::size_t n = slot[h];
+        const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
         const double Ri = R[i], Rj = R[j];
         q.dvx[h] = vx[i] - vx[j]; q.dvy[h] = vy[i] - vy[j]; q.dvz[h] = vz[i] - vz[j];
         q.swx[h] = Ri * wx[i] + Rj * wx[j]; q.swy[h] = Ri * wy[i] + Rj * wy[j]; q.swz[h] = Ri * wz[i] + Rj * wz[j];
-        q.ri[h] = Ri; q.rj[h] = Rj; q.gamma[h] = gamma[k];
+        q.ri[h] = Ri; q.rj[h] = Rj; q.gamma[h] = near_gamma[n];
       }
       applyContactLaw(kc, q);
       for (std::size_t h = 0; h < nh; ++h) {
-        const std::size_t k = slot[h];
-        const std::size_t i = static_cast<std::size_t>(own[k]), j = static_cast<std::size_t>(nb[k]);
+        const std::size_t n = slot[h];
+        const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
         fx[i] += q.fx[h]; fy[i] += q.fy[h]; fz[i] += q.fz[h];
         tx[i] += q.ti_x[h]; ty[i] += q.ti_y[h]; tz[i] += q.ti_z[h];
         if (fixed[j]) continue;  // the base holds still: predictable, only the lowest layer has these

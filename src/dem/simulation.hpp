@@ -148,11 +148,13 @@ class Simulation {
   std::vector<double> mobile_;  // 1: active and not fixed, 0: otherwise (VerletArrays)
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
-  // Near slots: the list's slots whose gap was below spec_.near_skin when last
-  // refreshed; the force pass tests those alone until the spheres may have closed
-  // that gap. Kept per block of owners, in place from the block's first slot:
-  // near_slots_[begin(i0), near_end_[i0]) for the block that starts at owner i0.
-  std::vector<std::uint32_t> near_slots_, near_end_;
+  // Near pairs: the listed pairs whose gap was below spec_.near_skin when last
+  // refreshed, as (i, j, gamma_n); the force pass tests those alone until the spheres
+  // may have closed that gap. Kept per block of owners, in place from the block's
+  // first list slot: [begin(i0), near_end_[i0]) for the block that starts at owner i0.
+  std::vector<std::int32_t> near_i_, near_j_;
+  std::vector<double> near_gamma_;
+  std::vector<std::uint32_t> near_end_;
   bool near_refresh_ = true;
   double near_travel_ = 0.0;  // sum of dt times the largest speed since the refresh
   long near_refreshes_ = 0;
