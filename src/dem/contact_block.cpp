@@ -12,8 +12,8 @@ void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restric
              const double* __restrict dvy, const double* __restrict dvz, const double* __restrict swx,
              const double* __restrict swy, const double* __restrict swz, const double* __restrict ri,
              const double* __restrict rj, const double* __restrict gamma, double* __restrict fx,
-             double* __restrict fy, double* __restrict fz, double* __restrict ti_x, double* __restrict ti_y,
-             double* __restrict ti_z, double* __restrict tj_x, double* __restrict tj_y, double* __restrict tj_z) {
+             double* __restrict fy, double* __restrict fz, double* __restrict arm_x, double* __restrict arm_y,
+             double* __restrict arm_z) {
 #pragma GCC ivdep
   for (std::size_t h = 0; h < n; ++h) {
     const double inv_r = 1.0 / std::sqrt(r2[h]);
@@ -22,8 +22,7 @@ void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restric
     const Vec3 c_ij = Vec3{dvx[h], dvy[h], dvz[h]} + cross(Vec3{swx[h], swy[h], swz[h]}, n_ij);
     const PairForce pf = contactForce(k, n_ij, ri[h] + rj[h] - r2[h] * inv_r, c_ij, ri[h], rj[h], gamma[h]);
     fx[h] = pf.force_on_i.x; fy[h] = pf.force_on_i.y; fz[h] = pf.force_on_i.z;
-    ti_x[h] = pf.torque_on_i.x; ti_y[h] = pf.torque_on_i.y; ti_z[h] = pf.torque_on_i.z;
-    tj_x[h] = pf.torque_on_j.x; tj_y[h] = pf.torque_on_j.y; tj_z[h] = pf.torque_on_j.z;
+    arm_x[h] = pf.arm.x; arm_y[h] = pf.arm.y; arm_z[h] = pf.arm.z;
   }
 }
 
@@ -32,8 +31,7 @@ void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restric
 void applyContactLaw(const ContactCoefficients& k, ContactBlock& b) {
   lawLoop(k, b.size, b.dx.data(), b.dy.data(), b.dz.data(), b.r2.data(), b.dvx.data(), b.dvy.data(), b.dvz.data(),
           b.swx.data(), b.swy.data(), b.swz.data(), b.ri.data(), b.rj.data(), b.gamma.data(), b.fx.data(),
-          b.fy.data(), b.fz.data(), b.ti_x.data(), b.ti_y.data(), b.ti_z.data(), b.tj_x.data(), b.tj_y.data(),
-          b.tj_z.data());
+          b.fy.data(), b.fz.data(), b.arm_x.data(), b.arm_y.data(), b.arm_z.data());
 }
 
 }  // namespace dem

@@ -87,6 +87,7 @@ struct PairForce {
   Vec3 force_on_i;   // f^n + f^t; the force on j is its opposite
   Vec3 torque_on_i;  // R_i n_ij x f^t
   Vec3 torque_on_j;  // R_j n_ij x f^t: n_ji = -n_ij and f^t_ji = -f^t_ij
+  Vec3 arm;          // n_ij x f^t: the torques are R_i arm and R_j arm
 };
 
 // The pure pair kernel: geometry and kinematics in, forces and torques out.
@@ -104,7 +105,7 @@ inline PairForce contactForce(const ContactCoefficients& k, Vec3 n_ij, double ov
   const double ratio = gamma_t * gamma_t * ct2 <= cap * cap ? gamma_t : cap / std::sqrt(ct2);
   const Vec3 f_t = -ratio * c_t;
   const Vec3 arm = cross(n_ij, f_t);
-  return PairForce{fn * n_ij + f_t, R_i * arm, R_j * arm};
+  return PairForce{fn * n_ij + f_t, R_i * arm, R_j * arm, arm};
 }
 
 }  // namespace dem

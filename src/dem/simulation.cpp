@@ -367,11 +367,12 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       for (std::size_t h = 0; h < nh; ++h) {
         const std::size_t n = slot[h];
         const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
+        const double Ri = q.ri[h], Rj = q.rj[h];
         fx[i] += q.fx[h]; fy[i] += q.fy[h]; fz[i] += q.fz[h];
-        tx[i] += q.ti_x[h]; ty[i] += q.ti_y[h]; tz[i] += q.ti_z[h];
+        tx[i] += Ri * q.arm_x[h]; ty[i] += Ri * q.arm_y[h]; tz[i] += Ri * q.arm_z[h];
         if (fixed[j]) continue;  // the base holds still: predictable, only the lowest layer has these
         fx[j] -= q.fx[h]; fy[j] -= q.fy[h]; fz[j] -= q.fz[h];
-        tx[j] += q.tj_x[h]; ty[j] += q.tj_y[h]; tz[j] += q.tj_z[h];
+        tx[j] += Rj * q.arm_x[h]; ty[j] += Rj * q.arm_y[h]; tz[j] += Rj * q.arm_z[h];
       }
       if (!spec_.base) continue;
       for (std::size_t i = i0; i < i1; ++i) {
