@@ -403,11 +403,12 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
   double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
   balance_.resize(omp_get_max_threads());
+  if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
 #pragma omp parallel reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
   {
-    std::vector<std::uint32_t> slot;  // the touching slots of the current block of owners
-    ContactBlock block;               // their geometry, kinematics and forces
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    std::vector<std::uint32_t>& slot = scratch_[t].slot;
+    ContactBlock& block = scratch_[t].block;
     const double start = omp_get_wtime();
     const ChunkRange even = threadChunks(t, nt, 0);
     for (std::size_t c = even.first + even.first % 2; c < even.last; c += 2) owners(c, slot, block);

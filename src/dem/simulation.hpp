@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "dem/contact_block.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/contact_sample.hpp"
 #include "dem/domain.hpp"
@@ -160,6 +161,14 @@ class Simulation {
   long near_refreshes_ = 0;
   std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase
   ThreadBalance balance_;                       // each thread's share of that work
+  // Each thread's scratch of the force pass, kept from step to step: the touching
+  // pairs of the current block of owners (their place among the near pairs) and
+  // their geometry, kinematics and forces.
+  struct ForceScratch {
+    std::vector<std::uint32_t> slot;
+    ContactBlock block;
+  };
+  std::vector<ForceScratch> scratch_;
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;
