@@ -51,12 +51,6 @@ class NeighbourList {
 
   // True once some particle has moved more than skin/2 since build().
   bool needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const;
-  // Positions at the build, and (skin/2)^2: a loop that moves the particles anyway
-  // does the same test on the way.
-  const double* builtX() const { return x0_.data(); }
-  const double* builtY() const { return y0_.data(); }
-  const double* builtZ() const { return z0_.data(); }
-  double halfSkinSquared() const { return half_skin_sq_; }
 
  private:
   void buildChunks(const Particles& p);

@@ -89,17 +89,21 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
     drifted = kickAndDrift();
   }
   // No sphere has moved further than the sum of the largest speeds times dt since the
-  // near slots were refreshed, so no pair has closed more than twice that (the margin
-  // covers the rounding of the positions).
-  near_travel_ += spec_.dt * drifted->max_speed;
+  // list was built (the near pairs refreshed), so no pair has closed more than twice
+  // that: the list holds while that stays below the skin (the near pairs while below
+  // the near skin). The margin covers the rounding of the positions.
+  const double moved = spec_.dt * drifted->max_speed;
+  list_travel_ += moved;
+  near_travel_ += moved;
   if (2.0 * near_travel_ + 1e-9 >= spec_.near_skin) near_refresh_ = true;
+  const bool list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
   if (spec_.outlet && spec_.base && drifted->lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
   }
   ++steps_since_build_;
   const bool due = !pending_.empty() && steps_since_build_ >= spec_.rebuild_delay_steps;
-  if (due || drifted->list_expired) {
+  if (due || list_expired) {
     ScopedTimer t(timers_.neighbour);
     rebuild();
   }
@@ -117,28 +121,26 @@ VerletArrays Simulation::verletArrays() {
   return VerletArrays{p_.x.data(),  p_.y.data(),  p_.z.data(),  p_.vx.data(),       p_.vy.data(),
                       p_.vz.data(), p_.wx.data(), p_.wy.data(), p_.wz.data(),       p_.fx.data(),
                       p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(),       p_.tz.data(),
-                      p_.inv_mass.data(), p_.inv_inertia.data(), mobile_.data(), list_.builtX(),
-                      list_.builtY(), list_.builtZ()};
+                      p_.inv_mass.data(), p_.inv_inertia.data(), mobile_.data()};
 }
 
 Simulation::DriftSummary Simulation::summarise(const DriftResult& r) const {
-  return DriftSummary{r.max_move_sq > list_.halfSkinSquared(), r.lowest_y, std::sqrt(r.max_speed_sq)};
+  return DriftSummary{r.lowest_y, std::sqrt(r.max_speed_sq)};
 }
 
 Simulation::DriftSummary Simulation::kickAndDrift() {
   const VerletArrays a = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
-  double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
-#pragma omp parallel reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
+  double lowest = 1e300, max_speed_sq = 0.0;
+#pragma omp parallel reduction(max : max_speed_sq) reduction(min : lowest)
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
     const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(mine.first), list_.chunkBegin(mine.last));
-    max_move_sq = r.max_move_sq;
     lowest = r.lowest_y;
     max_speed_sq = r.max_speed_sq;
   }
-  return summarise(DriftResult{max_move_sq, lowest, max_speed_sq});
+  return summarise(DriftResult{lowest, max_speed_sq});
 }
 
 void Simulation::handleOutlet() {
@@ -209,6 +211,7 @@ void Simulation::rebuild() {
   near_gamma_.resize(list_.pairCount());
   near_end_.resize(p_.size());
   near_refresh_ = true;
+  list_travel_ = 0.0;
   // gamma_n depends on the pair only: once per build, not once per step
   const auto& nb = list_.neighbours();
   pair_damping_.resize(list_.pairCount());
@@ -393,7 +396,6 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
     if (after != AfterForces::KickAndDriftAhead) return halfKicks(va, vc, b, e);
     const DriftResult r = dem::kickAndDrift(va, vc, 2, b, e);
-    summary.max_move_sq = std::max(summary.max_move_sq, r.max_move_sq);
     summary.lowest_y = std::min(summary.lowest_y, r.lowest_y);
     summary.max_speed_sq = std::max(summary.max_speed_sq, r.max_speed_sq);
   };
@@ -401,10 +403,10 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // Chunks of one parity touch disjoint spheres, so which thread runs each changes
   // nothing in the result; each thread keeps about the same run of chunks
   // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
-  double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
+  double lowest = 1e300, max_speed_sq = 0.0;
   balance_.resize(omp_get_max_threads());
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
-#pragma omp parallel reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
+#pragma omp parallel reduction(max : max_speed_sq) reduction(min : lowest)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     std::vector<std::uint32_t>& slot = scratch_[t].slot;
@@ -424,7 +426,6 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       finish(c, summary);
       if (c + 1 < chunks) finish(c + 1, summary);
     }
-    max_move_sq = summary.max_move_sq;
     lowest = summary.lowest_y;
     max_speed_sq = summary.max_speed_sq;
     if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
@@ -436,7 +437,7 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     ++near_refreshes_;
   }
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
-  return summarise(DriftResult{max_move_sq, lowest, max_speed_sq});
+  return summarise(DriftResult{lowest, max_speed_sq});
 }
 
 // Thread t of nt takes a contiguous run of chunks of the given phase (0: the even

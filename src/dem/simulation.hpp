@@ -101,10 +101,10 @@ class Simulation {
   const ThreadBalance& threadBalance() const { return balance_; }
 
  private:
-  // What the drift pass learns on the way: whether the list has expired and the
-  // lowest mobile centre (an exit needs handling only below the outlet's depth).
+  // What the drift pass learns on the way: the lowest mobile centre (an exit needs
+  // handling only below the outlet's depth) and the largest speed (how far any sphere
+  // may have moved).
   struct DriftSummary {
-    bool list_expired = false;
     double lowest_y = 0.0;
     double max_speed = 0.0;  // of the mobile spheres, as they drifted
   };
@@ -158,6 +158,7 @@ class Simulation {
   std::vector<std::uint32_t> near_end_;
   bool near_refresh_ = true;
   double near_travel_ = 0.0;  // sum of dt times the largest speed since the refresh
+  double list_travel_ = 0.0;  // the same since the list's build
   long near_refreshes_ = 0;
   std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase
   ThreadBalance balance_;                       // each thread's share of that work

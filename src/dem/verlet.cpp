@@ -16,8 +16,7 @@ namespace {
   double *__restrict tx = (a).tx, *__restrict ty = (a).ty, *__restrict tz = (a).tz;                 \
   const double *__restrict inv_mass = (a).inv_mass, *__restrict inv_inertia = (a).inv_inertia;      \
   const double *__restrict mobile = (a).mobile;                                                     \
-  const double *__restrict x0 = (a).x0, *__restrict y0 = (a).y0, *__restrict z0 = (a).z0;          \
-  (void)x; (void)y; (void)z; (void)x0; (void)y0; (void)z0
+  (void)x; (void)y; (void)z
 
 // One half kick of sphere i; gravity enters as an acceleration, so it is exact for any mass.
 #define DEM_VERLET_KICK(i)                                     \
@@ -37,8 +36,8 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
   DEM_VERLET_UNALIAS(a);
   const double dt = c.dt, h = 0.5 * c.dt;
   const Vec3 hg = h * c.gravity;
-  double max_move_sq = 0.0, lowest = 1e300, max_speed_sq = 0.0;
-#pragma omp simd reduction(max : max_move_sq, max_speed_sq) reduction(min : lowest)
+  double lowest = 1e300, max_speed_sq = 0.0;
+#pragma omp simd reduction(max : max_speed_sq) reduction(min : lowest)
   for (std::size_t i = begin; i < end; ++i) {
     for (int k = 0; k < Kicks; ++k) DEM_VERLET_KICK(i);
     fx[i] = fy[i] = fz[i] = 0.0;
@@ -46,14 +45,12 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
     x[i] = std::fma(dt, vx[i], x[i]);
     y[i] = std::fma(dt, vy[i], y[i]);
     z[i] = std::fma(dt, vz[i], z[i]);
-    const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
     const bool is_mobile = mobile[i] != 0.0;
-    max_move_sq = std::max(max_move_sq, is_mobile ? dx * dx + dy * dy + dz * dz : 0.0);
     lowest = std::min(lowest, is_mobile ? y[i] : 1e300);
     const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
     max_speed_sq = std::max(max_speed_sq, is_mobile ? v2 : 0.0);
   }
-  return DriftResult{max_move_sq, lowest, max_speed_sq};
+  return DriftResult{lowest, max_speed_sq};
 }
 
 }  // namespace

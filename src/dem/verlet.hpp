@@ -22,7 +22,6 @@ struct VerletArrays {
   double *fx, *fy, *fz;  // force
   double *tx, *ty, *tz;  // torque
   const double *inv_mass, *inv_inertia, *mobile;
-  const double *x0, *y0, *z0;  // positions when the neighbour list was built
 };
 
 struct VerletConstants {
@@ -30,10 +29,9 @@ struct VerletConstants {
   Vec3 gravity;
 };
 
-// What a drift learns on the way, over the mobile spheres: the largest squared move
-// since the list's build, the lowest centre and the largest speed.
+// What a drift learns on the way, over the mobile spheres: the lowest centre and the
+// largest speed.
 struct DriftResult {
-  double max_move_sq = 0.0;
   double lowest_y = 1e300;
   double max_speed_sq = 0.0;  // the largest |v|^2 of the drift
 };

@@ -188,7 +188,10 @@ TEST(BumpyBase, SliceIsThinPeriodicAndFreeOfOverlaps) {
   }
   EXPECT_GE(y_min, 0.0);
   EXPECT_LE(y_max, 1.2);
-  EXPECT_GT(y_max - y_min, 1.1);  // the slice spans its thickness
+  // The slice spans its thickness: ~70 centres spread over [0, 1.2] leave end gaps of
+  // ~0.017 each, so a span below 1.0 has odds ~1e-4 (below 1.1 ~2 %, which a change of
+  // the engine's rounding once drew).
+  EXPECT_GT(y_max - y_min, 1.0);
   // a dense slice: about phi * area * thickness / v_sphere spheres (phi of a RCP ~ 0.64)
   const double expected = 0.64 * bp.length * bp.width * 1.2 / (M_PI / 6.0);
   EXPECT_NEAR(base.size() / expected, 1.0, 0.15);

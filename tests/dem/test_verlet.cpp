@@ -10,19 +10,17 @@ using namespace dem;
 
 namespace {
 
-// n spheres in arrays of their own, at rest at the origin, list built there.
+// n spheres in arrays of their own, at rest at the origin.
 struct Spheres {
   explicit Spheres(std::size_t n)
       : x(n), y(n), z(n), vx(n), vy(n), vz(n), wx(n), wy(n), wz(n), fx(n), fy(n), fz(n), tx(n), ty(n), tz(n),
-        inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0), x0(n), y0(n), z0(n) {}
+        inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
   VerletArrays arrays() {
     return VerletArrays{x.data(),  y.data(),  z.data(),  vx.data(), vy.data(),       vz.data(),          wx.data(),
                         wy.data(), wz.data(), fx.data(), fy.data(), fz.data(),       tx.data(),          ty.data(),
-                        tz.data(), inv_mass.data(), inv_inertia.data(), mobile.data(), x0.data(), y0.data(),
-                        z0.data()};
+                        tz.data(), inv_mass.data(), inv_inertia.data(), mobile.data()};
   }
-  std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, inv_mass, inv_inertia, mobile, x0, y0,
-      z0;
+  std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, inv_mass, inv_inertia, mobile;
 };
 
 }  // namespace
@@ -78,23 +76,18 @@ TEST(Verlet, MaskedSpheresStayPutAndOutOfTheSummary) {
   const VerletConstants c{1e-2, {0.0, -1.0, 0.0}};
   s.inv_mass[0] = s.inv_inertia[0] = 0.0;  // fixed
   s.mobile[0] = 0.0;
-  s.y[1] = s.y0[1] = -1e6;  // parked: masked, and moved far from where the list saw it
-  s.y0[1] = 5.0;
+  s.y[1] = -1e6;  // parked: masked
   s.mobile[1] = 0.0;
-  s.y[2] = s.y0[2] = 3.0;  // mobile, falls
+  s.y[2] = 3.0;  // mobile, falls
   s.vx[2] = 2.0;
   DriftResult r;
-  for (int k = 0; k < 50; ++k) {
-    const DriftResult d = kickAndDrift(s.arrays(), c, 2, 0, 3);
-    r.max_move_sq = std::max(r.max_move_sq, d.max_move_sq);
-    r.lowest_y = d.lowest_y;
-  }
+  for (int k = 0; k < 50; ++k) r = kickAndDrift(s.arrays(), c, 2, 0, 3);
   EXPECT_EQ(s.y[0], 0.0);
   EXPECT_EQ(s.vy[0], 0.0);
   EXPECT_EQ(s.y[1], -1e6);
   EXPECT_EQ(s.vy[1], 0.0);
   EXPECT_LT(s.y[2], 3.0);
   EXPECT_DOUBLE_EQ(r.lowest_y, s.y[2]) << "the lowest mobile centre, not the parked one";
-  const double dx = s.x[2], dy = s.y[2] - 3.0;
-  EXPECT_DOUBLE_EQ(r.max_move_sq, dx * dx + dy * dy) << "only the mobile sphere's move counts";
+  // the speed the last drift moved with: v_y after 100 half kicks of g dt/2
+  EXPECT_DOUBLE_EQ(r.max_speed_sq, 4.0 + 0.5 * 0.5) << "the mobile sphere's speed";
 }
