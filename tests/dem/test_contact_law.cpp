@@ -2,6 +2,7 @@
 // friction cap, Newton's third law, rolling without slipping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dem/contact_law.hpp"
@@ -47,6 +48,32 @@ TEST(ContactLaw, HeadOnParticleParticleRestitutionAtSmallStep) {
     SCOPED_TRACE(d2);
     EXPECT_NEAR(measuredRestitution(1.0, d2, 1e-6), 0.9, 1e-3);
   }
+}
+
+// Two spheres start 1.1 apart, beyond the list's skin of 0.2, and close at 5: the list
+// must expire (by the bound on how far any sphere can have moved) and list the pair
+// before they touch. Were the bound half as safe, the rebuilds would find them 0.3 apart
+// (not listed), then overlapping by 0.1: the collision would explode.
+TEST(ContactLaw, PairApproachingFromBeyondTheSkinIsSeenInTime) {
+  const double dt = 1e-4;
+  SystemSpec s = emptySpace(dt);
+  ASSERT_DOUBLE_EQ(s.skin, 0.2);
+  Particles p;
+  p.add({8.0, 5.0, 10.0}, 1.0, 1.0);
+  p.add({8.0 + 1.0 + 1.1, 5.0, 10.0}, 1.0, 1.0);
+  p.vx[0] = 2.5;
+  p.vx[1] = -2.5;
+  Simulation sim(s, p);
+  double max_overlap = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    sim.step();
+    const double gap = sim.particles().x[1] - sim.particles().x[0] - 1.0;
+    max_overlap = std::max(max_overlap, -gap);
+  }
+  EXPECT_GT(sim.rebuildCount(), 4) << "the list expired on the way";
+  // the linear spring's largest overlap: v_rel sqrt(m_eff / k) = 5 sqrt(0.26e-6) ~ 2.5e-3
+  EXPECT_LT(max_overlap, 3e-3);
+  EXPECT_NEAR(-(sim.particles().vx[0] - sim.particles().vx[1]) / 5.0, 0.9, 0.01);
 }
 
 TEST(ContactLaw, HeadOnParticleWallRestitutionAtSmallStep) {

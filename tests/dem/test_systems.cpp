@@ -260,6 +260,41 @@ TEST(NearSlots, TheNearSkinChangesNoBit) {
   expectIdenticalStates(*wide, *every);
 }
 
+// The list expires by a bound on how far any sphere can have moved (the summed largest
+// speed); between rebuilds it must still hold every touching pair. A small skin makes
+// the bound bite often; the exits falling through the outlet are the fastest spheres.
+TEST(NeighbourList, HoldsEveryContactUntilItExpires) {
+  const SimulationConfig c = smallOpenBin(600);
+  BuiltSystem b = buildSystem(c, 17);
+  b.spec.skin = 0.05;
+  Simulation sim(b.spec, b.particles);
+  sim.advance(30000);  // the bin discharging: exits and re-insertions under way
+  const long rebuilds = sim.rebuildCount();
+  const Domain& d = b.spec.domain;
+  long checks = 0;
+  for (int k = 0; k < 60; ++k) {
+    sim.advance(37);  // prime to the rebuild and refresh intervals: every phase of them
+    const Particles& q = sim.particles();
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (!sim.active()[i]) continue;
+      for (std::size_t j = i + 1; j < q.size(); ++j) {
+        if (!sim.active()[j] || (q.fixed[i] && q.fixed[j])) continue;
+        const double r = norm(d.separation(q.position(i), q.position(j)));
+        touching += r < q.radius[i] + q.radius[j] ? 1 : 0;
+      }
+      if (q.fixed[i]) continue;
+      const Vec3 w = b.spec.base->nearestSolidPoint(q.position(i)) - q.position(i);
+      touching += norm(w) < q.radius[i] ? 1 : 0;
+    }
+    ASSERT_EQ(sim.contactCount(), touching) << "step " << sim.stepCount();
+    ++checks;
+  }
+  EXPECT_GT(sim.rebuildCount() - rebuilds, 10) << "the checks span many rebuilds";
+  EXPECT_GT(sim.reinsertionCount(), 0);
+  EXPECT_EQ(checks, 60);
+}
+
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
   const SimulationConfig c = smallOpenBin(600);
   BuiltSystem b = buildSystem(c, 5);
