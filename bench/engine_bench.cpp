@@ -102,12 +102,12 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     std::printf("  coarse-graining: %.0f samples, %.2f ms per sample, %.2f%% of the step time at one sample per %d steps\n",
                 samples, samples ? 1e3 * sampler.samplingSeconds() / samples : 0.0,
                 100.0 * sampler.samplingSeconds() / engine, sys.config.run.sample_interval_steps);
-    std::printf("  rebuild every %.1f steps, near slots refreshed every %.1f; contacts/particle %.2f (each pair"
+    std::printf("  rebuild every %.1f steps, near pairs refreshed every %.1f; contacts/particle %.2f (each pair"
                 " once); listed pairs/particle %.2f (half list), near %.2f\n",
                 rebuilds ? static_cast<double>(steps) / rebuilds : 0.0, near ? static_cast<double>(steps) / near : 0.0,
                 static_cast<double>(sim.contactCount()) / mobile,
                 static_cast<double>(sim.neighbourList().pairCount()) / mobile,
-                static_cast<double>(sim.nearSlotCount()) / mobile);
+                static_cast<double>(sim.nearPairCount()) / mobile);
     const dem::NeighbourList& list = sim.neighbourList();
     std::size_t largest = 0;
     for (std::size_t c = 0; c < list.chunkCount(); ++c)

@@ -455,7 +455,7 @@ Simulation::ChunkRange Simulation::threadChunks(int t, int nt, int phase) const 
   return ChunkRange{boundary(t), boundary(t + 1)};
 }
 
-std::size_t Simulation::nearSlotCount() const {
+std::size_t Simulation::nearPairCount() const {
   std::size_t n = 0;
   for (std::size_t c = 0; c < list_.chunkCount(); ++c)
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock)

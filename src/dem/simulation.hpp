@@ -7,7 +7,9 @@
 //                                           as a sphere's sum is complete
 // Within one advance(n), the first half kick and drift of a step run in the force pass
 // of the step before, with the same bits. The damping forces use the half-step
-// velocities, as is usual for DEM.
+// velocities, as is usual for DEM. The list, and the near pairs the force pass tests
+// between refreshes, expire by a bound on how far any sphere can have moved: the sum
+// of dt times the largest speed of each drift.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -36,7 +38,7 @@ struct SystemSpec {
   FreeSurfaceDefinition free_surface;
   double dt = 1e-4;
   double skin = 0.2;       // Verlet-list skin
-  // Gap below which a listed pair is tested every step (Simulation's near slots): a
+  // Gap below which a listed pair is tested every step (Simulation's near pairs): a
   // speed setting only, no result depends on it; 0 tests every listed pair every step.
   double near_skin = 0.02;
   std::uint64_t seed = 0;  // keys the re-insertion stream
@@ -90,7 +92,7 @@ class Simulation {
   long reinsertionCount() const { return reinsertions_; }
   long rebuildCount() const { return rebuilds_; }
   long nearRefreshCount() const { return near_refreshes_; }  // for the benchmark
-  std::size_t nearSlotCount() const;                         // at the last refresh
+  std::size_t nearPairCount() const;                         // at the last refresh
   double freeSurface() const;
   double kineticEnergy() const;    // translational + rotational, mobile particles
   double elasticEnergy() const;    // sum of k_n delta^2 / 2 over contacts

@@ -241,7 +241,7 @@ TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
 // Between refreshes the force pass tests only the listed pairs that were near; if it
 // ever missed a contact, the runs would part. Any near skin must give the same bits as
 // testing every listed pair every step (near skin 0).
-TEST(NearSlots, TheNearSkinChangesNoBit) {
+TEST(NearPairs, TheNearSkinChangesNoBit) {
   const SimulationConfig c = smallOpenBin(600);
   BuiltSystem b = buildSystem(c, 13);
   auto run = [&](double near_skin) {
@@ -253,7 +253,7 @@ TEST(NearSlots, TheNearSkinChangesNoBit) {
   };
   const auto every = run(0.0), near = run(0.02), wide = run(0.15);
   EXPECT_EQ(every->nearRefreshCount(), 30000 + 1) << "near skin 0: every pass refreshes";
-  EXPECT_LT(near->nearRefreshCount(), 30000 / 3) << "the near slots must serve several steps";
+  EXPECT_LT(near->nearRefreshCount(), 30000 / 3) << "the near pairs must serve several steps";
   EXPECT_GT(near->nearRefreshCount(), 2 * near->rebuildCount()) << "the moves, not only the rebuilds, refresh";
   EXPECT_GT(near->reinsertionCount(), 0);
   expectIdenticalStates(*near, *every);
