@@ -68,7 +68,8 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     cg::RunSampler sampler(sampled, sys.built.spec.domain);
     sim.advance(200);  // warm the caches and the thread pool
     const dem::PhaseTimers before = sim.timers();
-    const long rebuilds_before = sim.rebuildCount(), near_before = sim.nearRefreshCount();
+    const long rebuilds_before = sim.rebuildCount();
+    const double near_before = sim.nearRefreshCount();
     const double load = loadAverage();
     const double wall0 = omp_get_wtime(), cpu0 = cpuSeconds();
     const long start_step = sim.stepCount();
@@ -84,7 +85,8 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const double engine = wall - observe_seconds;
     const double rate = mobile * static_cast<double>(steps) / engine;
     if (nt == 1) one_thread_rate = rate;
-    const long rebuilds = sim.rebuildCount() - rebuilds_before, near = sim.nearRefreshCount() - near_before;
+    const long rebuilds = sim.rebuildCount() - rebuilds_before;
+    const double near = sim.nearRefreshCount() - near_before;
     const double samples = static_cast<double>(sampler.moments().samples());
     // On a shared machine the CPU time is the fairer figure: per core = per CPU-second.
     const double per_cpu_second = mobile * static_cast<double>(steps) / cpu;
@@ -104,7 +106,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
                 100.0 * sampler.samplingSeconds() / engine, sys.config.run.sample_interval_steps);
     std::printf("  rebuild every %.1f steps, near pairs refreshed every %.1f; contacts/particle %.2f (each pair"
                 " once); listed pairs/particle %.2f (half list), near %.2f\n",
-                rebuilds ? static_cast<double>(steps) / rebuilds : 0.0, near ? static_cast<double>(steps) / near : 0.0,
+                rebuilds ? static_cast<double>(steps) / rebuilds : 0.0, near > 0.0 ? static_cast<double>(steps) / near : 0.0,
                 static_cast<double>(sim.contactCount()) / mobile,
                 static_cast<double>(sim.neighbourList().pairCount()) / mobile,
                 static_cast<double>(sim.nearPairCount()) / mobile);

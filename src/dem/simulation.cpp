@@ -89,14 +89,20 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
     drifted = kickAndDrift();
   }
   // No sphere has moved further than the sum of the largest speeds times dt since the
-  // list was built (the near pairs refreshed), so no pair has closed more than twice
-  // that: the list holds while that stays below the skin (the near pairs while below
-  // the near skin). The margin covers the rounding of the positions.
-  const double moved = spec_.dt * drifted->max_speed;
-  list_travel_ += moved;
-  near_travel_ += moved;
-  if (2.0 * near_travel_ + 1e-9 >= spec_.near_skin) near_refresh_ = true;
+  // list was built, so no pair has closed more than twice that: the list holds while
+  // that stays below the skin. The margin covers the rounding of the positions.
+  list_travel_ += spec_.dt * drifted->max_speed;
   const bool list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
+  // The same per chunk for its near pairs: both spheres of each lie in chunks c and
+  // c + 1 (or one is fixed), so its gap has closed by at most twice the sum of dt times
+  // the larger of the two chunks' largest speeds. A chunk in the dense, slow bulk keeps
+  // its near pairs longer than one that holds a fast grain.
+  const std::size_t chunks = list_.chunkCount();
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const double s2 = std::max(chunk_speed_sq_[c], c + 1 < chunks ? chunk_speed_sq_[c + 1] : 0.0);
+    near_travel_[c] += spec_.dt * std::sqrt(s2);
+    if (2.0 * near_travel_[c] + 1e-9 >= spec_.near_skin) near_refresh_[c] = 1;
+  }
   if (spec_.outlet && spec_.base && drifted->lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
@@ -136,9 +142,12 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
-    const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(mine.first), list_.chunkBegin(mine.last));
-    lowest = r.lowest_y;
-    max_speed_sq = r.max_speed_sq;
+    for (std::size_t c = mine.first; c < mine.last; ++c) {
+      const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(c), list_.chunkBegin(c + 1));
+      chunk_speed_sq_[c] = r.max_speed_sq;
+      lowest = std::min(lowest, r.lowest_y);
+      max_speed_sq = std::max(max_speed_sq, r.max_speed_sq);
+    }
   }
   return summarise(DriftResult{lowest, max_speed_sq});
 }
@@ -210,7 +219,9 @@ void Simulation::rebuild() {
   near_j_.resize(list_.pairCount());
   near_gamma_.resize(list_.pairCount());
   near_end_.resize(p_.size());
-  near_refresh_ = true;
+  near_refresh_.assign(list_.chunkCount(), 1);
+  near_travel_.assign(list_.chunkCount(), 0.0);
+  chunk_speed_sq_.assign(list_.chunkCount(), 0.0);
   list_travel_ = 0.0;
   // gamma_n depends on the pair only: once per build, not once per step
   const auto& nb = list_.neighbours();
@@ -309,13 +320,13 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // flat over the block's slots (then its contacts), not per owner: an inner loop of
   // one or two contacts would end in a mispredicted branch per owner, and the core
   // could not overlap the long dependent chain of one contact law with the next.
-  // The near pairs (see near_i_) are refreshed in this pass when the spheres may have
-  // closed the near gap since the last refresh.
-  const bool refresh = near_refresh_;
+  // A chunk's near pairs (see near_i_) are refreshed in this pass when its spheres may
+  // have closed the near gap since the last refresh.
   const double near_gap = spec_.near_skin;
   std::int32_t *near_i = near_i_.data(), *near_j = near_j_.data();
   double* near_gamma = near_gamma_.data();
   auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& q) {
+    const bool refresh = near_refresh_[c] != 0;
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
       const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
       // Branch-free distance test over the block's pairs, compacting the touching ones
@@ -396,6 +407,7 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
     if (after != AfterForces::KickAndDriftAhead) return halfKicks(va, vc, b, e);
     const DriftResult r = dem::kickAndDrift(va, vc, 2, b, e);
+    chunk_speed_sq_[c] = r.max_speed_sq;  // each chunk is finished once per pass
     summary.lowest_y = std::min(summary.lowest_y, r.lowest_y);
     summary.max_speed_sq = std::max(summary.max_speed_sq, r.max_speed_sq);
   };
@@ -431,11 +443,14 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
   }
   balance_.update();
-  if (refresh) {
-    near_refresh_ = false;
-    near_travel_ = 0.0;
-    ++near_refreshes_;
+  std::size_t refreshed = 0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    if (!near_refresh_[c]) continue;
+    near_refresh_[c] = 0;
+    near_travel_[c] = 0.0;
+    ++refreshed;
   }
+  near_refreshes_ += static_cast<double>(refreshed) / static_cast<double>(chunks);
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
   return summarise(DriftResult{lowest, max_speed_sq});
 }

@@ -91,7 +91,9 @@ class Simulation {
   double dischargedMass() const { return discharged_mass_; }
   long reinsertionCount() const { return reinsertions_; }
   long rebuildCount() const { return rebuilds_; }
-  long nearRefreshCount() const { return near_refreshes_; }  // for the benchmark
+  // Near-pair refreshes, in passes (a pass that refreshes a fraction of the chunks
+  // counts that fraction), for the benchmark.
+  double nearRefreshCount() const { return near_refreshes_; }
   std::size_t nearPairCount() const;                         // at the last refresh
   double freeSurface() const;
   double kineticEnergy() const;    // translational + rotational, mobile particles
@@ -158,10 +160,13 @@ class Simulation {
   std::vector<std::int32_t> near_i_, near_j_;
   std::vector<double> near_gamma_;
   std::vector<std::uint32_t> near_end_;
-  bool near_refresh_ = true;
-  double near_travel_ = 0.0;  // sum of dt times the largest speed since the refresh
-  double list_travel_ = 0.0;  // the same since the list's build
-  long near_refreshes_ = 0;
+  // Per chunk of the list: refresh its near pairs in the next pass; the sum of dt
+  // times the larger largest speed of chunks c and c + 1 since its refresh; its
+  // largest squared speed in the last drift.
+  std::vector<std::uint8_t> near_refresh_;
+  std::vector<double> near_travel_, chunk_speed_sq_;
+  double list_travel_ = 0.0;  // sum of dt times the largest speed since the list's build
+  double near_refreshes_ = 0.0;  // in passes: a pass refreshing every chunk counts 1
   std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase
   ThreadBalance balance_;                       // each thread's share of that work
   // Each thread's scratch of the force pass, kept from step to step: the touching
