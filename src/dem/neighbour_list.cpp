@@ -92,6 +92,9 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
         if (cell_start_[c] == cell_start_[c + 1]) continue;
         const int cx = static_cast<int>(c % ncx), cz = static_cast<int>((c / ncx) % ncz),
                   cy = static_cast<int>(c / (static_cast<std::size_t>(ncx) * ncz));
+        // A mobile candidate of lower index than all of the cell's particles is owned by
+        // none of them: skip it (with the spatial order, about half of the 27 cells).
+        const std::int32_t lowest = cell_particles_[cell_start_[c]];
         cand.clear();
         for (int dy = -1; dy <= 1; ++dy) {
           const int yy = cy + dy;
@@ -107,6 +110,7 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
               const int cell = (yy * ncz + zz) * ncx + xx;
               for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
                 const std::int32_t j = cell_particles_[k];
+                if (j < lowest && !p.fixed[j]) continue;
                 cand.push_back(Candidate{xw[j] + sx, p.y[j], zw[j] + sz, p.radius[j] + skin, j, p.fixed[j] ? 1 : 0});
               }
             }
