@@ -1,7 +1,7 @@
 // simulate: one ensemble member, config + seed -> run.h5 + run.manifest.json (DESIGN Sec. 1).
-#include <algorithm>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

@@ -88,21 +88,23 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
     ScopedTimer t(timers_.integrate);
     drifted = kickAndDrift();
   }
-  // No sphere has moved further than the sum of the largest speeds times dt since the
-  // list was built, so no pair has closed more than twice that: the list holds while
-  // that stays below the skin. The margin covers the rounding of the positions.
-  list_travel_ += spec_.dt * drifted->max_speed;
-  const bool list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
-  // The same per chunk for its near pairs: both spheres of each lie in chunks c and
-  // c + 1 (or one is fixed), so its gap has closed by at most twice the sum of dt times
-  // the larger of the two chunks' largest speeds. A chunk in the dense, slow bulk keeps
-  // its near pairs longer than one that holds a fast grain.
+  // No sphere has moved further than the sum of dt times the largest speed of each
+  // drift since the list was built, so no pair has closed more than twice that: the
+  // list holds while that stays below the skin. The same per chunk for its near pairs:
+  // both spheres of each lie in chunks c and c + 1 (or one is fixed), so its gap has
+  // closed by at most twice the sum of dt times the larger of the two chunks' largest
+  // speeds; a chunk in the dense, slow bulk keeps its near pairs longer than one that
+  // holds a fast grain. The margins cover the rounding of the positions.
   const std::size_t chunks = list_.chunkCount();
+  double max_speed_sq = 0.0;
   for (std::size_t c = 0; c < chunks; ++c) {
+    max_speed_sq = std::max(max_speed_sq, chunk_speed_sq_[c]);
     const double s2 = std::max(chunk_speed_sq_[c], c + 1 < chunks ? chunk_speed_sq_[c + 1] : 0.0);
     near_travel_[c] += spec_.dt * std::sqrt(s2);
     if (2.0 * near_travel_[c] + 1e-9 >= spec_.near_skin) near_refresh_[c] = 1;
   }
+  list_travel_ += spec_.dt * std::sqrt(max_speed_sq);
+  const bool list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
   if (spec_.outlet && spec_.base && drifted->lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
@@ -130,15 +132,11 @@ VerletArrays Simulation::verletArrays() {
                       p_.inv_mass.data(), p_.inv_inertia.data(), mobile_.data()};
 }
 
-Simulation::DriftSummary Simulation::summarise(const DriftResult& r) const {
-  return DriftSummary{r.lowest_y, std::sqrt(r.max_speed_sq)};
-}
-
 Simulation::DriftSummary Simulation::kickAndDrift() {
   const VerletArrays a = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
-  double lowest = 1e300, max_speed_sq = 0.0;
-#pragma omp parallel reduction(max : max_speed_sq) reduction(min : lowest)
+  double lowest = 1e300;
+#pragma omp parallel reduction(min : lowest)
   {
     // the particles of this thread's chunks, as in the force pass: they stay in its cache
     const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
@@ -146,10 +144,9 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
       const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(c), list_.chunkBegin(c + 1));
       chunk_speed_sq_[c] = r.max_speed_sq;
       lowest = std::min(lowest, r.lowest_y);
-      max_speed_sq = std::max(max_speed_sq, r.max_speed_sq);
     }
   }
-  return summarise(DriftResult{lowest, max_speed_sq});
+  return DriftSummary{lowest};
 }
 
 void Simulation::handleOutlet() {
@@ -403,22 +400,21 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   // and drift, of the spheres of chunk c, whose sums are complete.
   const VerletArrays va = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
-  auto finish = [&](std::size_t c, DriftResult& summary) {
+  auto finish = [&](std::size_t c, double& lowest_y) {
     const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
     if (after != AfterForces::KickAndDriftAhead) return halfKicks(va, vc, b, e);
     const DriftResult r = dem::kickAndDrift(va, vc, 2, b, e);
     chunk_speed_sq_[c] = r.max_speed_sq;  // each chunk is finished once per pass
-    summary.lowest_y = std::min(summary.lowest_y, r.lowest_y);
-    summary.max_speed_sq = std::max(summary.max_speed_sq, r.max_speed_sq);
+    lowest_y = std::min(lowest_y, r.lowest_y);
   };
 
   // Chunks of one parity touch disjoint spheres, so which thread runs each changes
   // nothing in the result; each thread keeps about the same run of chunks
   // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
-  double lowest = 1e300, max_speed_sq = 0.0;
+  double lowest = 1e300;
   balance_.resize(omp_get_max_threads());
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
-#pragma omp parallel reduction(max : max_speed_sq) reduction(min : lowest)
+#pragma omp parallel reduction(min : lowest)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     std::vector<std::uint32_t>& slot = scratch_[t].slot;
@@ -429,17 +425,14 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     const double even_done = omp_get_wtime();
 #pragma omp barrier
     const double odd_start = omp_get_wtime();
-    DriftResult summary;
     const ChunkRange odd = threadChunks(t, nt, 1);
     for (std::size_t c = odd.first + 1 - odd.first % 2; c < odd.last; c += 2) {
       owners(c, slot, block);
       if (after == AfterForces::Nothing) continue;
-      if (c == 1) finish(0, summary);
-      finish(c, summary);
-      if (c + 1 < chunks) finish(c + 1, summary);
+      if (c == 1) finish(0, lowest);
+      finish(c, lowest);
+      if (c + 1 < chunks) finish(c + 1, lowest);
     }
-    lowest = summary.lowest_y;
-    max_speed_sq = summary.max_speed_sq;
     if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
   }
   balance_.update();
@@ -452,7 +445,7 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   }
   near_refreshes_ += static_cast<double>(refreshed) / static_cast<double>(chunks);
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
-  return summarise(DriftResult{lowest, max_speed_sq});
+  return DriftSummary{lowest};
 }
 
 // Thread t of nt takes a contiguous run of chunks of the given phase (0: the even

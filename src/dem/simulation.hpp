@@ -106,11 +106,10 @@ class Simulation {
 
  private:
   // What the drift pass learns on the way: the lowest mobile centre (an exit needs
-  // handling only below the outlet's depth) and the largest speed (how far any sphere
-  // may have moved).
+  // handling only below the outlet's depth). The largest speeds, per chunk, go to
+  // chunk_speed_sq_.
   struct DriftSummary {
     double lowest_y = 0.0;
-    double max_speed = 0.0;  // of the mobile spheres, as they drifted
   };
   struct ChunkRange {
     std::size_t first, last;  // chunks [first, last) of the list
@@ -121,7 +120,6 @@ class Simulation {
   // return their summary.
   std::optional<DriftSummary> step(std::optional<DriftSummary> drifted, bool drift_next);
   VerletArrays verletArrays();
-  DriftSummary summarise(const DriftResult& drift) const;
   DriftSummary kickAndDrift();
   enum class AfterForces { Nothing, Kick, KickAndDriftAhead };
   // Pairs and walls, then what `after` says; returns the drift's summary if it drifted.
