@@ -126,6 +126,9 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
           std::printf(" %.3f (%.0f us)", balance.share(phase, t), 1e6 * balance.seconds(phase, t));
       }
       std::printf("\n");
+      const double passes = std::max(1L, balance.passes());
+      std::printf("  waiting for the slowest thread, per pass, summed over threads: even %.1f us, odd %.1f us\n",
+                  1e6 * balance.idleSeconds(0) / passes, 1e6 * balance.idleSeconds(1) / passes);
     }
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));

@@ -30,6 +30,9 @@ class ThreadBalance {
     for (int p = 0; p < 2; ++p) {
       const std::size_t n = share_[p].size();
       if (n < 2) continue;
+      const double slowest = *std::max_element(seconds_[p].begin(), seconds_[p].end());
+      for (double s : seconds_[p]) idle_seconds_[p] += slowest - s;
+      if (p == 0) ++passes_;
       double rate_sum = 0.0;  // work per second of each thread
       std::vector<double> rate(n);
       for (std::size_t t = 0; t < n; ++t) {
@@ -49,6 +52,10 @@ class ThreadBalance {
   int threads() const { return static_cast<int>(share_[0].size()); }
   double share(int phase, int t) const { return share_[phase][t]; }
   double seconds(int phase, int t) const { return seconds_[phase][t]; }
+  // The threads' summed time waiting for the slowest one at the end of the phase,
+  // over all passes so far, and the passes counted.
+  double idleSeconds(int phase) const { return idle_seconds_[phase]; }
+  long passes() const { return passes_; }
   // The fraction of the phase's work that threads 0 .. k-1 take.
   double shareBefore(int phase, int k, int threads) const {
     if (static_cast<int>(share_[phase].size()) != threads) return static_cast<double>(k) / threads;
@@ -60,6 +67,8 @@ class ThreadBalance {
  private:
   static constexpr double kGain = 0.05;
   std::vector<double> share_[2], seconds_[2];
+  double idle_seconds_[2] = {0.0, 0.0};
+  long passes_ = 0;
 };
 
 }  // namespace dem
