@@ -62,10 +62,32 @@ void Simulation::initialise(bool compute_forces) {
   if (spec_.contact.damping_model == DampingModel::MeanPair && spec_.contact.mean_pair_mass <= 0.0)
     spec_.contact.mean_pair_mass = 0.5 * M_PI / 6.0;  // two spheres of d = rho = 1
   coefficients_ = makeCoefficients(spec_.contact);
-  rebuild();
-  if (compute_forces) {
+  if (compute_forces)
     for (auto* f : {&p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz}) std::fill(f->begin(), f->end(), 0.0);
-    computeForces(AfterForces::Nothing);
+  pullMotion();
+  rebuild();
+  if (compute_forces) computeForces(AfterForces::Nothing);
+  publishMotion();
+}
+
+void Simulation::pullMotion() {
+  motion_.resize(p_.size());
+  load_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    motion_[i].setLinear(p_.velocity(i));
+    motion_[i].setAngular(p_.angularVelocity(i));
+    load_[i].setLinear({p_.fx[i], p_.fy[i], p_.fz[i]});
+    load_[i].setAngular({p_.tx[i], p_.ty[i], p_.tz[i]});
+  }
+}
+
+void Simulation::publishMotion() {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const Lanes8 &m = motion_[i], &l = load_[i];
+    p_.vx[i] = m.v[0]; p_.vy[i] = m.v[1]; p_.vz[i] = m.v[2];
+    p_.wx[i] = m.v[4]; p_.wy[i] = m.v[5]; p_.wz[i] = m.v[6];
+    p_.fx[i] = l.v[0]; p_.fy[i] = l.v[1]; p_.fz[i] = l.v[2];
+    p_.tx[i] = l.v[4]; p_.ty[i] = l.v[5]; p_.tz[i] = l.v[6];
   }
 }
 
@@ -79,9 +101,13 @@ void Simulation::advance(long steps) {
   // the next step run in the force pass of this one, while its particles are in cache.
   std::optional<DriftSummary> drifted;
   for (long s = 0; s < steps; ++s) drifted = step(drifted, /*drift_next=*/s + 1 < steps);
+  publishMotion();
 }
 
-void Simulation::step() { step(std::nullopt, /*drift_next=*/false); }
+void Simulation::step() {
+  step(std::nullopt, /*drift_next=*/false);
+  publishMotion();
+}
 
 std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSummary> drifted, bool drift_next) {
   if (!drifted) {
@@ -126,9 +152,7 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
 }
 
 VerletArrays Simulation::verletArrays() {
-  return VerletArrays{p_.x.data(),  p_.y.data(),  p_.z.data(),  p_.vx.data(),       p_.vy.data(),
-                      p_.vz.data(), p_.wx.data(), p_.wy.data(), p_.wz.data(),       p_.fx.data(),
-                      p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(),       p_.tz.data(),
+  return VerletArrays{p_.x.data(),        p_.y.data(),           p_.z.data(),   motion_.data(), load_.data(),
                       p_.inv_mass.data(), p_.inv_inertia.data(), mobile_.data()};
 }
 
@@ -158,10 +182,8 @@ void Simulation::handleOutlet() {
     active_[i] = 0;
     mobile_[i] = 0.0;
     p_.y[i] = kParkedHeight;
-    p_.vx[i] = p_.vy[i] = p_.vz[i] = 0.0;
-    p_.wx[i] = p_.wy[i] = p_.wz[i] = 0.0;
-    p_.fx[i] = p_.fy[i] = p_.fz[i] = 0.0;
-    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+    motion_[i] = Lanes8{};
+    load_[i] = Lanes8{};
     pending_.push_back(i);
   }
 }
@@ -202,8 +224,10 @@ void Simulation::rebuild() {
     }
   }
   // Near in space, near in memory; the exits still waiting follow their particles.
+  publishMotion();
   const std::vector<std::size_t> order = spatialOrder(p_, active_, d, kSortCellSize);
   reorder(order, p_, active_);
+  pullMotion();
   mobile_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) mobile_[i] = active_[i] && !p_.fixed[i] ? 1.0 : 0.0;
   if (!pending_.empty()) {
@@ -283,9 +307,10 @@ inline std::optional<Simulation::Touch> Simulation::baseTouch(std::size_t i) con
 
 inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
   const std::size_t j = static_cast<std::size_t>(c.j);
-  const Vec3 rel = c.j >= 0 ? contactVelocity(p_.velocity(i), p_.velocity(j), p_.angularVelocity(i),
-                                              p_.angularVelocity(j), p_.radius[i], c.R_j, c.n_ij)
-                            : contactVelocity(p_.velocity(i), {}, p_.angularVelocity(i), {}, p_.radius[i], 0.0, c.n_ij);
+  const Lanes8& mi = motion_[i];
+  const Vec3 rel = c.j >= 0 ? contactVelocity(mi.linear(), motion_[j].linear(), mi.angular(), motion_[j].angular(),
+                                              p_.radius[i], c.R_j, c.n_ij)
+                            : contactVelocity(mi.linear(), {}, mi.angular(), {}, p_.radius[i], 0.0, c.n_ij);
   return contactForce(coefficients_, c.n_ij, c.overlap, rel, p_.radius[i], c.R_j, c.gamma_n);
 }
 
@@ -304,10 +329,8 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   const std::int32_t* nb = list_.neighbours().data();
   const std::int32_t* own = list_.owners().data();
   const double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data(), *R = p_.radius.data();
-  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
-  const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
-  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
-  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  const Lanes8* motion = motion_.data();
+  Lanes8* load = load_.data();
   const std::uint8_t* fixed = p_.fixed.data();
   const std::uint8_t* active = active_.data();
   const double* gamma = pair_damping_.data();
@@ -366,32 +389,32 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       // The contact law on each touching pair, added to both spheres, in three flat
       // passes: gather each pair's kinematics, the law itself as one vector loop over
       // the block's contacts, then add the results to both spheres.
+      // Each sphere's (v, w) and (f, T) is one line (dem/lanes8.hpp): a pair reads
+      // two lines in the gather and updates two in the scatter.
       for (std::size_t h = 0; h < nh; ++h) {
         const std::size_t n = slot[h];
         const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
         const double Ri = R[i], Rj = R[j];
-        q.dvx[h] = vx[i] - vx[j]; q.dvy[h] = vy[i] - vy[j]; q.dvz[h] = vz[i] - vz[j];
-        q.swx[h] = Ri * wx[i] + Rj * wx[j]; q.swy[h] = Ri * wy[i] + Rj * wy[j]; q.swz[h] = Ri * wz[i] + Rj * wz[j];
+        // (v_i - v_j, R_i w_i + R_j w_j)
+        q.kinematics[h] = fma(motion[j], splat(-1.0, Rj), motion[i] * splat(1.0, Ri));
         q.ri[h] = Ri; q.rj[h] = Rj; q.gamma[h] = near_gamma[n];
       }
       applyContactLaw(kc, q);
       for (std::size_t h = 0; h < nh; ++h) {
         const std::size_t n = slot[h];
         const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
-        const double Ri = q.ri[h], Rj = q.rj[h];
-        fx[i] += q.fx[h]; fy[i] += q.fy[h]; fz[i] += q.fz[h];
-        tx[i] += Ri * q.arm_x[h]; ty[i] += Ri * q.arm_y[h]; tz[i] += Ri * q.arm_z[h];
+        // f on i, R_i n_ij x f^t on i; -f on j, R_j n_ij x f^t on j
+        load[i] = fma(q.result[h], splat(1.0, q.ri[h]), load[i]);
         if (fixed[j]) continue;  // the base holds still: predictable, only the lowest layer has these
-        fx[j] -= q.fx[h]; fy[j] -= q.fy[h]; fz[j] -= q.fz[h];
-        tx[j] += Rj * q.arm_x[h]; ty[j] += Rj * q.arm_y[h]; tz[j] += Rj * q.arm_z[h];
+        load[j] = fma(q.result[h], splat(-1.0, q.rj[h]), load[j]);
       }
       if (!spec_.base) continue;
       for (std::size_t i = i0; i < i1; ++i) {
         if (!active[i] || fixed[i]) continue;
         if (const std::optional<Touch> t = baseTouch(i)) {
           const PairForce pf = forceOn(i, *t);
-          fx[i] += pf.force_on_i.x; fy[i] += pf.force_on_i.y; fz[i] += pf.force_on_i.z;
-          tx[i] += pf.torque_on_i.x; ty[i] += pf.torque_on_i.y; tz[i] += pf.torque_on_i.z;
+          load[i].setLinear(load[i].linear() + pf.force_on_i);
+          load[i].setAngular(load[i].angular() + pf.torque_on_i);
         }
       }
     }

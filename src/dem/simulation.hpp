@@ -21,6 +21,7 @@
 #include "dem/domain.hpp"
 #include "dem/flat_base.hpp"
 #include "dem/free_surface.hpp"
+#include "dem/lanes8.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/reinsertion.hpp"
@@ -127,6 +128,10 @@ class Simulation {
   void handleOutlet();
   void rebuild();
   void initialise(bool compute_forces);
+  // motion_ and load_ from the particles' arrays, and back (after each step or
+  // advance, and around the reordering of a rebuild)
+  void pullMotion();
+  void publishMotion();
   // A touching pair owned by i (slot k, neighbour j) or the base (slot = j = -1).
   struct Touch {
     long slot, j;
@@ -149,6 +154,10 @@ class Simulation {
   Particles p_;
   std::vector<std::uint8_t> active_;
   std::vector<double> mobile_;  // 1: active and not fixed, 0: otherwise (VerletArrays)
+  // Each sphere's (v, w) and (f, T) as one line each (dem/lanes8.hpp), what the steps
+  // work on; p_'s velocity, force and torque arrays are their copy for the outside,
+  // made at the end of each step() and advance().
+  std::vector<Lanes8> motion_, load_;
   NeighbourList list_;
   std::vector<double> pair_damping_;           // gamma_n per list slot, set at each build
   // Near pairs: the listed pairs whose gap was below spec_.near_skin when last

@@ -1,7 +1,8 @@
 // Velocity Verlet's per-sphere updates (paper Sec. II) over a range of spheres,
 //   half kick:  v += (dt/2) (f/m + g),  w += (dt/2) T/I
 //   drift:      r += dt v
-// as flat loops with no branch, which the compiler vectorises. Each sphere carries a
+// as flat loops with no branch, each sphere's motion (v, w) and load (f, T) updated as
+// one line of eight lanes (dem/lanes8.hpp). Each sphere carries a
 // mask, mobile = 1 (active and free) or 0 (fixed, or parked after leaving): it masks
 // gravity and the drift's summary. A masked sphere does not move anyway: a fixed one
 // has 1/m = 1/I = 0, a parked one zero velocity and zero force.
@@ -11,16 +12,15 @@
 #pragma once
 #include <cstddef>
 
+#include "dem/lanes8.hpp"
 #include "dem/vec3.hpp"
 
 namespace dem {
 
 struct VerletArrays {
-  double *x, *y, *z;     // position
-  double *vx, *vy, *vz;  // velocity
-  double *wx, *wy, *wz;  // angular velocity
-  double *fx, *fy, *fz;  // force
-  double *tx, *ty, *tz;  // torque
+  double *x, *y, *z;  // position
+  Lanes8* motion;     // (v, w): velocity and angular velocity
+  Lanes8* load;       // (f, T): force and torque
   const double *inv_mass, *inv_inertia, *mobile;
 };
 

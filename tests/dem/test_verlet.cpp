@@ -10,17 +10,21 @@ using namespace dem;
 
 namespace {
 
-// n spheres in arrays of their own, at rest at the origin.
+// n spheres in arrays of their own, at rest at the origin; (v, w) and (f, T) as lines
+// of eight lanes (dem/lanes8.hpp).
 struct Spheres {
   explicit Spheres(std::size_t n)
-      : x(n), y(n), z(n), vx(n), vy(n), vz(n), wx(n), wy(n), wz(n), fx(n), fy(n), fz(n), tx(n), ty(n), tz(n),
-        inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
+      : x(n), y(n), z(n), motion(n), load(n), inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
   VerletArrays arrays() {
-    return VerletArrays{x.data(),  y.data(),  z.data(),  vx.data(), vy.data(),       vz.data(),          wx.data(),
-                        wy.data(), wz.data(), fx.data(), fy.data(), fz.data(),       tx.data(),          ty.data(),
-                        tz.data(), inv_mass.data(), inv_inertia.data(), mobile.data()};
+    return VerletArrays{x.data(),        y.data(),           z.data(),     motion.data(), load.data(),
+                        inv_mass.data(), inv_inertia.data(), mobile.data()};
   }
-  std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, inv_mass, inv_inertia, mobile;
+  double vx(std::size_t i) const { return motion[i].v[0]; }
+  double vy(std::size_t i) const { return motion[i].v[1]; }
+  double wz(std::size_t i) const { return motion[i].v[6]; }
+  std::vector<double> x, y, z;
+  std::vector<Lanes8> motion, load;
+  std::vector<double> inv_mass, inv_inertia, mobile;
 };
 
 }  // namespace
@@ -33,39 +37,40 @@ TEST(Verlet, ConstantAccelerationIsIntegratedExactly) {
   const VerletConstants c{1e-3, {0.0, -1.0, 0.0}};
   for (std::size_t i = 0; i < n; ++i) {
     s.inv_mass[i] = 1.0 / (1.0 + i);
-    s.vx[i] = 0.1 * i;
+    s.motion[i].v[0] = 0.1 * i;
   }
   const double fy = 0.5, torque = 2.0;
   const int steps = 1000;
   for (int k = 0; k < steps; ++k) {
     // the force pass would add the pair forces here: a constant force and torque
     for (std::size_t i = 0; i < n; ++i) {
-      s.fy[i] = fy;
-      s.tz[i] = torque;
+      s.load[i].v[1] = fy;
+      s.load[i].v[6] = torque;
     }
     halfKicks(s.arrays(), c, 0, n);  // second half kick of step k
     if (k + 1 == steps) break;
     // the first half kick of step k+1 needs the same forces again: the force pass
     // spends them, so put them back
     for (std::size_t i = 0; i < n; ++i) {
-      s.fy[i] = fy;
-      s.tz[i] = torque;
+      s.load[i].v[1] = fy;
+      s.load[i].v[6] = torque;
     }
     kickAndDrift(s.arrays(), c, 1, 0, n);
     if (k == 0) {
-      EXPECT_EQ(s.fy[0], 0.0) << "the forces are spent after the drift";
-      EXPECT_EQ(s.tz[0], 0.0);
+      for (int k = 0; k < 8; ++k) EXPECT_EQ(s.load[0].v[k], 0.0) << "the forces are spent after the drift";
     }
   }
   // 2 steps - 1 half kicks and steps - 1 drifts; drift k (from 0) moves with
   // v = (k + 1) a dt, so y = a dt^2 (steps - 1) steps / 2.
   for (std::size_t i = 0; i < n; ++i) {
     const double a = fy * s.inv_mass[i] - 1.0;
-    EXPECT_NEAR(s.vy[i], a * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
-    EXPECT_NEAR(s.vx[i], 0.1 * i, 1e-15);
+    EXPECT_NEAR(s.vy(i), a * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
+    EXPECT_NEAR(s.vx(i), 0.1 * i, 1e-15);
     EXPECT_NEAR(s.x[i], 0.1 * i * (steps - 1) * c.dt, 1e-12);
     EXPECT_NEAR(s.y[i], a * c.dt * c.dt * (steps - 1) * steps / 2.0, 1e-12);
-    EXPECT_NEAR(s.wz[i], torque * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
+    EXPECT_NEAR(s.wz(i), torque * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
+    EXPECT_EQ(s.motion[i].v[3], 0.0) << "the padding lanes stay 0";
+    EXPECT_EQ(s.motion[i].v[7], 0.0);
   }
 }
 
@@ -79,13 +84,13 @@ TEST(Verlet, MaskedSpheresStayPutAndOutOfTheSummary) {
   s.y[1] = -1e6;  // parked: masked
   s.mobile[1] = 0.0;
   s.y[2] = 3.0;  // mobile, falls
-  s.vx[2] = 2.0;
+  s.motion[2].v[0] = 2.0;
   DriftResult r;
   for (int k = 0; k < 50; ++k) r = kickAndDrift(s.arrays(), c, 2, 0, 3);
   EXPECT_EQ(s.y[0], 0.0);
-  EXPECT_EQ(s.vy[0], 0.0);
+  EXPECT_EQ(s.vy(0), 0.0);
   EXPECT_EQ(s.y[1], -1e6);
-  EXPECT_EQ(s.vy[1], 0.0);
+  EXPECT_EQ(s.vy(1), 0.0);
   EXPECT_LT(s.y[2], 3.0);
   EXPECT_DOUBLE_EQ(r.lowest_y, s.y[2]) << "the lowest mobile centre, not the parked one";
   // the speed the last drift moved with: v_y after 100 half kicks of g dt/2
