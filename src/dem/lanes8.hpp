@@ -27,8 +27,14 @@ struct Lanes8 {
   void setAngular(Vec3 a) { v[4] = a.x; v[5] = a.y; v[6] = a.z; }
 };
 
-// (s, s, s, 0, t, t, t, 0): scales the two parts apart.
-inline Lanes8 splat(double s, double t) { return Lanes8{Lanes8::Vector{s, s, s, 0.0, t, t, t, 0.0}}; }
+// (s, s, s, s, t, t, t, t): scales the two parts apart (lanes 3 and 7 meet zeros).
+inline Lanes8 splat(double s, double t) {
+#if defined(__AVX512F__)
+  return Lanes8{_mm512_mask_blend_pd(0xF0, _mm512_set1_pd(s), _mm512_set1_pd(t))};
+#else
+  return Lanes8{Lanes8::Vector{s, s, s, s, t, t, t, t}};
+#endif
+}
 
 // a b + c lane by lane, rounded once per lane (as std::fma).
 inline Lanes8 fma(const Lanes8& a, const Lanes8& b, const Lanes8& c) {

@@ -8,28 +8,41 @@ namespace {
 
 // One half kick of a sphere: (v, w) += (dt/2) (f/m + g, T/I). Gravity enters as an
 // acceleration, so it is exact for any mass; the mask keeps it off the fixed and
-// parked spheres.
-inline void kick(const VerletArrays& a, double h, const Vec3& hg, std::size_t i) {
-  const double m = a.mobile[i];
-  const Lanes8 g{{hg.x * m, hg.y * m, hg.z * m, 0.0, 0.0, 0.0, 0.0, 0.0}};
-  a.motion[i] = fma(splat(h * a.inv_mass[i], h * a.inv_inertia[i]), a.load[i], a.motion[i] + g);
+// parked spheres (hg: (dt/2) g in lanes 0-2, zeros elsewhere).
+inline void kick(Lanes8* __restrict motion, const Lanes8* __restrict load, const double* __restrict inv_mass,
+                 const double* __restrict inv_inertia, const double* __restrict mobile, double h,
+                 const Lanes8& hg, std::size_t i) {
+  motion[i] = fma(splat(h * inv_mass[i], h * inv_inertia[i]), load[i], fma(hg, splat(mobile[i], 0.0), motion[i]));
+}
+
+Lanes8 halfGravity(const VerletConstants& c) {
+  const Vec3 hg = (0.5 * c.dt) * c.gravity;
+  Lanes8 r;
+  r.setLinear(hg);
+  return r;
 }
 
 template <int Kicks>
 DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
+  // local pointers with no aliasing: no reload after each store
+  double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
+  Lanes8 *__restrict motion = a.motion, *__restrict load = a.load;
+  const double *__restrict inv_mass = a.inv_mass, *__restrict inv_inertia = a.inv_inertia;
+  const double* __restrict mobile = a.mobile;
   const double dt = c.dt, h = 0.5 * c.dt;
-  const Vec3 hg = h * c.gravity;
+  const Lanes8 hg = halfGravity(c);
   double lowest = 1e300, max_speed_sq = 0.0;
   for (std::size_t i = begin; i < end; ++i) {
-    for (int k = 0; k < Kicks; ++k) kick(a, h, hg, i);
-    a.load[i] = Lanes8{};
-    const Vec3 v = a.motion[i].linear();
-    a.x[i] = std::fma(dt, v.x, a.x[i]);
-    a.y[i] = std::fma(dt, v.y, a.y[i]);
-    a.z[i] = std::fma(dt, v.z, a.z[i]);
-    const bool is_mobile = a.mobile[i] != 0.0;
-    lowest = std::min(lowest, is_mobile ? a.y[i] : 1e300);
-    max_speed_sq = std::max(max_speed_sq, is_mobile ? dot(v, v) : 0.0);
+    for (int k = 0; k < Kicks; ++k) kick(motion, load, inv_mass, inv_inertia, mobile, h, hg, i);
+    load[i] = Lanes8{};
+    const Vec3 v = motion[i].linear();
+    x[i] = std::fma(dt, v.x, x[i]);
+    y[i] = std::fma(dt, v.y, y[i]);
+    z[i] = std::fma(dt, v.z, z[i]);
+    // the mask as arithmetic, not a branch: a masked sphere counts as far up and at rest
+    const double m = mobile[i];
+    lowest = std::min(lowest, std::fma(1.0 - m, 1e300, y[i]));
+    max_speed_sq = std::max(max_speed_sq, m * dot(v, v));
   }
   return DriftResult{lowest, max_speed_sq};
 }
@@ -37,9 +50,8 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
 }  // namespace
 
 void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
-  const double h = 0.5 * c.dt;
-  const Vec3 hg = h * c.gravity;
-  for (std::size_t i = begin; i < end; ++i) kick(a, h, hg, i);
+  const Lanes8 hg = halfGravity(c);
+  for (std::size_t i = begin; i < end; ++i) kick(a.motion, a.load, a.inv_mass, a.inv_inertia, a.mobile, 0.5 * c.dt, hg, i);
 }
 
 DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
