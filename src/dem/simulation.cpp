@@ -20,6 +20,29 @@ constexpr double kSortCellSize = 1.3;
 // Owners per block of the force pass (see computeForces).
 constexpr std::size_t kOwnerBlock = 64;
 
+// The near pairs [b, e) of a block that touch, compacted: r_j - r_i and its square
+// at nh in dx, dy, dz, r2, the pair's index at nh in slot; returns their number. A
+// function of its own with unaliased pointers: inside the force pass's lambda the
+// compiler reloads the periods and the end after every store.
+std::size_t touchingNearPairs(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                              const double* __restrict R, double Lx, double Lz, const std::int32_t* __restrict ni,
+                              const std::int32_t* __restrict nj, std::size_t b, std::size_t e,
+                              double* __restrict dx, double* __restrict dy, double* __restrict dz,
+                              double* __restrict r2, std::uint32_t* __restrict slot) {
+  std::size_t nh = 0;
+  for (std::size_t h = b; h < e; ++h) {
+    const std::size_t i = static_cast<std::size_t>(ni[h]), j = static_cast<std::size_t>(nj[h]);
+    const double sx = Domain::nearImage(x[j] - x[i], Lx);
+    const double sy = y[j] - y[i];
+    const double sz = Domain::nearImage(z[j] - z[i], Lz);
+    const double d2 = sx * sx + sy * sy + sz * sz, rc = R[i] + R[j];
+    dx[nh] = sx; dy[nh] = sy; dz[nh] = sz; r2[nh] = d2;
+    slot[nh] = static_cast<std::uint32_t>(h);
+    nh += d2 < rc * rc ? 1 : 0;
+  }
+  return nh;
+}
+
 class ScopedTimer {
  public:
   explicit ScopedTimer(double& total) : total_(total), start_(omp_get_wtime()) {}
@@ -379,11 +402,8 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
         }
         near_end_[i0] = static_cast<std::uint32_t>(nn);
       } else {
-        for (std::size_t h = b; h < near_end_[i0]; ++h) {
-          const double rc = separation(static_cast<std::size_t>(near_i[h]), static_cast<std::size_t>(near_j[h]));
-          slot[nh] = static_cast<std::uint32_t>(h);
-          nh += q.r2[nh] < rc * rc ? 1 : 0;
-        }
+        nh = touchingNearPairs(x, y, z, R, Lx, Lz, near_i, near_j, b, near_end_[i0], q.dx.data(), q.dy.data(),
+                               q.dz.data(), q.r2.data(), slot.data());
       }
       q.size = nh;
       // The contact law on each touching pair, added to both spheres, in three flat
