@@ -2,9 +2,40 @@
 
 #include <cmath>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace dem {
 
 namespace {
+
+#if defined(__AVX512F__)
+// GCC 12's unpack and shuffle intrinsics start from an undefined vector, and -O3 warns
+// of it as "may be used uninitialized" (a false alarm in the system header).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Rows r[0..7] of an 8 x 8 block of doubles into its columns, in place: 24 shuffles.
+inline void transpose8(__m512d r[8]) {
+  __m512d t[8], u[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);      // rows 2k, 2k+1: columns 0, 2, 4, 6
+    t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);  // columns 1, 3, 5, 7
+  }
+  const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  for (int k = 0; k < 2; ++k)
+    for (int odd = 0; odd < 2; ++odd) {
+      const __m512d a = t[4 * k + odd], b = t[4 * k + 2 + odd];
+      u[4 * k + odd] = _mm512_permutex2var_pd(a, low, b);       // columns 0 + odd and 4 + odd of rows 4k .. 4k+3
+      u[4 * k + 2 + odd] = _mm512_permutex2var_pd(a, high, b);  // columns 2 + odd and 6 + odd
+    }
+  for (int c = 0; c < 4; ++c) {
+    r[c] = _mm512_shuffle_f64x2(u[c], u[4 + c], 0x44);      // column c: rows 0-3 of u[c], rows 4-7 of u[4 + c]
+    r[c + 4] = _mm512_shuffle_f64x2(u[c], u[4 + c], 0xEE);  // column c + 4
+  }
+}
+#pragma GCC diagnostic pop
+#endif
 
 // Raw pointers with no aliasing, so the compiler may vectorise the loops.
 
@@ -12,7 +43,17 @@ namespace {
 void splitKinematics(std::size_t n, const double* __restrict in, double* __restrict dvx, double* __restrict dvy,
                      double* __restrict dvz, double* __restrict swx, double* __restrict swy,
                      double* __restrict swz) {
-  for (std::size_t h = 0; h < n; ++h) {
+  std::size_t h = 0;
+#if defined(__AVX512F__)
+  for (; h + 8 <= n; h += 8) {
+    __m512d r[8];
+    for (int k = 0; k < 8; ++k) r[k] = _mm512_load_pd(in + 8 * (h + k));
+    transpose8(r);
+    _mm512_storeu_pd(dvx + h, r[0]); _mm512_storeu_pd(dvy + h, r[1]); _mm512_storeu_pd(dvz + h, r[2]);
+    _mm512_storeu_pd(swx + h, r[4]); _mm512_storeu_pd(swy + h, r[5]); _mm512_storeu_pd(swz + h, r[6]);
+  }
+#endif
+  for (; h < n; ++h) {
     const double* m = in + 8 * h;
     dvx[h] = m[0]; dvy[h] = m[1]; dvz[h] = m[2];
     swx[h] = m[4]; swy[h] = m[5]; swz[h] = m[6];
@@ -42,7 +83,17 @@ void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restric
 void joinResults(std::size_t n, const double* __restrict fx, const double* __restrict fy,
                  const double* __restrict fz, const double* __restrict arm_x, const double* __restrict arm_y,
                  const double* __restrict arm_z, double* __restrict out) {
-  for (std::size_t h = 0; h < n; ++h) {
+  std::size_t h = 0;
+#if defined(__AVX512F__)
+  for (; h + 8 <= n; h += 8) {
+    __m512d r[8] = {_mm512_loadu_pd(fx + h),    _mm512_loadu_pd(fy + h),    _mm512_loadu_pd(fz + h),
+                    _mm512_setzero_pd(),        _mm512_loadu_pd(arm_x + h), _mm512_loadu_pd(arm_y + h),
+                    _mm512_loadu_pd(arm_z + h), _mm512_setzero_pd()};
+    transpose8(r);
+    for (int k = 0; k < 8; ++k) _mm512_store_pd(out + 8 * (h + k), r[k]);
+  }
+#endif
+  for (; h < n; ++h) {
     double* m = out + 8 * h;
     m[0] = fx[h]; m[1] = fy[h]; m[2] = fz[h]; m[3] = 0.0;
     m[4] = arm_x[h]; m[5] = arm_y[h]; m[6] = arm_z[h]; m[7] = 0.0;

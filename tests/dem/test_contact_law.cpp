@@ -139,3 +139,49 @@ TEST(ContactLaw, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {
   EXPECT_NEAR(sim.particles().vx[0], 5.0 / 7.0, 2e-3);
   EXPECT_NEAR(-sim.particles().wz[0] * 0.5, sim.particles().vx[0], 2e-3);  // rolling: v = -w_z R
 }
+
+// The block form (dem/contact_block.hpp) gives each pair what the scalar law gives it:
+// 21 pairs, two full groups of eight for the vector transposes and a remainder of
+// five, sliding and sticking, with every component of the kinematics distinct so that
+// a lane mixed up in the transposes shows.
+TEST(ContactLaw, BlockOfPairsMatchesThePairKernel) {
+  const ContactCoefficients k = makeCoefficients(ContactParameters{});
+  const std::size_t n = 21;
+  ContactBlock block;
+  block.reserve(n);
+  block.size = n;
+  std::vector<Vec3> sep(n), dv(n), sw(n);
+  for (std::size_t h = 0; h < n; ++h) {
+    const double a = 0.3 * h;
+    const double r = 0.995 - 0.0005 * h;  // overlapping, by 0.005 to 0.015
+    sep[h] = Vec3{std::cos(a) * std::sin(1.0 + a), std::cos(1.0 + a), std::sin(a) * std::sin(1.0 + a)} * r;
+    dv[h] = Vec3{0.1 + 0.01 * h, -0.2 + 0.003 * h, 0.05 * std::sin(a)} * (h % 3 == 0 ? 30.0 : 1.0);
+    sw[h] = Vec3{0.02 * std::cos(a), 0.07 - 0.002 * h, -0.04 + 0.001 * h};
+    block.dx[h] = sep[h].x; block.dy[h] = sep[h].y; block.dz[h] = sep[h].z;
+    block.r2[h] = dot(sep[h], sep[h]);
+    block.kinematics[h].setLinear(dv[h]);
+    block.kinematics[h].setAngular(sw[h]);
+    block.ri[h] = 0.45 + 0.01 * h;
+    block.rj[h] = 0.55 - 0.005 * h;
+    block.gamma[h] = normalDamping(k, 2.0 + 0.1 * h);
+  }
+  applyContactLaw(k, block);
+  for (std::size_t h = 0; h < n; ++h) {
+    const double r = std::sqrt(block.r2[h]);
+    const Vec3 n_ij = (1.0 / r) * sep[h];
+    const Vec3 c_ij = dv[h] + cross(sw[h], n_ij);
+    const PairForce pf =
+        contactForce(k, n_ij, block.ri[h] + block.rj[h] - r, c_ij, block.ri[h], block.rj[h], block.gamma[h]);
+    const Lanes8& out = block.result[h];
+    const double scale = norm(pf.force_on_i);
+    ASSERT_GT(scale, 0.0);
+    for (int c = 0; c < 3; ++c) {
+      const double f[3] = {pf.force_on_i.x, pf.force_on_i.y, pf.force_on_i.z};
+      const double arm[3] = {pf.arm.x, pf.arm.y, pf.arm.z};
+      EXPECT_NEAR(out.v[c], f[c], 1e-12 * scale) << "pair " << h << ", force component " << c;
+      EXPECT_NEAR(out.v[4 + c], arm[c], 1e-12 * scale) << "pair " << h << ", torque arm component " << c;
+    }
+    EXPECT_EQ(out.v[3], 0.0);
+    EXPECT_EQ(out.v[7], 0.0);
+  }
+}
