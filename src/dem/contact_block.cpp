@@ -39,27 +39,6 @@ inline void transpose8(__m512d r[8]) {
 
 // Raw pointers with no aliasing, so the compiler may vectorise the loops.
 
-// The lines of eight lanes into one array per component (a transpose).
-void splitKinematics(std::size_t n, const double* __restrict in, double* __restrict dvx, double* __restrict dvy,
-                     double* __restrict dvz, double* __restrict swx, double* __restrict swy,
-                     double* __restrict swz) {
-  std::size_t h = 0;
-#if defined(__AVX512F__)
-  for (; h + 8 <= n; h += 8) {
-    __m512d r[8];
-    for (int k = 0; k < 8; ++k) r[k] = _mm512_load_pd(in + 8 * (h + k));
-    transpose8(r);
-    _mm512_storeu_pd(dvx + h, r[0]); _mm512_storeu_pd(dvy + h, r[1]); _mm512_storeu_pd(dvz + h, r[2]);
-    _mm512_storeu_pd(swx + h, r[4]); _mm512_storeu_pd(swy + h, r[5]); _mm512_storeu_pd(swz + h, r[6]);
-  }
-#endif
-  for (; h < n; ++h) {
-    const double* m = in + 8 * h;
-    dvx[h] = m[0]; dvy[h] = m[1]; dvz[h] = m[2];
-    swx[h] = m[4]; swy[h] = m[5]; swz[h] = m[6];
-  }
-}
-
 void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restrict dx, const double* __restrict dy,
              const double* __restrict dz, const double* __restrict r2, const double* __restrict dvx,
              const double* __restrict dvy, const double* __restrict dvz, const double* __restrict swx,
@@ -79,37 +58,61 @@ void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restric
   }
 }
 
-// One array per component into lines of eight lanes (lanes 3 and 7: 0).
-void joinResults(std::size_t n, const double* __restrict fx, const double* __restrict fy,
-                 const double* __restrict fz, const double* __restrict arm_x, const double* __restrict arm_y,
-                 const double* __restrict arm_z, double* __restrict out) {
+}  // namespace
+
+void gatherKinematics(const BlockPairs& pairs, const double* radius, const Lanes8* motion, ContactBlock& b) {
+  // pair h's line: (v_i - v_j, R_i w_i + R_j w_j)
+  auto line = [&](std::size_t h) {
+    const std::size_t n = pairs.slot[h];
+    const std::size_t i = static_cast<std::size_t>(pairs.first[n]), j = static_cast<std::size_t>(pairs.second[n]);
+    const double Ri = radius[i], Rj = radius[j];
+    b.ri[h] = Ri; b.rj[h] = Rj; b.gamma[h] = pairs.gamma[n];
+    return fma(motion[j], splat(-1.0, Rj), motion[i] * splat(1.0, Ri));
+  };
   std::size_t h = 0;
 #if defined(__AVX512F__)
-  for (; h + 8 <= n; h += 8) {
-    __m512d r[8] = {_mm512_loadu_pd(fx + h),    _mm512_loadu_pd(fy + h),    _mm512_loadu_pd(fz + h),
-                    _mm512_setzero_pd(),        _mm512_loadu_pd(arm_x + h), _mm512_loadu_pd(arm_y + h),
-                    _mm512_loadu_pd(arm_z + h), _mm512_setzero_pd()};
+  for (; h + 8 <= b.size; h += 8) {
+    __m512d r[8];
+    for (int k = 0; k < 8; ++k) r[k] = line(h + k).v;
     transpose8(r);
-    for (int k = 0; k < 8; ++k) _mm512_store_pd(out + 8 * (h + k), r[k]);
+    _mm512_storeu_pd(&b.dvx[h], r[0]); _mm512_storeu_pd(&b.dvy[h], r[1]); _mm512_storeu_pd(&b.dvz[h], r[2]);
+    _mm512_storeu_pd(&b.swx[h], r[4]); _mm512_storeu_pd(&b.swy[h], r[5]); _mm512_storeu_pd(&b.swz[h], r[6]);
   }
 #endif
-  for (; h < n; ++h) {
-    double* m = out + 8 * h;
-    m[0] = fx[h]; m[1] = fy[h]; m[2] = fz[h]; m[3] = 0.0;
-    m[4] = arm_x[h]; m[5] = arm_y[h]; m[6] = arm_z[h]; m[7] = 0.0;
+  for (; h < b.size; ++h) {
+    const Lanes8 m = line(h);
+    b.dvx[h] = m.v[0]; b.dvy[h] = m.v[1]; b.dvz[h] = m.v[2];
+    b.swx[h] = m.v[4]; b.swy[h] = m.v[5]; b.swz[h] = m.v[6];
   }
 }
 
-}  // namespace
+void scatterResults(const BlockPairs& pairs, const std::uint8_t* fixed, const ContactBlock& b, Lanes8* load) {
+  // pair h's line (f, n_ij x f^t) to its two spheres
+  auto add = [&](std::size_t h, const Lanes8& out) {
+    const std::size_t n = pairs.slot[h];
+    const std::size_t i = static_cast<std::size_t>(pairs.first[n]), j = static_cast<std::size_t>(pairs.second[n]);
+    load[i] = fma(out, splat(1.0, b.ri[h]), load[i]);
+    if (fixed[j]) return;  // predictable: only the lowest layer has these
+    load[j] = fma(out, splat(-1.0, b.rj[h]), load[j]);
+  };
+  std::size_t h = 0;
+#if defined(__AVX512F__)
+  for (; h + 8 <= b.size; h += 8) {
+    __m512d r[8] = {_mm512_loadu_pd(&b.fx[h]),    _mm512_loadu_pd(&b.fy[h]),    _mm512_loadu_pd(&b.fz[h]),
+                    _mm512_setzero_pd(),          _mm512_loadu_pd(&b.arm_x[h]), _mm512_loadu_pd(&b.arm_y[h]),
+                    _mm512_loadu_pd(&b.arm_z[h]), _mm512_setzero_pd()};
+    transpose8(r);
+    for (int k = 0; k < 8; ++k) add(h + k, Lanes8{r[k]});
+  }
+#endif
+  for (; h < b.size; ++h)
+    add(h, Lanes8{Lanes8::Vector{b.fx[h], b.fy[h], b.fz[h], 0.0, b.arm_x[h], b.arm_y[h], b.arm_z[h], 0.0}});
+}
 
 void applyContactLaw(const ContactCoefficients& k, ContactBlock& b) {
-  splitKinematics(b.size, reinterpret_cast<const double*>(b.kinematics.data()), b.dvx.data(), b.dvy.data(), b.dvz.data(), b.swx.data(),
-                  b.swy.data(), b.swz.data());
   lawLoop(k, b.size, b.dx.data(), b.dy.data(), b.dz.data(), b.r2.data(), b.dvx.data(), b.dvy.data(), b.dvz.data(),
           b.swx.data(), b.swy.data(), b.swz.data(), b.ri.data(), b.rj.data(), b.gamma.data(), b.fx.data(),
           b.fy.data(), b.fz.data(), b.arm_x.data(), b.arm_y.data(), b.arm_z.data());
-  joinResults(b.size, b.fx.data(), b.fy.data(), b.fz.data(), b.arm_x.data(), b.arm_y.data(), b.arm_z.data(),
-              reinterpret_cast<double*>(b.result.data()));
 }
 
 }  // namespace dem

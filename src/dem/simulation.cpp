@@ -411,23 +411,10 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       // the block's contacts, then add the results to both spheres.
       // Each sphere's (v, w) and (f, T) is one line (dem/lanes8.hpp): a pair reads
       // two lines in the gather and updates two in the scatter.
-      for (std::size_t h = 0; h < nh; ++h) {
-        const std::size_t n = slot[h];
-        const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
-        const double Ri = R[i], Rj = R[j];
-        // (v_i - v_j, R_i w_i + R_j w_j)
-        q.kinematics[h] = fma(motion[j], splat(-1.0, Rj), motion[i] * splat(1.0, Ri));
-        q.ri[h] = Ri; q.rj[h] = Rj; q.gamma[h] = near_gamma[n];
-      }
+      const BlockPairs pairs{slot.data(), near_i, near_j, near_gamma};
+      gatherKinematics(pairs, R, motion, q);
       applyContactLaw(kc, q);
-      for (std::size_t h = 0; h < nh; ++h) {
-        const std::size_t n = slot[h];
-        const std::size_t i = static_cast<std::size_t>(near_i[n]), j = static_cast<std::size_t>(near_j[n]);
-        // f on i, R_i n_ij x f^t on i; -f on j, R_j n_ij x f^t on j
-        load[i] = fma(q.result[h], splat(1.0, q.ri[h]), load[i]);
-        if (fixed[j]) continue;  // the base holds still: predictable, only the lowest layer has these
-        load[j] = fma(q.result[h], splat(-1.0, q.rj[h]), load[j]);
-      }
+      scatterResults(pairs, fixed, q, load);
       if (!spec_.base) continue;
       for (std::size_t i = i0; i < i1; ++i) {
         if (!active[i] || fixed[i]) continue;

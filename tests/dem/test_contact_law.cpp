@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "dem/contact_law.hpp"
 #include "dem/simulation.hpp"
@@ -140,48 +141,68 @@ TEST(ContactLaw, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {
   EXPECT_NEAR(-sim.particles().wz[0] * 0.5, sim.particles().vx[0], 2e-3);  // rolling: v = -w_z R
 }
 
-// The block form (dem/contact_block.hpp) gives each pair what the scalar law gives it:
-// 21 pairs, two full groups of eight for the vector transposes and a remainder of
-// five, sliding and sticking, with every component of the kinematics distinct so that
-// a lane mixed up in the transposes shows.
+// The block form (dem/contact_block.hpp) gives each pair what the scalar law gives it,
+// gathered from and scattered to its spheres' lines: 21 pairs, two full groups of eight
+// for the vector transposes and a remainder of five, sliding and sticking, every
+// component distinct so that a lane mixed up in the transposes shows; the last pair's
+// second sphere is fixed and gets nothing.
 TEST(ContactLaw, BlockOfPairsMatchesThePairKernel) {
   const ContactCoefficients k = makeCoefficients(ContactParameters{});
   const std::size_t n = 21;
+  std::vector<Lanes8> motion(2 * n), load(2 * n);
+  std::vector<double> radius(2 * n), gamma(n);
+  std::vector<std::int32_t> first(n), second(n);
+  std::vector<std::uint32_t> slot(n);
+  std::vector<std::uint8_t> fixed(2 * n, 0);
+  fixed[2 * n - 1] = 1;
   ContactBlock block;
   block.reserve(n);
   block.size = n;
-  std::vector<Vec3> sep(n), dv(n), sw(n);
+  std::vector<Vec3> sep(n);
   for (std::size_t h = 0; h < n; ++h) {
-    const double a = 0.3 * h;
-    const double r = 0.995 - 0.0005 * h;  // overlapping, by 0.005 to 0.015
+    const std::size_t i = 2 * h, j = 2 * h + 1;
+    first[n - 1 - h] = static_cast<std::int32_t>(i);  // the block reaches its pairs through slot
+    second[n - 1 - h] = static_cast<std::int32_t>(j);
+    gamma[n - 1 - h] = normalDamping(k, 2.0 + 0.1 * h);
+    slot[h] = static_cast<std::uint32_t>(n - 1 - h);
+    const double a = 0.3 * h, r = 0.995 - 0.0005 * h;  // overlapping by 0.005 to 0.015
     sep[h] = Vec3{std::cos(a) * std::sin(1.0 + a), std::cos(1.0 + a), std::sin(a) * std::sin(1.0 + a)} * r;
-    dv[h] = Vec3{0.1 + 0.01 * h, -0.2 + 0.003 * h, 0.05 * std::sin(a)} * (h % 3 == 0 ? 30.0 : 1.0);
-    sw[h] = Vec3{0.02 * std::cos(a), 0.07 - 0.002 * h, -0.04 + 0.001 * h};
     block.dx[h] = sep[h].x; block.dy[h] = sep[h].y; block.dz[h] = sep[h].z;
     block.r2[h] = dot(sep[h], sep[h]);
-    block.kinematics[h].setLinear(dv[h]);
-    block.kinematics[h].setAngular(sw[h]);
-    block.ri[h] = 0.45 + 0.01 * h;
-    block.rj[h] = 0.55 - 0.005 * h;
-    block.gamma[h] = normalDamping(k, 2.0 + 0.1 * h);
+    radius[i] = 0.45 + 0.01 * h;
+    radius[j] = 0.55 - 0.005 * h;
+    motion[i].setLinear(Vec3{0.1 + 0.01 * h, -0.2 + 0.003 * h, 0.05 * std::sin(a)} * (h % 3 == 0 ? 30.0 : 1.0));
+    motion[j].setLinear(Vec3{-0.03 * h, 0.01, 0.02 * std::cos(a)});
+    motion[i].setAngular(Vec3{0.02 * std::cos(a), 0.07 - 0.002 * h, -0.04 + 0.001 * h});
+    motion[j].setAngular(Vec3{0.01 * h, -0.03, 0.05 * std::sin(2.0 * a)});
   }
+  const BlockPairs pairs{slot.data(), first.data(), second.data(), gamma.data()};
+  gatherKinematics(pairs, radius.data(), motion.data(), block);
   applyContactLaw(k, block);
+  scatterResults(pairs, fixed.data(), block, load.data());
   for (std::size_t h = 0; h < n; ++h) {
+    const std::size_t i = 2 * h, j = 2 * h + 1;
     const double r = std::sqrt(block.r2[h]);
     const Vec3 n_ij = (1.0 / r) * sep[h];
-    const Vec3 c_ij = dv[h] + cross(sw[h], n_ij);
+    const Vec3 c_ij = contactVelocity(motion[i].linear(), motion[j].linear(), motion[i].angular(),
+                                      motion[j].angular(), radius[i], radius[j], n_ij);
     const PairForce pf =
-        contactForce(k, n_ij, block.ri[h] + block.rj[h] - r, c_ij, block.ri[h], block.rj[h], block.gamma[h]);
-    const Lanes8& out = block.result[h];
+        contactForce(k, n_ij, radius[i] + radius[j] - r, c_ij, radius[i], radius[j], normalDamping(k, 2.0 + 0.1 * h));
     const double scale = norm(pf.force_on_i);
     ASSERT_GT(scale, 0.0);
-    for (int c = 0; c < 3; ++c) {
-      const double f[3] = {pf.force_on_i.x, pf.force_on_i.y, pf.force_on_i.z};
-      const double arm[3] = {pf.arm.x, pf.arm.y, pf.arm.z};
-      EXPECT_NEAR(out.v[c], f[c], 1e-12 * scale) << "pair " << h << ", force component " << c;
-      EXPECT_NEAR(out.v[4 + c], arm[c], 1e-12 * scale) << "pair " << h << ", torque arm component " << c;
+    const double tol = 1e-12 * scale;
+    const Vec3 f_j = fixed[j] ? Vec3{} : -pf.force_on_i, t_j = fixed[j] ? Vec3{} : pf.torque_on_j;
+    for (auto [got, want, what] : {std::tuple{load[i].linear(), pf.force_on_i, "force on i"},
+                                   std::tuple{load[i].angular(), pf.torque_on_i, "torque on i"},
+                                   std::tuple{load[j].linear(), f_j, "force on j"},
+                                   std::tuple{load[j].angular(), t_j, "torque on j"}}) {
+      EXPECT_NEAR(got.x, want.x, tol) << "pair " << h << ", " << what;
+      EXPECT_NEAR(got.y, want.y, tol) << "pair " << h << ", " << what;
+      EXPECT_NEAR(got.z, want.z, tol) << "pair " << h << ", " << what;
     }
-    EXPECT_EQ(out.v[3], 0.0);
-    EXPECT_EQ(out.v[7], 0.0);
+    for (std::size_t s : {i, j}) {
+      EXPECT_EQ(load[s].v[3], 0.0);
+      EXPECT_EQ(load[s].v[7], 0.0);
+    }
   }
 }
