@@ -55,11 +55,12 @@ int main(int argc, char** argv) {
     io::H5Reader in(run_h5);
     cg::MomentAccumulator moments(cg::gridForConfig(c, system.spec.domain));
     cg::HeightHistogram profile(0.0, c.coarse_grain.y_max, c.coarse_grain.profile_bin);
+    cg::SampleScratch scratch;
     std::size_t frames = 0;
     for (; in.has("frames/" + std::to_string(frames) + "/time"); ++frames) {
       const io::Frame f = io::readFrame(in, "frames/" + std::to_string(frames));
       const dem::Simulation sim(system.spec, io::particlesFromFrame(f, c.particles.density));
-      cg::addSample(sim, moments, profile);
+      cg::addSample(sim, moments, profile, scratch);
     }
     if (frames == 0) throw std::runtime_error(run_h5 + " holds no frames (run.frame_interval_steps was 0)");
 

@@ -79,6 +79,13 @@ class MomentAccumulator {
   bool tiled_;                    // every axis has h == w: one box per point
   // Reused per-axis membership lists of the general (h != w) path.
   std::vector<AxisHit> hits_x_, hits_y_, hits_z_;
+  // The tiled path's items of one call in box order (boxOrder): each item's box (or
+  // kNoBox) and offset, the items' order, the count per box.
+  static constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> item_box_, item_order_, box_start_;
+  std::vector<double> item_offset_;
+  template <class Point>
+  void boxOrder(std::size_t n, Point point);
   template <class Visit>
   void forEachBox(double x, double y, double z, Visit visit);
 };

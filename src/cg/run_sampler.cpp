@@ -50,13 +50,18 @@ void RunSampler::sample(const dem::Simulation& sim) {
   }
   window_end_ = sim.time();
   mass_at_end_ = sim.dischargedMass();
-  addSample(sim, moments_, profile_);
+  addSample(sim, moments_, profile_, scratch_);
 }
 
-void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile) {
+void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile,
+               SampleScratch& scratch) {
   const dem::Particles& p = sim.particles();
-  std::vector<double> x, y, z, vx, vy, vz, r, m;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &r, &m}) v->reserve(p.size());
+  std::vector<double> &x = scratch.x, &y = scratch.y, &z = scratch.z, &vx = scratch.vx, &vy = scratch.vy,
+                      &vz = scratch.vz, &r = scratch.radius, &m = scratch.mass;
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &r, &m}) {
+    v->clear();
+    v->reserve(p.size());
+  }
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!sim.active()[i] || p.fixed[i]) continue;
     x.push_back(p.x[i]); y.push_back(p.y[i]); z.push_back(p.z[i]);
@@ -64,7 +69,8 @@ void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHis
     r.push_back(p.radius[i]); m.push_back(p.mass[i]);
   }
   moments.addParticles(x.size(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), r.data(), m.data());
-  moments.addContacts(sim.contacts());
+  sim.contacts(scratch.contacts);
+  moments.addContacts(scratch.contacts);
   moments.endSample();
   profile.addHeights(y.size(), y.data());
   profile.endSample();

@@ -21,10 +21,18 @@ struct TimeSeries {
 // The box grid a config asks for: x and z periodic over the box, y from 0 to y_max.
 BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& domain);
 
+// The arrays one sample fills, kept from sample to sample: fresh ones would cost
+// their first touch of some 5 MB of new pages each time.
+struct SampleScratch {
+  std::vector<double> x, y, z, vx, vy, vz, radius, mass;  // the mobile particles
+  dem::ContactList contacts;
+};
+
 // One sample: the mobile particles and every contact of the current state into the
 // moments and the n(y) histogram. The same call serves the run and the offline path
 // (coarse-graining stored frames again, e.g. with another w).
-void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile);
+void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile,
+               SampleScratch& scratch);
 
 // What a checkpoint keeps of a sampler beyond the moment sums and the histogram.
 struct SamplerProgress {
@@ -71,6 +79,7 @@ class RunSampler {
   double window_start_ = -1.0, window_end_ = -1.0;
   double mass_at_start_ = 0.0, mass_at_end_ = 0.0;
   double sampling_seconds_ = 0.0;
+  SampleScratch scratch_;
 };
 
 }  // namespace cg

@@ -532,22 +532,71 @@ std::size_t Simulation::contactCount() const {
 
 ContactList Simulation::contacts() const {
   ContactList out;
+  contacts(out);
+  return out;
+}
+
+void Simulation::contacts(ContactList& out) const {
+  out.clear();
   // every contact is a listed pair or one sphere's contact with the base: no regrowth
   out.reserve(list_.pairCount() + p_.size());
   const Domain& d = spec_.domain;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (!active_[i] || p_.fixed[i]) continue;
-    const Vec3 ri = p_.position(i);
-    forEachContactOf(i, [&](const Touch& c) {
-      const PairForce pf = forceOn(i, c);
-      // r_c = r_j + R_j n with n = (r_i - r_j)/|r_i - r_j| = -n_ij (paper Sec. II)
-      Vec3 point = c.point_on_j - c.R_j * c.n_ij;
-      point.x = d.wrapX(point.x);
-      point.z = d.wrapZ(point.z);
-      out.push_back(ContactSample{point, pf.force_on_i, ri - c.point_on_j});
-    });
+  // r_c = r_j + R_j n with n = (r_i - r_j)/|r_i - r_j| = -n_ij (paper Sec. II)
+  auto add = [&](const Vec3& ri, const Vec3& on_j, const Vec3& n_ij, double R_j, const Vec3& force) {
+    Vec3 point = on_j - R_j * n_ij;
+    point.x = d.wrapX(point.x);
+    point.z = d.wrapZ(point.z);
+    out.push_back(ContactSample{point, force, ri - on_j});
+  };
+  auto addBase = [&](std::size_t i) {
+    if (!active_[i] || p_.fixed[i]) return;
+    if (const std::optional<Touch> t = baseTouch(i)) add(p_.position(i), t->point_on_j, t->n_ij, 0.0, forceOn(i, *t).force_on_i);
+  };
+  const bool near_pairs_hold =
+      std::none_of(near_refresh_.begin(), near_refresh_.end(), [](std::uint8_t f) { return f != 0; });
+  if (!near_pairs_hold) {
+    // right after a rebuild, before any force pass: every listed pair, one at a time
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      if (!active_[i] || p_.fixed[i]) continue;
+      const Vec3 ri = p_.position(i);
+      forEachContactOf(i, [&](const Touch& c) {
+        if (c.j >= 0) add(ri, c.point_on_j, c.n_ij, c.R_j, forceOn(i, c).force_on_i);
+      });
+      addBase(i);
+    }
+    return;
   }
-  return out;
+  // The near pairs of the last force pass hold every pair that touches now: the
+  // positions have not moved since. Tested and put through the law a block at a time,
+  // as in the force pass (with the present, full-step velocities); the contacts come
+  // in the same order as above, each owner's pairs and then its base contact.
+  ContactBlock q;
+  std::vector<std::uint32_t> slot;
+  const double* R = p_.radius.data();
+  const BlockPairs pairs{nullptr, near_i_.data(), near_j_.data(), near_gamma_.data()};
+  for (std::size_t c = 0; c < list_.chunkCount(); ++c)
+    for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
+      const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
+      const std::size_t b = list_.begin(i0), e = near_end_[i0];
+      q.reserve(e - b + 8);
+      if (slot.size() < e - b + 8) slot.resize(e - b + 8);
+      q.size = touchingNearPairs(p_.x.data(), p_.y.data(), p_.z.data(), R, d.x_length, d.z_length, near_i_.data(),
+                                 near_j_.data(), b, e, q.dx.data(), q.dy.data(), q.dz.data(), q.r2.data(),
+                                 slot.data());
+      BlockPairs block_pairs = pairs;
+      block_pairs.slot = slot.data();
+      gatherKinematics(block_pairs, R, motion_.data(), q);
+      applyContactLaw(coefficients_, q);
+      std::size_t h = 0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        const Vec3 ri = p_.position(i);
+        for (; h < q.size && static_cast<std::size_t>(near_i_[slot[h]]) == i; ++h) {
+          const Vec3 sep{q.dx[h], q.dy[h], q.dz[h]};
+          add(ri, ri + sep, (1.0 / std::sqrt(q.r2[h])) * sep, q.rj[h], Vec3{q.fx[h], q.fy[h], q.fz[h]});
+        }
+        addBase(i);
+      }
+    }
 }
 
 }  // namespace dem

@@ -101,6 +101,7 @@ class Simulation {
   double elasticEnergy() const;    // sum of k_n delta^2 / 2 over contacts
   std::size_t contactCount() const;  // touching pairs + wall contacts
   ContactList contacts() const;      // each pair once, wall contacts included
+  void contacts(ContactList& out) const;  // the same into out, its capacity kept
   const PhaseTimers& timers() const { return timers_; }
   const NeighbourList& neighbourList() const { return list_; }  // for diagnostics
   const ThreadBalance& threadBalance() const { return balance_; }

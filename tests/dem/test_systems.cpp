@@ -29,6 +29,32 @@ SimulationConfig smallOpenBin(int particles) {
   return c;
 }
 
+// A dense, overlapping pack of 200 spheres with random velocities over a slotted
+// base (edges and plane both touched), periodic in x and z, on a layer of 36 fixed
+// spheres as in a bumpy base: many contacts of every kind.
+struct DensePack {
+  SystemSpec spec;
+  Particles particles;
+};
+DensePack densePack() {
+  DensePack d;
+  d.spec.domain = Domain{0.0, 6.0, 0.0, 6.0};
+  d.spec.base = FlatBase{0.0, 3.0, 2.0};
+  ParticleConfig pc;
+  pc.count = 200;
+  Particles& p = d.particles;
+  // spacing below one diameter: a dense, overlapping pack with many contacts
+  addRandomFill(p, FillRegion{d.spec.domain, 0.0}, pc, 0.95, 3);
+  CounterRng rng(5, Stream::Reinsertion, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) (*v)[i] = 2.0 * rng.uniform() - 1.0;
+    p.y[i] = std::max(p.y[i], 0.2);  // some below a radius: base contacts
+  }
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) p.add({0.5 + a, 0.45, 0.5 + b}, 1.0, 1.0, /*is_fixed=*/true);
+  return d;
+}
+
 // Two runs that must agree bit for bit: the outlet's count and mass, and each
 // particle's position, velocity, angular velocity and force.
 void expectIdenticalStates(const Simulation& a, const Simulation& b) {
@@ -288,11 +314,35 @@ TEST(NeighbourList, HoldsEveryContactUntilItExpires) {
       touching += norm(w) < q.radius[i] ? 1 : 0;
     }
     ASSERT_EQ(sim.contactCount(), touching) << "step " << sim.stepCount();
+    ASSERT_EQ(sim.contacts().size(), touching) << "the contact list from the near pairs, step " << sim.stepCount();
     ++checks;
   }
   EXPECT_GT(sim.rebuildCount() - rebuilds, 10) << "the checks span many rebuilds";
   EXPECT_GT(sim.reinsertionCount(), 0);
   EXPECT_EQ(checks, 60);
+}
+
+// The contact list for the coarse-graining comes from the near pairs of the last force
+// pass, a block at a time through the vector law; right after a rebuild, before any
+// pass, from every listed pair one at a time. The two give the same list: the same
+// contacts in the same order, with the same points, branches and forces.
+TEST(Contacts, ListFromTheNearPairsEqualsTheOneFromEveryListedPair) {
+  const DensePack d = densePack();
+  const Simulation passed(d.spec, d.particles);  // forces computed at construction: the near pairs
+  ASSERT_TRUE(passed.justRebuilt());
+  const Simulation unpassed(d.spec, passed.state());  // no force pass yet: every listed pair
+  const ContactList slow = unpassed.contacts(), fast = passed.contacts();
+  ASSERT_GT(slow.size(), 300u);
+  ASSERT_EQ(fast.size(), slow.size());
+  std::size_t base_contacts = 0;
+  for (std::size_t k = 0; k < slow.size(); ++k) {
+    const double scale = std::max(1.0, norm(slow[k].force_on_i));
+    EXPECT_NEAR(norm(fast[k].point - slow[k].point), 0.0, 1e-12) << k;
+    EXPECT_NEAR(norm(fast[k].branch - slow[k].branch), 0.0, 1e-12) << k;
+    EXPECT_NEAR(norm(fast[k].force_on_i - slow[k].force_on_i), 0.0, 1e-11 * scale) << k;
+    base_contacts += norm(slow[k].branch) < 0.9 ? 1 : 0;  // a base contact's branch is a radius
+  }
+  EXPECT_GT(base_contacts, 0u);
 }
 
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
@@ -315,23 +365,9 @@ TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
 // The engine's force pass (half list, chunks, compacted contacts, vector law) equals the
 // contact law summed over every pair by brute force, with periodic images and the base.
 TEST(Forces, EngineEqualsTheContactLawOverAllPairs) {
-  SystemSpec s;
-  s.domain = Domain{0.0, 6.0, 0.0, 6.0};
-  s.base = FlatBase{0.0, 3.0, 2.0};  // a slot outlet: edges and plane both touched
-  ParticleConfig pc;
-  pc.count = 200;
-  Particles p;
-  // spacing below one diameter: a dense, overlapping pack with many contacts
-  addRandomFill(p, FillRegion{s.domain, 0.0}, pc, 0.95, 3);
-  CounterRng rng(5, Stream::Reinsertion, 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) (*v)[i] = 2.0 * rng.uniform() - 1.0;
-    p.y[i] = std::max(p.y[i], 0.2);  // some below a radius: base contacts
-  }
-  // a layer of fixed spheres, as in a bumpy base: they push on the mobile ones and take nothing
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b) p.add({0.5 + a, 0.45, 0.5 + b}, 1.0, 1.0, /*is_fixed=*/true);
-  const Simulation sim(s, p);
+  const DensePack d = densePack();  // the fixed spheres push on the mobile ones and take nothing
+  const SystemSpec& s = d.spec;
+  const Simulation sim(s, d.particles);
   const Particles& q = sim.particles();  // re-ordered by the engine: compare through ids
   const ContactCoefficients k = makeCoefficients(s.contact);
   std::size_t contacts = 0;
