@@ -32,6 +32,7 @@ double relative(const GridAxis& g, double coord) {
   double u = coord - g.lo;
   if (g.periodic) {
     const double period = g.period();
+    if (u >= 0.0 && u < period) return u;  // inside already (most points): floor(u / period) = 0
     u -= period * std::floor(u / period);
     if (u >= period) u = 0.0;  // round-off of the wrap
   }
