@@ -23,8 +23,14 @@ struct Domain {
   Vec3 separation(Vec3 from, Vec3 to) const {
     return {minimumImage(to.x - from.x, x_length), to.y - from.y, minimumImage(to.z - from.z, z_length)};
   }
-  double wrapX(double x) const { return x - x_length * std::floor((x - x_lo) / x_length); }
-  double wrapZ(double z) const { return z - z_length * std::floor((z - z_lo) / z_length); }
+  // Into [lo, lo + length). A coordinate inside already is kept as it is: no division
+  // for most, and none pushed just below lo by the round-off of (x - lo) / length.
+  double wrapX(double x) const { return wrap(x, x_lo, x_length); }
+  double wrapZ(double z) const { return wrap(z, z_lo, z_length); }
+  static double wrap(double u, double lo, double length) {
+    if (u >= lo && u < lo + length) return u;
+    return u - length * std::floor((u - lo) / length);
+  }
 };
 
 }  // namespace dem
