@@ -2,8 +2,9 @@
 # Side-by-side: our engine and LAMMPS (pair_style gran/hooke) on the same closed-base bin
 # steady state, the same dt and number of steps, 1 thread each; prints the ratio.
 # LAMMPS cannot cut a slot outlet into fix wall/gran, so both run with a closed flat base.
-# The two codes run in turn, ROUNDS times, and each one's best round counts: on a shared
-# machine the host's load comes and goes, and the best is the figure least touched by it.
+# The two codes run in turn, ROUNDS times. On a shared machine the host's load comes and
+# goes: each round's ratio pairs two runs a minute apart, and the median of those is the
+# figure; the best of each code is printed too (a fast round of one code alone skews it).
 # Installs Debian's lammps package here only, if lmp / lmp_serial is missing; if LAMMPS
 # cannot be installed or run, says so and exits 0 after printing our own figure.
 # usage: bench/lammps_compare.sh [BUILD_DIR] [STEPS] [ROUNDS]
@@ -44,15 +45,17 @@ run_lammps() {
 
 best() { tr ' ' '\n' | awk 'NF && $1 > m {m = $1} END {printf "%.4g", m}'; }
 
-ours_all="" theirs_all=""
+ours_all="" theirs_all="" ratios=""
 for r in $(seq "$rounds"); do
-  ours_all="$ours_all $(run_ours)"
+  this=$(run_ours)
+  ours_all="$ours_all $this"
   if [ -n "$lmp" ]; then
     if ! theirs=$(run_lammps); then
       echo "lammps: the run failed (see $work/stdout.txt); no ratio"
       lmp=""
     else
       theirs_all="$theirs_all $theirs"
+      ratios="$ratios $(awk -v a="$this" -v b="$theirs" 'BEGIN {printf "%.2f", a / b}')"
     fi
   fi
 done
@@ -64,4 +67,6 @@ if [ -z "$lmp" ] || [ -z "$theirs_all" ]; then
 fi
 theirs=$(echo "$theirs_all" | best)
 echo "lammps: $theirs particle-steps per CPU-second, best of:$theirs_all ($steps steps)"
-awk -v a="$ours" -v b="$theirs" 'BEGIN {printf "ratio ours/lammps: %.2f (best against best)\n", a / b}'
+median=$(echo "$ratios" | tr ' ' '\n' | awk 'NF' | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}')
+echo "ratio ours/lammps per round:$ratios"
+awk -v m="$median" -v a="$ours" -v b="$theirs" 'BEGIN {printf "ratio ours/lammps: %.2f (median of the rounds; best against best %.2f)\n", m, a / b}'
