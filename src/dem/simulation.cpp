@@ -570,8 +570,8 @@ void Simulation::contacts(ContactList& out) const {
   // positions have not moved since. Tested and put through the law a block at a time,
   // as in the force pass (with the present, full-step velocities); the contacts come
   // in the same order as above, each owner's pairs and then its base contact.
-  ContactBlock q;
-  std::vector<std::uint32_t> slot;
+  ContactBlock& q = contacts_scratch_.block;
+  std::vector<std::uint32_t>& slot = contacts_scratch_.slot;
   const double* R = p_.radius.data();
   const BlockPairs pairs{nullptr, near_i_.data(), near_j_.data(), near_gamma_.data()};
   for (std::size_t c = 0; c < list_.chunkCount(); ++c)

@@ -185,6 +185,9 @@ class Simulation {
     ContactBlock block;
   };
   std::vector<ForceScratch> scratch_;
+  // contacts()'s scratch, kept from sample to sample (so contacts() is not for
+  // concurrent calls on one Simulation)
+  mutable ForceScratch contacts_scratch_;
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;
