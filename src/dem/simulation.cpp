@@ -18,7 +18,7 @@ constexpr double kParkedHeight = -1.0e6;
 // neighbours lie in the cells next to its own.
 constexpr double kSortCellSize = 1.3;
 // Owners per block of the force pass (see computeForces).
-constexpr std::size_t kOwnerBlock = 64;
+constexpr std::size_t kOwnerBlock = 128;
 
 // The near pairs [b, e) of a block that touch, compacted: r_j - r_i and its square
 // at nh in dx, dy, dz, r2, the pair's index at nh in slot; returns their number. A
