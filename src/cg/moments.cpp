@@ -105,8 +105,9 @@ void MomentAccumulator::forEachBox(double x, double y, double z, Visit visit) {
       }
 }
 
-// The box of each of n points (point(j): the j-th as x, y, z) and a stable counting sort of the points by box: item_order_ lists the points box by
-// box, each box's in their given order. Adding them in that order gives every box
+// The box of each of n points (point(j): the j-th as x, y, z) and a stable counting
+// sort of the points by box: item_order_ lists the points box by box, each box's in
+// their given order. Adding them in that order gives every box
 // the same sums, bit for bit, as adding them as they come, but the sweep runs
 // through the 7 MB of sums in memory order instead of jumping a box's ten cache
 // lines at a time: that was most of a sample's cost.

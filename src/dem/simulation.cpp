@@ -20,6 +20,18 @@ constexpr double kSortCellSize = 1.3;
 // Owners per block of the force pass (see computeForces).
 constexpr std::size_t kOwnerBlock = 128;
 
+// r_j - r_i at the nearest periodic image (Domain::nearImage in x and z); returns its
+// square. The one form of the distance test: the refresh and the near pairs' test must
+// give the same bits (NearPairs.TheNearSkinChangesNoBit).
+[[gnu::always_inline]] inline double pairSeparation(const double* x, const double* y, const double* z, double Lx,
+                                                    double Lz, std::size_t i, std::size_t j, double& dx, double& dy,
+                                                    double& dz) {
+  dx = Domain::nearImage(x[j] - x[i], Lx);
+  dy = y[j] - y[i];
+  dz = Domain::nearImage(z[j] - z[i], Lz);
+  return dx * dx + dy * dy + dz * dz;
+}
+
 // The near pairs [b, e) of a block that touch, compacted: r_j - r_i and its square
 // at nh in dx, dy, dz, r2, the pair's index at nh in slot; returns their number. A
 // function of its own with unaliased pointers: inside the force pass's lambda the
@@ -32,10 +44,8 @@ std::size_t touchingNearPairs(const double* __restrict x, const double* __restri
   std::size_t nh = 0;
   for (std::size_t h = b; h < e; ++h) {
     const std::size_t i = static_cast<std::size_t>(ni[h]), j = static_cast<std::size_t>(nj[h]);
-    const double sx = Domain::nearImage(x[j] - x[i], Lx);
-    const double sy = y[j] - y[i];
-    const double sz = Domain::nearImage(z[j] - z[i], Lz);
-    const double d2 = sx * sx + sy * sy + sz * sz, rc = R[i] + R[j];
+    double sx, sy, sz;
+    const double d2 = pairSeparation(x, y, z, Lx, Lz, i, j, sx, sy, sz), rc = R[i] + R[j];
     dx[nh] = sx; dy[nh] = sy; dz[nh] = sz; r2[nh] = d2;
     slot[nh] = static_cast<std::uint32_t>(h);
     nh += d2 < rc * rc ? 1 : 0;
@@ -379,22 +389,17 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
       q.reserve(e - b);  // room for every pair: the compaction writes before it knows
       if (slot.size() < e - b) slot.resize(e - b);
       std::size_t nh = 0;
-      // r_j - r_i into the block at nh; returns R_i + R_j
-      auto separation = [&](std::size_t i, std::size_t j) __attribute__((always_inline)) {
-        const double dx = Domain::nearImage(x[j] - x[i], Lx);
-        const double dy = y[j] - y[i];
-        const double dz = Domain::nearImage(z[j] - z[i], Lz);
-        q.dx[nh] = dx; q.dy[nh] = dy; q.dz[nh] = dz; q.r2[nh] = dx * dx + dy * dy + dz * dz;
-        return R[i] + R[j];
-      };
       if (refresh) {
         // every listed pair, keeping the near ones in place from b on (a touching pair
         // is near)
         std::size_t nn = b;
         for (std::size_t k = b; k < e; ++k) {
           const std::int32_t i = own[k], j = nb[k];
-          const double rc = separation(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
-          const double r2 = q.r2[nh], rn = rc + near_gap;
+          double sx, sy, sz;
+          const double r2 =
+              pairSeparation(x, y, z, Lx, Lz, static_cast<std::size_t>(i), static_cast<std::size_t>(j), sx, sy, sz);
+          const double rc = R[i] + R[j], rn = rc + near_gap;
+          q.dx[nh] = sx; q.dy[nh] = sy; q.dz[nh] = sz; q.r2[nh] = r2;
           near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
           slot[nh] = static_cast<std::uint32_t>(nn);
           nn += r2 < rn * rn ? 1 : 0;
@@ -548,10 +553,6 @@ void Simulation::contacts(ContactList& out) const {
     point.z = d.wrapZ(point.z);
     out.push_back(ContactSample{point, force, ri - on_j});
   };
-  auto addBase = [&](std::size_t i) {
-    if (!active_[i] || p_.fixed[i]) return;
-    if (const std::optional<Touch> t = baseTouch(i)) add(p_.position(i), t->point_on_j, t->n_ij, 0.0, forceOn(i, *t).force_on_i);
-  };
   const bool near_pairs_hold =
       std::none_of(near_refresh_.begin(), near_refresh_.end(), [](std::uint8_t f) { return f != 0; });
   if (!near_pairs_hold) {
@@ -559,10 +560,7 @@ void Simulation::contacts(ContactList& out) const {
     for (std::size_t i = 0; i < p_.size(); ++i) {
       if (!active_[i] || p_.fixed[i]) continue;
       const Vec3 ri = p_.position(i);
-      forEachContactOf(i, [&](const Touch& c) {
-        if (c.j >= 0) add(ri, c.point_on_j, c.n_ij, c.R_j, forceOn(i, c).force_on_i);
-      });
-      addBase(i);
+      forEachContactOf(i, [&](const Touch& c) { add(ri, c.point_on_j, c.n_ij, c.R_j, forceOn(i, c).force_on_i); });
     }
     return;
   }
@@ -573,19 +571,17 @@ void Simulation::contacts(ContactList& out) const {
   ContactBlock& q = contacts_scratch_.block;
   std::vector<std::uint32_t>& slot = contacts_scratch_.slot;
   const double* R = p_.radius.data();
-  const BlockPairs pairs{nullptr, near_i_.data(), near_j_.data(), near_gamma_.data()};
   for (std::size_t c = 0; c < list_.chunkCount(); ++c)
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
       const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
       const std::size_t b = list_.begin(i0), e = near_end_[i0];
-      q.reserve(e - b + 8);
-      if (slot.size() < e - b + 8) slot.resize(e - b + 8);
+      q.reserve(e - b);  // room for every near pair: the compaction writes before it knows
+      if (slot.size() < e - b) slot.resize(e - b);
       q.size = touchingNearPairs(p_.x.data(), p_.y.data(), p_.z.data(), R, d.x_length, d.z_length, near_i_.data(),
                                  near_j_.data(), b, e, q.dx.data(), q.dy.data(), q.dz.data(), q.r2.data(),
                                  slot.data());
-      BlockPairs block_pairs = pairs;
-      block_pairs.slot = slot.data();
-      gatherKinematics(block_pairs, R, motion_.data(), q);
+      gatherKinematics(BlockPairs{slot.data(), near_i_.data(), near_j_.data(), near_gamma_.data()}, R, motion_.data(),
+                       q);
       applyContactLaw(coefficients_, q);
       std::size_t h = 0;
       for (std::size_t i = i0; i < i1; ++i) {
@@ -594,7 +590,8 @@ void Simulation::contacts(ContactList& out) const {
           const Vec3 sep{q.dx[h], q.dy[h], q.dz[h]};
           add(ri, ri + sep, (1.0 / std::sqrt(q.r2[h])) * sep, q.rj[h], Vec3{q.fx[h], q.fy[h], q.fz[h]});
         }
-        addBase(i);
+        if (!active_[i] || p_.fixed[i]) continue;
+        if (const std::optional<Touch> t = baseTouch(i)) add(ri, t->point_on_j, t->n_ij, 0.0, forceOn(i, *t).force_on_i);
       }
     }
 }
