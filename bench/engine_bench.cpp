@@ -117,18 +117,13 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     std::printf("  force chunks: %zu (mean %.0f particles, largest %zu): %zu tasks per parity to share among threads\n",
                 list.chunkCount(), static_cast<double>(sim.particles().size()) / list.chunkCount(), largest,
                 list.chunkCount() / 2);
-    const dem::ThreadBalance& balance = sim.threadBalance();
-    if (balance.threads() > 1) {
-      std::printf("  thread shares of the work (last pass's busy time):");
-      for (int phase = 0; phase < 2; ++phase) {
-        std::printf(phase == 0 ? " even chunks" : "; odd chunks and kicks");
-        for (int t = 0; t < balance.threads(); ++t)
-          std::printf(" %.3f (%.0f us)", balance.share(phase, t), 1e6 * balance.seconds(phase, t));
-      }
-      std::printf("\n");
-      const double passes = std::max(1L, balance.passes());
-      std::printf("  waiting for the slowest thread, per pass, summed over threads: even %.1f us, odd %.1f us\n",
-                  1e6 * balance.idleSeconds(0) / passes, 1e6 * balance.idleSeconds(1) / passes);
+    const dem::ChunkSchedule& schedule = sim.chunkSchedule();
+    if (schedule.threads() > 1) {
+      const double passes = std::max(1L, schedule.passes());
+      std::printf("  per pass, summed over threads: %.1f us in the pass (waits included); %.2f chunks taken from another thread's run; %.1f us an odd"
+                  " chunk waited for its even neighbours; %.1f us waiting at the end for the last thread\n",
+                  1e6 * schedule.busySeconds() / passes, schedule.steals() / passes, 1e6 * schedule.waitSeconds() / passes,
+                  1e6 * schedule.idleSeconds() / passes);
     }
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));

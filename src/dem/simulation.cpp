@@ -193,15 +193,19 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
   const VerletArrays a = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
   double lowest = 1e300;
-#pragma omp parallel reduction(min : lowest)
+  const int nt = omp_get_max_threads();
+  schedule_.start(chunk_cost_, nt);
+#pragma omp parallel num_threads(nt) reduction(min : lowest)
   {
-    // the particles of this thread's chunks, as in the force pass: they stay in its cache
-    const ChunkRange mine = threadChunks(omp_get_thread_num(), omp_get_num_threads(), 1);
-    for (std::size_t c = mine.first; c < mine.last; ++c) {
-      const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(c), list_.chunkBegin(c + 1));
-      chunk_speed_sq_[c] = r.max_speed_sq;
-      lowest = std::min(lowest, r.lowest_y);
-    }
+    // the particles of this thread's home run of chunks, as in the force pass: they
+    // stay in its cache (with fewer threads than planned, each takes several runs)
+    const int here = omp_get_num_threads();
+    for (int u = omp_get_thread_num(); u < nt; u += here)
+      for (std::size_t c = schedule_.homeBegin(u); c < schedule_.homeEnd(u); ++c) {
+        const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(c), list_.chunkBegin(c + 1));
+        chunk_speed_sq_[c] = r.max_speed_sq;
+        lowest = std::min(lowest, r.lowest_y);
+      }
   }
   return DriftSummary{lowest};
 }
@@ -284,17 +288,15 @@ void Simulation::rebuild() {
   for (std::size_t i = 0; i < p_.size(); ++i)
     for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
       pair_damping_[k] = normalDamping(coefficients_, p_.inv_mass[i] + p_.inv_mass[static_cast<std::size_t>(nb[k])]);
-  // Work per chunk and phase, prefix sums for threadChunks(), in units of one listed
+  // Work per chunk, prefix sums for the schedule's home runs, in units of one listed
   // pair's distance test (profile of the bin): a contact about 4, the kicks and drift
   // of a sphere about 2.
-  for (auto& cost : phase_cost_) cost.assign(list_.chunkCount() + 1, 0);
+  chunk_cost_.assign(list_.chunkCount() + 1, 0);
   for (std::size_t c = 0; c < list_.chunkCount(); ++c) {
     const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
     std::size_t touching = 0;
     for (std::size_t i = b; i < e; ++i) touching += list_.touchingAtBuild(i);
-    const std::size_t pairs = (list_.begin(e) - list_.begin(b)) + 4 * touching, spheres = 2 * (e - b);
-    phase_cost_[0][c + 1] = phase_cost_[0][c] + (c % 2 == 0 ? pairs : 0);
-    phase_cost_[1][c + 1] = phase_cost_[1][c] + (c % 2 == 1 ? pairs : 0) + spheres;
+    chunk_cost_[c + 1] = chunk_cost_[c] + (list_.begin(e) - list_.begin(b)) + 4 * touching + 2 * (e - b);
   }
   steps_since_build_ = 0;
   ++rebuilds_;
@@ -443,34 +445,27 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
     lowest_y = std::min(lowest_y, r.lowest_y);
   };
 
-  // Chunks of one parity touch disjoint spheres, so which thread runs each changes
-  // nothing in the result; each thread keeps about the same run of chunks
-  // (threadChunks) in both phases and in the drift, so its particles stay in its cache.
+  // Chunks of one parity touch disjoint spheres, and an odd chunk runs only after the
+  // even ones beside it (ChunkSchedule): which thread runs each changes nothing in the
+  // result. The task of odd chunk c finishes chunks c and c + 1 (chunk 1's, chunk 0 too).
   double lowest = 1e300;
-  balance_.resize(omp_get_max_threads());
-  if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
-#pragma omp parallel reduction(min : lowest)
+  const int nt = omp_get_max_threads();
+  if (scratch_.size() < static_cast<std::size_t>(nt)) scratch_.resize(nt);
+  schedule_.start(chunk_cost_, nt);
+#pragma omp parallel num_threads(nt) reduction(min : lowest)
   {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int t = omp_get_thread_num();
     std::vector<std::uint32_t>& slot = scratch_[t].slot;
     ContactBlock& block = scratch_[t].block;
-    const double start = omp_get_wtime();
-    const ChunkRange even = threadChunks(t, nt, 0);
-    for (std::size_t c = even.first + even.first % 2; c < even.last; c += 2) owners(c, slot, block);
-    const double even_done = omp_get_wtime();
-#pragma omp barrier
-    const double odd_start = omp_get_wtime();
-    const ChunkRange odd = threadChunks(t, nt, 1);
-    for (std::size_t c = odd.first + 1 - odd.first % 2; c < odd.last; c += 2) {
+    schedule_.work(t, omp_get_num_threads(), [&](std::size_t c) {
       owners(c, slot, block);
-      if (after == AfterForces::Nothing) continue;
+      if (c % 2 == 0 || after == AfterForces::Nothing) return;
       if (c == 1) finish(0, lowest);
       finish(c, lowest);
       if (c + 1 < chunks) finish(c + 1, lowest);
-    }
-    if (nt == balance_.threads()) balance_.record(t, even_done - start, omp_get_wtime() - odd_start);
+    });
   }
-  balance_.update();
+  schedule_.finish();
   std::size_t refreshed = 0;
   for (std::size_t c = 0; c < chunks; ++c) {
     if (!near_refresh_[c]) continue;
@@ -483,20 +478,6 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   return DriftSummary{lowest};
 }
 
-// Thread t of nt takes a contiguous run of chunks of the given phase (0: the even
-// chunks; 1: the odd ones and the kicks): its share of the work counted at the build,
-// corrected by the times the threads took (ThreadBalance).
-Simulation::ChunkRange Simulation::threadChunks(int t, int nt, int phase) const {
-  const std::vector<std::size_t>& cost = phase_cost_[phase];
-  const std::size_t chunks = list_.chunkCount();
-  const double total = static_cast<double>(cost.back());
-  auto boundary = [&](int k) -> std::size_t {
-    if (k >= nt) return chunks;
-    const double target = total * balance_.shareBefore(phase, k, nt);
-    return static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end() - 1, target) - cost.begin());
-  };
-  return ChunkRange{boundary(t), boundary(t + 1)};
-}
 
 std::size_t Simulation::nearPairCount() const {
   std::size_t n = 0;

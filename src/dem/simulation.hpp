@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "dem/chunk_schedule.hpp"
 #include "dem/contact_block.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/contact_sample.hpp"
@@ -25,7 +26,6 @@
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/reinsertion.hpp"
-#include "dem/thread_balance.hpp"
 #include "dem/verlet.hpp"
 
 namespace dem {
@@ -104,7 +104,7 @@ class Simulation {
   void contacts(ContactList& out) const;  // the same into out, its capacity kept
   const PhaseTimers& timers() const { return timers_; }
   const NeighbourList& neighbourList() const { return list_; }  // for diagnostics
-  const ThreadBalance& threadBalance() const { return balance_; }
+  const ChunkSchedule& chunkSchedule() const { return schedule_; }
 
  private:
   // What the drift pass learns on the way: the lowest mobile centre (an exit needs
@@ -113,10 +113,6 @@ class Simulation {
   struct DriftSummary {
     double lowest_y = 0.0;
   };
-  struct ChunkRange {
-    std::size_t first, last;  // chunks [first, last) of the list
-  };
-  ChunkRange threadChunks(int thread, int threads, int phase) const;
   // One step; the first half kick and drift are done already when `drifted` holds
   // their summary. drift_next: do those of the next step in this one's force pass and
   // return their summary.
@@ -175,8 +171,8 @@ class Simulation {
   std::vector<double> near_travel_, chunk_speed_sq_;
   double list_travel_ = 0.0;  // sum of dt times the largest speed since the list's build
   double near_refreshes_ = 0.0;  // in passes: a pass refreshing every chunk counts 1
-  std::vector<std::size_t> phase_cost_[2];      // prefix sums of each chunk's work, per phase
-  ThreadBalance balance_;                       // each thread's share of that work
+  std::vector<std::size_t> chunk_cost_;  // prefix sums of each chunk's counted work
+  ChunkSchedule schedule_;               // which thread runs which chunk of a pass
   // Each thread's scratch of the force pass, kept from step to step: the touching
   // pairs of the current block of owners (their place among the near pairs) and
   // their geometry, kinematics and forces.

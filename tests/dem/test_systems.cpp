@@ -231,7 +231,9 @@ TEST(BumpyBase, SliceIsThinPeriodicAndFreeOfOverlaps) {
   EXPECT_EQ(again[7].x, base[7].x);
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
+// Three threads on two cores as well: the chunks then move between threads often
+// (ChunkSchedule), which must change no bit.
+TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalStates) {
   const SimulationConfig c = smallOpenBin(1000);
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
@@ -240,13 +242,15 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
     sim.advance(30000);
     return sim.particles();
   };
-  const Particles one = run(1), two = run(2);
+  const Particles one = run(1), two = run(2), three = run(3);
   omp_set_num_threads(2);
-  ASSERT_EQ(one.size(), two.size());
-  for (std::size_t i = 0; i < one.size(); ++i) {
-    ASSERT_EQ(one.x[i], two.x[i]) << i;
-    ASSERT_EQ(one.vy[i], two.vy[i]) << i;
-    ASSERT_EQ(one.wz[i], two.wz[i]) << i;
+  for (const Particles* other : {&two, &three}) {
+    ASSERT_EQ(one.size(), other->size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      ASSERT_EQ(one.x[i], other->x[i]) << i;
+      ASSERT_EQ(one.vy[i], other->vy[i]) << i;
+      ASSERT_EQ(one.wz[i], other->wz[i]) << i;
+    }
   }
 }
 

@@ -1,0 +1,227 @@
+// Which thread runs which chunk of a force pass, decided while the pass runs.
+//
+// The chunks (see NeighbourList) come in two phases: even chunks write to disjoint
+// spheres, and so do odd ones. Odd chunk c writes to the spheres of chunks c and c + 1,
+// which the even chunks c - 1 and c + 1 write to as well; each sphere's sum must run
+// in an order fixed by the chunks alone (even contributions first), so odd chunk c
+// runs only once even chunks c - 1 and c + 1 are done. That is the only wait: there
+// is no barrier between the phases, and a thread whose home run is done takes what is
+// left of the others' instead of waiting for the slowest.
+//
+// Each thread has a home run of chunks, the same in both phases (its particles stay
+// in its cache from pass to pass); it takes its own chunks in order (runOf) and then
+// the others' from the ends their owners get to last. A chunk taken from
+// another's run costs the move of its particles to the taker's cache, so the runs
+// follow the threads' speeds: each thread's share of the chunks' counted work tracks
+// the work it got done per second of the last passes (the cores of a shared machine
+// need not be equally fast, and the count is only a model of the work). Which thread
+// runs a chunk never changes its result.
+#pragma once
+#include <omp.h>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace dem {
+
+class ChunkSchedule {
+ public:
+  ChunkSchedule() = default;
+  // The flags belong to one pass: a copy starts with fresh ones.
+  ChunkSchedule(const ChunkSchedule&) {}
+  ChunkSchedule& operator=(const ChunkSchedule&) { return *this; }
+
+  // Before a pass, outside its parallel region: cost holds the prefix sums of the
+  // chunks' work (cost.size() = chunks + 1), threads the number that will call work().
+  void start(const std::vector<std::size_t>& cost, int threads) {
+    const std::size_t chunks = cost.size() - 1;
+    if (chunks > capacity_) {
+      capacity_ = chunks;
+      flags_ = std::make_unique<Flags[]>(chunks);  // zero: claimed and done in no pass
+      pass_ = 0;
+    }
+    chunks_ = chunks;
+    ++pass_;
+    cost_ = &cost;
+    if (threads != threads_ || share_.size() != static_cast<std::size_t>(threads)) {
+      threads_ = threads;
+      share_.assign(threads, 1.0 / threads);
+      per_thread_.assign(threads, PerThread{});
+    }
+    home_.assign(threads + 1, chunks);
+    const double total = static_cast<double>(cost.back());
+    double before = 0.0;
+    for (int k = 0; k < threads; ++k) {
+      home_[k] = static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end() - 1, total * before) - cost.begin());
+      before += share_[k];
+    }
+    for (PerThread& p : per_thread_) p.units = 0.0, p.pass_wait = 0.0;
+  }
+
+  // Thread t's chunks [first, last): its home run.
+  std::size_t homeBegin(int t) const { return home_[t]; }
+  std::size_t homeEnd(int t) const { return home_[t + 1]; }
+
+  // Thread t's part of the pass, inside the parallel region: run(c) for every chunk it
+  // takes. When fewer threads than planned turn up, the ones there sweep up the rest.
+  template <typename Run>
+  void work(int t, int threads_here, Run&& run) {
+    PerThread& me = per_thread_[t];
+    me.begin = omp_get_wtime();
+    me.pass = pass_;
+    for (int parity = 0; parity < 2; ++parity) {
+      const RunOrder mine = runOf(t, parity);
+      for (std::size_t k = 0; k < mine.count; ++k)
+        if (const std::size_t c = mine.at(k); claim(c)) take(c, me, run);
+      // the others' runs from the ends they get to last, while the chunks there are
+      // free and ready
+      for (int d = 1; d < threads_; ++d) {
+        const RunOrder theirs = runOf((t + d) % threads_, parity);
+        for (std::size_t k = theirs.count; k-- > 0;) {
+          const std::size_t c = theirs.at(k);
+          if (!ready(c) || !claim(c)) break;
+          take(c, me, run);
+          ++me.steals;
+        }
+      }
+      if (threads_here != threads_)
+        for (std::size_t c = parity; c < chunks_; c += 2)
+          if (claim(c)) take(c, me, run);
+    }
+    me.end = omp_get_wtime();
+    me.busy_seconds += me.end - me.begin;
+  }
+
+  // After the pass, outside its parallel region: the statistics, and each share
+  // moved a fraction of the way to the thread's part of the summed speed (counted
+  // work per second working): slow enough to ride over the noise of a shared machine.
+  void finish() {
+    double last = 0.0, rate_sum = 0.0;
+    std::vector<double>& rate = rate_;
+    rate.assign(threads_, 0.0);
+    for (int t = 0; t < threads_; ++t) {
+      const PerThread& p = per_thread_[t];
+      if (p.pass != pass_) continue;  // did not turn up: its share shrinks
+      last = std::max(last, p.end);
+      const double working = p.end - p.begin - p.pass_wait;
+      rate[t] = working > 0.0 ? p.units / working : 0.0;
+      rate_sum += rate[t];
+    }
+    for (int t = 0; t < threads_; ++t)
+      if (per_thread_[t].pass == pass_) idle_seconds_ += last - per_thread_[t].end;
+    ++passes_;
+    if (threads_ < 2 || !(rate_sum > 0.0)) return;
+    double total = 0.0;
+    for (int t = 0; t < threads_; ++t) {
+      share_[t] = std::max((1.0 - kGain) * share_[t] + kGain * rate[t] / rate_sum, 0.1 / threads_);
+      total += share_[t];
+    }
+    for (double& s : share_) s /= total;
+  }
+
+  // For the benchmark, summed over threads and passes so far: chunks taken from
+  // another thread's run, seconds an odd chunk waited for its even neighbours,
+  // seconds a thread waited at the end of the pass for the last one; and the passes.
+  long steals() const {
+    long s = 0;
+    for (const PerThread& p : per_thread_) s += p.steals;
+    return s;
+  }
+  double waitSeconds() const {
+    double s = 0.0;
+    for (const PerThread& p : per_thread_) s += p.wait_seconds;
+    return s;
+  }
+  double idleSeconds() const { return idle_seconds_; }
+  // seconds from a thread's start of the pass to its end, waits included
+  double busySeconds() const {
+    double s = 0.0;
+    for (const PerThread& p : per_thread_) s += p.busy_seconds;
+    return s;
+  }
+  double share(int t) const { return share_[t]; }  // of the counted work, thread t's home run
+  long passes() const { return passes_; }
+  int threads() const { return threads_; }
+
+ private:
+  // One cache line per chunk: a flag one thread polls is not one another writes.
+  struct alignas(64) Flags {
+    std::atomic<std::uint32_t> claimed{0}, done{0};  // the last pass that claimed it, finished it
+  };
+  struct alignas(64) PerThread {
+    long steals = 0;                                 // over all passes
+    double wait_seconds = 0.0, busy_seconds = 0.0;  // over all passes
+    double begin = 0.0, end = 0.0, pass_wait = 0.0, units = 0.0;  // this pass
+    std::uint32_t pass = 0;                                        // the last it worked in
+  };
+  static constexpr double kGain = 0.05;
+
+  // The chunks of one parity in thread t's home run, in the order it takes them: the
+  // even threads ascending, the odd ones descending, so that two neighbouring runs
+  // end at the boundary between them and what one thread takes of the other's run
+  // lies next to its own (its particles are partly in its cache already).
+  struct RunOrder {
+    std::size_t first = 0, count = 0;
+    bool ascending = true;
+    std::size_t at(std::size_t k) const { return ascending ? first + 2 * k : first - 2 * k; }
+  };
+  RunOrder runOf(int t, int parity) const {
+    const std::size_t b = home_[t] + ((home_[t] + parity) & 1), e = home_[t + 1];
+    if (b >= e) return {};
+    const std::size_t count = (e - 1 - b) / 2 + 1;
+    if (t % 2 == 0) return {b, count, true};
+    return {b + 2 * (count - 1), count, false};
+  }
+  bool claim(std::size_t c) {
+    if (flags_[c].claimed.load(std::memory_order_relaxed) == pass_) return false;
+    return flags_[c].claimed.exchange(pass_, std::memory_order_acq_rel) != pass_;
+  }
+  bool isDone(std::size_t c) const { return flags_[c].done.load(std::memory_order_acquire) == pass_; }
+  // Even chunks are always ready; odd chunk c once even chunks c - 1 and c + 1 are done.
+  bool ready(std::size_t c) const {
+    if (c % 2 == 0) return true;
+    return isDone(c - 1) && (c + 1 >= chunks_ || isDone(c + 1));
+  }
+  template <typename Run>
+  void take(std::size_t c, PerThread& me, Run& run) {
+    if (!ready(c)) {
+      const double t0 = omp_get_wtime();
+      for (int k = 0; !ready(c); ++k) {
+        if (k < 2000) {
+#if defined(__x86_64__) || defined(__i386__)
+          _mm_pause();
+#endif
+        } else {
+          std::this_thread::yield();  // more threads than cores: let the one it waits for run
+        }
+      }
+      const double waited = omp_get_wtime() - t0;
+      me.wait_seconds += waited;
+      me.pass_wait += waited;
+    }
+    run(c);
+    me.units += static_cast<double>((*cost_)[c + 1] - (*cost_)[c]);
+    flags_[c].done.store(pass_, std::memory_order_release);
+  }
+
+  std::unique_ptr<Flags[]> flags_;
+  std::size_t capacity_ = 0, chunks_ = 0;
+  std::uint32_t pass_ = 0;
+  int threads_ = 0;
+  std::vector<std::size_t> home_ = {0, 0};
+  const std::vector<std::size_t>* cost_ = nullptr;
+  std::vector<double> share_, rate_;
+  std::vector<PerThread> per_thread_;
+  double idle_seconds_ = 0.0;
+  long passes_ = 0;
+};
+
+}  // namespace dem
