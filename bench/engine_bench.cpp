@@ -1,5 +1,6 @@
 // engine-bench: the DEM engine's speed on the paper's two systems at steady flow
-// (issue #7): particle-steps/s per core on 1 and 2 threads, time per phase, the
+// (issue #7): particle-steps/s per core on 1 and 2 threads (and of two 1-thread runs
+// side by side, what the two cores can do at once), time per phase, the
 // coarse-graining cost per sample, contacts and neighbours per particle, rebuild
 // interval, memory, and the measured restitution at the run's dt. Prints; asserts nothing.
 #include <omp.h>
@@ -55,11 +56,31 @@ double loadAverage() {
   return load;
 }
 
+// What the machine's cores do side by side: two 1-thread runs of the same state at
+// once, one per core (the way an ensemble runs under make -j2), each timed over its
+// engine steps alone. Their sum is the most that one run on two threads could reach
+// on this host at this time; the cores of a shared machine need not be equally fast.
+std::vector<double> sideBySideRates(const bench::SteadySystem& sys, long steps) {
+  std::vector<double> rate(2, 0.0);
+  const double mobile = static_cast<double>(sys.state.particles.countMobile());
+#pragma omp parallel num_threads(2)
+  {
+    omp_set_num_threads(1);  // each run's own passes: one thread
+    dem::Simulation sim(sys.built.spec, sys.state);
+    sim.advance(200);
+#pragma omp barrier
+    const double t0 = omp_get_wtime();
+    sim.advance(steps);
+    rate[omp_get_thread_num()] = mobile * static_cast<double>(steps) / (omp_get_wtime() - t0);
+  }
+  return rate;
+}
+
 void timeSystem(const std::string& name, const bench::SteadySystem& sys, long steps, const std::vector<int>& threads) {
   const std::size_t mobile = sys.state.particles.countMobile();
   std::printf("\n== %s: %zu mobile particles, steady state at t = %.1f, dt = %g, skin = %g, near skin = %g\n",
               name.c_str(), mobile, sys.state.time, sys.built.spec.dt, sys.built.spec.skin, sys.built.spec.near_skin);
-  double one_thread_rate = 0.0;
+  double one_thread_rate = 0.0, two_thread_rate = 0.0;
   for (const int nt : threads) {
     omp_set_num_threads(nt);
     dem::Simulation sim(sys.built.spec, sys.state);
@@ -85,6 +106,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const double engine = wall - observe_seconds;
     const double rate = mobile * static_cast<double>(steps) / engine;
     if (nt == 1) one_thread_rate = rate;
+    if (nt == 2) two_thread_rate = rate;
     const long rebuilds = sim.rebuildCount() - rebuilds_before;
     const double near = sim.nearRefreshCount() - near_before;
     const double samples = static_cast<double>(sampler.moments().samples());
@@ -127,6 +149,12 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     }
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));
+  if (two_thread_rate > 0.0) {  // after the memory line: it holds two more runs
+    const std::vector<double> side = sideBySideRates(sys, steps);
+    std::printf("two 1-thread runs side by side, one per core: %.3g + %.3g = %.3g particle-steps/s;"
+                " 2 threads on one run reach %.0f%% of that\n",
+                side[0], side[1], side[0] + side[1], 100.0 * two_thread_rate / (side[0] + side[1]));
+  }
 }
 
 std::vector<int> parseThreads(const std::string& list) {

@@ -6,9 +6,9 @@
 // The owners are cut into chunks, contiguous index ranges, such that every mobile
 // neighbour of an owner in chunk c lies in chunk c or c + 1. Owners of even chunks then
 // never write to the same sphere as each other, nor do those of odd chunks: the force
-// loop runs the even chunks in parallel, then the odd ones, with no atomics, and each
-// sphere's sum runs in an order fixed by the chunks alone, bitwise the same for any
-// thread count. The chunks follow from the list itself (no assumption on the
+// loop runs the even chunks in parallel, and odd chunk c once even chunks c - 1 and
+// c + 1 are done (ChunkSchedule), with no atomics in the loop, and each sphere's sum
+// runs in an order fixed by the chunks alone, bitwise the same for any thread count. The chunks follow from the list itself (no assumption on the
 // spatial order), about one layer of particles each when the particles are sorted
 // by height.
 //

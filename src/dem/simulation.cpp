@@ -351,7 +351,7 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
 
 // Each pair once, added to both spheres at once. The chunks of the list (see
 // NeighbourList) make this safe without atomics: the even chunks run in parallel,
-// then the odd ones. Two passes keep the hot loop free of unpredictable branches: a
+// and each odd one once the even ones beside it are done (ChunkSchedule). Two passes keep the hot loop free of unpredictable branches: a
 // branch-free distance test over all listed pairs that compacts the touching ones
 // (about a third of the list at skin 0.2), then the contact law on those alone.
 //

@@ -176,7 +176,7 @@ class Simulation {
   // Each thread's scratch of the force pass, kept from step to step: the touching
   // pairs of the current block of owners (their place among the near pairs) and
   // their geometry, kinematics and forces.
-  struct ForceScratch {
+  struct alignas(64) ForceScratch {  // a cache line of its own per thread: no false sharing
     std::vector<std::uint32_t> slot;
     ContactBlock block;
   };
