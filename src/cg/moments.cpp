@@ -9,6 +9,9 @@ namespace cg {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// How many points ahead the sweeps prefetch their box's lines: the boxes come in
+// memory order but with gaps, which the hardware prefetcher does not follow.
+constexpr std::size_t kAhead = 8;
 const char* const kAxis[3] = {"x", "y", "z"};
 
 void addVector(double* slot, const double a[3], double scale) {
@@ -140,7 +143,14 @@ void MomentAccumulator::addParticles(std::size_t n, const double* x, const doubl
   // one sample of 10^4 particles and 2 x 10^4 contacts costs about 1 ms.
   if (tiled_) {
     boxOrder(n, [&](std::size_t j) { return std::array<double, 3>{x[j], y[j], z[j]}; });
-    for (std::size_t j : item_order_) {
+    const std::size_t items = item_order_.size();
+    for (std::size_t k = 0; k < items; ++k) {
+      const std::size_t j = item_order_[k];
+      if (k + kAhead < items) {
+        const double* next = &sums_[item_box_[item_order_[k + kAhead]] * moment::kPerBox];
+        for (std::size_t b = 0; b < moment::kForceBranch; b += 8) __builtin_prefetch(next + b, 1, 3);
+        __builtin_prefetch(next + moment::kForceBranch - 1, 1, 3);
+      }
       const double c[3] = {vx[j], vy[j], vz[j]};
       const double volume = (4.0 / 3.0) * kPi * radius[j] * radius[j] * radius[j];
       addParticle(&sums_[item_box_[j] * moment::kPerBox], &item_offset_[3 * j], c, mass[j], volume);
@@ -169,7 +179,20 @@ void MomentAccumulator::addContacts(const dem::ContactList& contacts) {
       const dem::Vec3& r = contacts[k].point;
       return std::array<double, 3>{r.x, r.y, r.z};
     });
-    for (std::size_t k : item_order_) add(item_box_[k], contacts[k]);
+    const std::size_t items = item_order_.size();
+    for (std::size_t h = 0; h < items; ++h) {
+      if (h + kAhead < items) {
+        const std::size_t ahead = item_order_[h + kAhead];
+        const double* next = &sums_[item_box_[ahead] * moment::kPerBox];
+        __builtin_prefetch(next + moment::kContacts, 1, 3);
+        for (std::size_t b = moment::kForceBranch; b < moment::kPerBox; b += 8) __builtin_prefetch(next + b, 1, 3);
+        __builtin_prefetch(next + moment::kPerBox - 1, 1, 3);
+        __builtin_prefetch(&contacts[ahead], 0, 3);
+        __builtin_prefetch(reinterpret_cast<const char*>(&contacts[ahead]) + sizeof(dem::ContactSample) - 1, 0, 3);
+      }
+      const std::size_t k = item_order_[h];
+      add(item_box_[k], contacts[k]);
+    }
     return;
   }
   for (const dem::ContactSample& contact : contacts)
