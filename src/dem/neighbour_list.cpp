@@ -65,9 +65,15 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
     for (std::size_t i = 0; i < n; ++i)
       if (particle_cell_[i] >= 0) cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::int32_t>(i);
   }
+  cell_fixed_.assign(ncells, 0);  // cells holding a fixed particle, a candidate of any index
+  for (std::size_t i = 0; i < n; ++i)
+    if (particle_cell_[i] >= 0 && p.fixed[i]) cell_fixed_[particle_cell_[i]] = 1;
 
   // Per cell, the particles of its 27 neighbouring cells are copied once into a
-  // candidate buffer, shifted to the periodic image next to the cell, and each
+  // candidate buffer, shifted to the periodic image next to the cell (the three cells
+  // of an x row are one run of the sorted particles: nine runs, not 27 short loops
+  // that each end in a mispredicted branch; a run that can add no candidate is
+  // skipped whole), and each
   // particle of the cell then tests them all in one flat, branch-free loop (a loop per
   // neighbouring cell would end in a mispredicted branch every two or three
   // particles). Its neighbours go to a scratch row of `row` slots (a dense packing
@@ -93,26 +99,45 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
         const int cx = static_cast<int>(c % ncx), cz = static_cast<int>((c / ncx) % ncz),
                   cy = static_cast<int>(c / (static_cast<std::size_t>(ncx) * ncz));
         // A mobile candidate of lower index than all of the cell's particles is owned by
-        // none of them: skip it (with the spatial order, about half of the 27 cells).
+        // none of them: dropped (with the spatial order, about half of the 27 cells).
+        // Written always and kept or not by the count: no branch per candidate.
         const std::int32_t lowest = cell_particles_[cell_start_[c]];
-        cand.clear();
+        std::size_t nc = 0;
+        // the particles of cells [first, last) of one x row, shifted by (sx, sz)
+        auto take = [&](int first, int last, double sx, double sz) {
+          const int b = cell_start_[first], e = cell_start_[last];
+          // a run with no fixed particle and all below the cell's lowest adds nothing
+          bool keep = false;
+          for (int cell = first; cell < last; ++cell)
+            keep |= cell_fixed_[cell] != 0 ||
+                    (cell_start_[cell + 1] > cell_start_[cell] && cell_particles_[cell_start_[cell + 1] - 1] >= lowest);
+          if (!keep) return;
+          if (cand.size() < nc + static_cast<std::size_t>(e - b)) cand.resize(2 * (nc + e - b));
+          for (int k = b; k < e; ++k) {
+            const std::int32_t j = cell_particles_[k];
+            const std::int32_t fixed = p.fixed[j] ? 1 : 0;
+            cand[nc] = Candidate{xw[j] + sx, p.y[j], zw[j] + sz, p.radius[j] + skin, j, fixed};
+            nc += (j >= lowest) | fixed;
+          }
+        };
         for (int dy = -1; dy <= 1; ++dy) {
           const int yy = cy + dy;
           if (yy < 0 || yy >= ncy) continue;
           for (int dz = -1; dz <= 1; ++dz) {
-            int zz = cz + dz;
-            const double sz = zz < 0 ? -domain.z_length : zz >= ncz ? domain.z_length : 0.0;
-            zz = (zz + ncz) % ncz;
-            for (int dx = -1; dx <= 1; ++dx) {
-              int xx = cx + dx;
-              const double sx = xx < 0 ? -domain.x_length : xx >= ncx ? domain.x_length : 0.0;
-              xx = (xx + ncx) % ncx;
-              const int cell = (yy * ncz + zz) * ncx + xx;
-              for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-                const std::int32_t j = cell_particles_[k];
-                if (j < lowest && !p.fixed[j]) continue;
-                cand.push_back(Candidate{xw[j] + sx, p.y[j], zw[j] + sz, p.radius[j] + skin, j, p.fixed[j] ? 1 : 0});
-              }
+            // the neighbouring x row and the shift to its periodic image (no division)
+            const int zz = cz + dz < 0 ? cz + dz + ncz : cz + dz >= ncz ? cz + dz - ncz : cz + dz;
+            const double sz = cz + dz < 0 ? -domain.z_length : cz + dz >= ncz ? domain.z_length : 0.0;
+            const int xrow = (yy * ncz + zz) * ncx;
+            // cells cx - 1 .. cx + 1 are one run of the sorted particles, but at the
+            // periodic ends (ncx >= 3), in the same order as dx = -1, 0, 1
+            if (cx == 0) {
+              take(xrow + ncx - 1, xrow + ncx, -domain.x_length, sz);
+              take(xrow, xrow + 2, 0.0, sz);
+            } else if (cx == ncx - 1) {
+              take(xrow + cx - 1, xrow + cx + 1, 0.0, sz);
+              take(xrow, xrow + 1, domain.x_length, sz);
+            } else {
+              take(xrow + cx - 1, xrow + cx + 2, 0.0, sz);
             }
           }
         }
@@ -122,7 +147,8 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
           const double xi = xw[i], yi = p.y[i], zi = zw[i], Ri = p.radius[i];
           std::int32_t* out = row_scratch_.data() + i * stride;
           std::size_t count = 0, touching = 0;
-          for (const Candidate& q : cand) {
+          for (std::size_t h = 0; h < nc; ++h) {
+            const Candidate& q = cand[h];
             const double ddx = q.x - xi, ddy = q.y - yi, ddz = q.z - zi;
             const double rc = Ri + q.reach;
             // owned by i: j of higher index, or fixed (i itself is mobile)

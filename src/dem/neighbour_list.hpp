@@ -64,6 +64,7 @@ class NeighbourList {
   double half_skin_sq_ = 0.0;
   // cell list scratch
   std::vector<std::int32_t> cell_start_, cell_particles_, particle_cell_, row_scratch_;
+  std::vector<std::uint8_t> cell_fixed_;  // per cell: holds a fixed particle
 };
 
 }  // namespace dem

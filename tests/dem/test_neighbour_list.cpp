@@ -46,11 +46,14 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
   for (int k = 0; k < 1500; ++k)
     p.add({domain.x_lo + rng.uniform() * domain.x_length, rng.uniform(0.0, 9.0), rng.uniform() * domain.z_length},
           rng.uniform(0.9, 1.1), 1.0, /*is_fixed=*/k < 50);
-  const std::vector<std::uint8_t> active(p.size(), 1);
-  // 0.3: the usual case; 1.2: over 32 owned pairs per particle, so the search runs
-  // again with longer rows
+  std::vector<std::uint8_t> active(p.size(), 1);
+  // In random order, and sorted as the engine keeps them (the search then skips the
+  // runs of cells that can add no pair). 0.3: the usual case; 1.2: over 32 owned pairs
+  // per particle, so the search runs again with longer rows.
+  for (const bool sorted : {false, true}) {
+  if (sorted) reorder(spatialOrder(p, active, domain, 1.3), p, active);
   for (const double skin : {0.3, 1.2}) {
-  SCOPED_TRACE(skin);
+  SCOPED_TRACE(std::string(sorted ? "sorted, skin " : "random order, skin ") + std::to_string(skin));
   NeighbourList list;
   list.build(p, active, domain, skin);
 
@@ -90,6 +93,7 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
   for (std::size_t i = 0; i < p.size(); ++i) longest = std::max(longest, list.end(i) - list.begin(i));
   if (skin > 1.0) {
     EXPECT_GT(longest, 32u);  // the longer rows were needed
+  }
   }
   }
 }
