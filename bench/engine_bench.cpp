@@ -142,10 +142,11 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const dem::ChunkSchedule& schedule = sim.chunkSchedule();
     if (schedule.threads() > 1) {
       const double passes = std::max(1L, schedule.passes());
-      std::printf("  per pass, summed over threads: %.1f us in the pass (waits included); %.2f chunks taken from another thread's run; %.1f us an odd"
-                  " chunk waited for its even neighbours; %.1f us waiting at the end for the last thread\n",
-                  1e6 * schedule.busySeconds() / passes, schedule.steals() / passes, 1e6 * schedule.waitSeconds() / passes,
-                  1e6 * schedule.idleSeconds() / passes);
+      std::printf("  per pass, summed over threads: %.1f us in the pass (waits included); %.2f chunks taken"
+                  " from another thread's run; %.1f us an odd chunk waited for its even neighbours; %.1f us"
+                  " waiting at the end for the last thread\n",
+                  1e6 * schedule.busySeconds() / passes, schedule.steals() / passes,
+                  1e6 * schedule.waitSeconds() / passes, 1e6 * schedule.idleSeconds() / passes);
     }
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));

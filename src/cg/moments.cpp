@@ -14,6 +14,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kAhead = 8;
 const char* const kAxis[3] = {"x", "y", "z"};
 
+// Prefetches, for writing, the lines of a box's slots [first, end).
+void prefetchSlots(const double* box, std::size_t first, std::size_t end) {
+  for (std::size_t b = first; b < end; b += 8) __builtin_prefetch(box + b, 1, 3);
+  __builtin_prefetch(box + end - 1, 1, 3);
+}
+
 void addVector(double* slot, const double a[3], double scale) {
   for (int i = 0; i < 3; ++i) slot[i] += scale * a[i];
 }
@@ -146,11 +152,8 @@ void MomentAccumulator::addParticles(std::size_t n, const double* x, const doubl
     const std::size_t items = item_order_.size();
     for (std::size_t k = 0; k < items; ++k) {
       const std::size_t j = item_order_[k];
-      if (k + kAhead < items) {
-        const double* next = &sums_[item_box_[item_order_[k + kAhead]] * moment::kPerBox];
-        for (std::size_t b = 0; b < moment::kForceBranch; b += 8) __builtin_prefetch(next + b, 1, 3);
-        __builtin_prefetch(next + moment::kForceBranch - 1, 1, 3);
-      }
+      if (k + kAhead < items)  // the particle moments lie in the slots before f_branch
+        prefetchSlots(&sums_[item_box_[item_order_[k + kAhead]] * moment::kPerBox], 0, moment::kForceBranch);
       const double c[3] = {vx[j], vy[j], vz[j]};
       const double volume = (4.0 / 3.0) * kPi * radius[j] * radius[j] * radius[j];
       addParticle(&sums_[item_box_[j] * moment::kPerBox], &item_offset_[3 * j], c, mass[j], volume);
@@ -185,8 +188,7 @@ void MomentAccumulator::addContacts(const dem::ContactList& contacts) {
         const std::size_t ahead = item_order_[h + kAhead];
         const double* next = &sums_[item_box_[ahead] * moment::kPerBox];
         __builtin_prefetch(next + moment::kContacts, 1, 3);
-        for (std::size_t b = moment::kForceBranch; b < moment::kPerBox; b += 8) __builtin_prefetch(next + b, 1, 3);
-        __builtin_prefetch(next + moment::kPerBox - 1, 1, 3);
+        prefetchSlots(next, moment::kForceBranch, moment::kPerBox);
         __builtin_prefetch(&contacts[ahead], 0, 3);
         __builtin_prefetch(reinterpret_cast<const char*>(&contacts[ahead]) + sizeof(dem::ContactSample) - 1, 0, 3);
       }

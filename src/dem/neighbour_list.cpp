@@ -70,13 +70,12 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
     if (particle_cell_[i] >= 0 && p.fixed[i]) cell_fixed_[particle_cell_[i]] = 1;
 
   // Per cell, the particles of its 27 neighbouring cells are copied once into a
-  // candidate buffer, shifted to the periodic image next to the cell (the three cells
-  // of an x row are one run of the sorted particles: nine runs, not 27 short loops
-  // that each end in a mispredicted branch; a run that can add no candidate is
-  // skipped whole), and each
+  // candidate buffer, shifted to the periodic image next to the cell, and each
   // particle of the cell then tests them all in one flat, branch-free loop (a loop per
   // neighbouring cell would end in a mispredicted branch every two or three
-  // particles). Its neighbours go to a scratch row of `row` slots (a dense packing
+  // particles). The copy takes the three cells of an x row as one run of the sorted
+  // particles (nine runs, not 27 short loops that each end in a mispredicted branch)
+  // and skips whole a run that can add no candidate. Its neighbours go to a scratch row of `row` slots (a dense packing
   // has about 6 owned pairs within the cut-off); if one has more, the search runs
   // again with longer rows.
   std::vector<std::size_t> counts(n, 0);

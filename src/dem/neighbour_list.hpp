@@ -8,9 +8,9 @@
 // never write to the same sphere as each other, nor do those of odd chunks: the force
 // loop runs the even chunks in parallel, and odd chunk c once even chunks c - 1 and
 // c + 1 are done (ChunkSchedule), with no atomics in the loop, and each sphere's sum
-// runs in an order fixed by the chunks alone, bitwise the same for any thread count. The chunks follow from the list itself (no assumption on the
-// spatial order), about one layer of particles each when the particles are sorted
-// by height.
+// runs in an order fixed by the chunks alone, bitwise the same for any thread count.
+// The chunks follow from the list itself (no assumption on the spatial order), about
+// one layer of particles each when the particles are sorted by height.
 //
 // A pair (i, j) is listed when |r_ij| < R_i + R_j + skin. The list stays valid while no
 // particle has moved more than skin/2 since it was built.

@@ -351,9 +351,10 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
 
 // Each pair once, added to both spheres at once. The chunks of the list (see
 // NeighbourList) make this safe without atomics: the even chunks run in parallel,
-// and each odd one once the even ones beside it are done (ChunkSchedule). Two passes keep the hot loop free of unpredictable branches: a
-// branch-free distance test over all listed pairs that compacts the touching ones
-// (about a third of the list at skin 0.2), then the contact law on those alone.
+// and each odd one once the even ones beside it are done (ChunkSchedule). Two passes
+// keep the hot loop free of unpredictable branches: a branch-free distance test over
+// all listed pairs that compacts the touching ones (about a third of the list at skin
+// 0.2), then the contact law on those alone.
 //
 // A sphere's sum is complete once its own chunk and the one before have run: the
 // task of odd chunk c then gives the second half kick to chunks c and c + 1 (and
@@ -477,7 +478,6 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
   return DriftSummary{lowest};
 }
-
 
 std::size_t Simulation::nearPairCount() const {
   std::size_t n = 0;

@@ -51,7 +51,8 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
 
 void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
   const Lanes8 hg = halfGravity(c);
-  for (std::size_t i = begin; i < end; ++i) kick(a.motion, a.load, a.inv_mass, a.inv_inertia, a.mobile, 0.5 * c.dt, hg, i);
+  for (std::size_t i = begin; i < end; ++i)
+    kick(a.motion, a.load, a.inv_mass, a.inv_inertia, a.mobile, 0.5 * c.dt, hg, i);
 }
 
 DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
