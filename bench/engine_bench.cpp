@@ -143,10 +143,12 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     if (schedule.threads() > 1) {
       const double passes = std::max(1L, schedule.passes());
       std::printf("  per pass, summed over threads: %.1f us in the pass (waits included); %.2f chunks taken"
-                  " from another thread's run; %.1f us an odd chunk waited for its even neighbours; %.1f us"
-                  " waiting at the end for the last thread\n",
+                  " from another thread's run; %.1f us a chunk waited for the chunks it needs or its step's"
+                  " gate; %.1f us waiting at the end of a parallel region for the last thread; %.1f passes"
+                  " per parallel region\n",
                   1e6 * schedule.busySeconds() / passes, schedule.steals() / passes,
-                  1e6 * schedule.waitSeconds() / passes, 1e6 * schedule.idleSeconds() / passes);
+                  1e6 * schedule.waitSeconds() / passes, 1e6 * schedule.idleSeconds() / passes,
+                  passes / static_cast<double>(std::max(1L, schedule.regions())));
     }
   }
   std::printf("  memory: RSS %.1f MB, peak %.1f MB\n", memoryMb("VmRSS"), memoryMb("VmHWM"));

@@ -16,6 +16,17 @@
 // the work it got done per second of the last passes (the cores of a shared machine
 // need not be equally fast, and the count is only a model of the work). Which thread
 // runs a chunk never changes its result.
+//
+// A run of steps (startSteps, workSteps) keeps one parallel region over many force
+// passes, with no barrier between them either. Step k's even chunk c needs only the
+// spheres of chunks c and c + 1 finished by step k - 1, that is, odd chunks c - 1 (chunk
+// 1 for chunk 0) and c + 1 done; its odd chunks need step k's even neighbours done and
+// the step's gate open: a serial check, made by the thread that finishes step k - 1's
+// last odd chunk, that step k needs no exit handled and no rebuild. A thread whose part
+// of step k - 1 is done runs its even chunks of step k before the gate is known; if the
+// gate then closes, the run stops and that work is thrown away (the even chunks only add
+// to the loads and refresh their own near pairs). So a thread that the host holds up
+// for up to half a step is not waited for.
 #pragma once
 #include <omp.h>
 #if defined(__x86_64__) || defined(__i386__)
@@ -24,6 +35,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -103,33 +115,93 @@ class ChunkSchedule {
   // After the pass, outside its parallel region: the statistics, and each share
   // moved a fraction of the way to the thread's part of the summed speed (counted
   // work per second working): slow enough to ride over the noise of a shared machine.
-  void finish() {
-    double last = 0.0, rate_sum = 0.0;
-    std::vector<double>& rate = rate_;
-    rate.assign(threads_, 0.0);
-    for (int t = 0; t < threads_; ++t) {
-      const PerThread& p = per_thread_[t];
-      if (p.pass != pass_) continue;  // did not turn up: its share shrinks
-      last = std::max(last, p.end);
-      const double working = p.end - p.begin - p.pass_wait;
-      rate[t] = working > 0.0 ? p.units / working : 0.0;
-      rate_sum += rate[t];
+  void finish() { account(kGain, 1); }
+
+  // Before a run of at most `steps` steps, outside its parallel region: one pass per
+  // step, with the home runs of start(). Step 0's gate is taken as open (the caller
+  // checked it); the gate of step k > 0 is gate(k), called once by one thread.
+  void startSteps(const std::vector<std::size_t>& cost, int threads, long steps) {
+    start(cost, threads);
+    first_ = pass_;
+    steps_ = steps;
+    odd_chunks_ = chunks_ / 2;
+    odd_done_.store(0, std::memory_order_relaxed);
+    gate_.store(first_, std::memory_order_relaxed);
+    stopped_.store(false, std::memory_order_relaxed);
+  }
+
+  // Thread t's part of the run, inside the parallel region: run(c, k) for each chunk c
+  // of step k it takes; gate(k) for the step after the last odd chunk it finishes, if
+  // that was the step's last. Returns when every step is done or a gate has closed.
+  template <typename Run, typename Gate>
+  void workSteps(int t, int threads_here, Run&& run, Gate&& gate) {
+    PerThread& me = per_thread_[t];
+    me.begin = omp_get_wtime();
+    me.pass = pass_;
+    for (long k = 0; k < steps_ && !stopped(); ++k) {
+      const std::uint32_t stamp = first_ + static_cast<std::uint32_t>(k);
+      auto take = [&](std::size_t c) {
+        waitUntil(me, [&] { return readyAt(c, k) || stopped(); });
+        if (stopped()) return;
+        run(c, k);
+        me.units += static_cast<double>((*cost_)[c + 1] - (*cost_)[c]);
+        flags_[c].done.store(stamp, std::memory_order_release);
+        if (c % 2 == 0) return;
+        const long odd_done = odd_done_.fetch_add(1, std::memory_order_acq_rel) + 1;
+        if (odd_done != (k + 1) * static_cast<long>(odd_chunks_) || k + 1 >= steps_) return;
+        if (gate(k + 1))
+          gate_.store(stamp + 1, std::memory_order_release);
+        else
+          stopped_.store(true, std::memory_order_release);
+      };
+      for (int parity = 0; parity < 2 && !stopped(); ++parity) {
+        if (parity == 1) {
+          waitUntil(me, [&] { return gate_.load(std::memory_order_acquire) >= stamp || stopped(); });
+          if (stopped()) break;
+        }
+        // its own home run, and those of threads that did not turn up
+        for (int u = t; u < threads_ && !stopped(); u += threads_here) {
+          const RunOrder mine = runOf(u, parity);
+          for (std::size_t n = 0; n < mine.count && !stopped(); ++n)
+            if (const std::size_t c = mine.at(n); claim(c, stamp)) take(c);
+        }
+        // the others' runs from the ends they get to last, while the chunks there are
+        // free and ready
+        for (int d = 1; d < threads_ && !stopped(); ++d) {
+          const RunOrder theirs = runOf((t + d) % threads_, parity);
+          for (std::size_t n = theirs.count; n-- > 0 && !stopped();) {
+            const std::size_t c = theirs.at(n);
+            if (!readyAt(c, k) || !claim(c, stamp)) break;
+            take(c);
+            ++me.steals;
+          }
+        }
+      }
     }
-    for (int t = 0; t < threads_; ++t)
-      if (per_thread_[t].pass == pass_) idle_seconds_ += last - per_thread_[t].end;
-    ++passes_;
-    if (threads_ < 2 || !(rate_sum > 0.0)) return;
-    double total = 0.0;
-    for (int t = 0; t < threads_; ++t) {
-      share_[t] = std::max((1.0 - kGain) * share_[t] + kGain * rate[t] / rate_sum, 0.1 / threads_);
-      total += share_[t];
-    }
-    for (double& s : share_) s /= total;
+    me.end = omp_get_wtime();
+    me.busy_seconds += me.end - me.begin;
+  }
+
+  // After the run, outside its parallel region: the steps it completed, and whether
+  // chunk c ran in the step whose gate closed (its work is to be thrown away).
+  long completedSteps() const {
+    return stopped_.load(std::memory_order_relaxed) ? static_cast<long>(gate_.load() - first_) + 1 : steps_;
+  }
+  bool ranAfterClosedGate(std::size_t c) const {
+    return stopped_.load(std::memory_order_relaxed) &&
+           flags_[c].done.load(std::memory_order_relaxed) == first_ + static_cast<std::uint32_t>(completedSteps());
+  }
+  // The statistics, and the shares moved as finish() moves them once per step.
+  void finishSteps() {
+    const long steps = completedSteps();
+    account(1.0 - std::pow(1.0 - kGain, static_cast<double>(std::max(1L, steps))), steps);
+    pass_ = first_ + static_cast<std::uint32_t>(steps);  // the closed step's stamps are spent too
   }
 
   // For the benchmark, summed over threads and passes so far: chunks taken from
-  // another thread's run, seconds an odd chunk waited for its even neighbours,
-  // seconds a thread waited at the end of the pass for the last one; and the passes.
+  // another thread's run, seconds a chunk waited for the chunks it needs (or for its
+  // step's gate), seconds a thread waited at the end of the pass (or the run of steps)
+  // for the last one; and the passes.
   long steals() const {
     long s = 0;
     for (const PerThread& p : per_thread_) s += p.steals;
@@ -149,6 +221,7 @@ class ChunkSchedule {
   }
   double share(int t) const { return share_[t]; }  // of the counted work, thread t's home run
   long passes() const { return passes_; }
+  long regions() const { return regions_; }  // parallel regions: a single pass, or a run of steps
   int threads() const { return threads_; }
 
  private:
@@ -180,9 +253,69 @@ class ChunkSchedule {
     if (t % 2 == 0) return {b, count, true};
     return {b + 2 * (count - 1), count, false};
   }
-  bool claim(std::size_t c) {
-    if (flags_[c].claimed.load(std::memory_order_relaxed) == pass_) return false;
-    return flags_[c].claimed.exchange(pass_, std::memory_order_acq_rel) != pass_;
+  // The statistics of `passes` passes ending now, and each share moved by `gain`.
+  void account(double gain, long passes) {
+    double last = 0.0, rate_sum = 0.0;
+    std::vector<double>& rate = rate_;
+    rate.assign(threads_, 0.0);
+    for (int t = 0; t < threads_; ++t) {
+      const PerThread& p = per_thread_[t];
+      if (p.pass != pass_) continue;  // did not turn up: its share shrinks
+      last = std::max(last, p.end);
+      const double working = p.end - p.begin - p.pass_wait;
+      rate[t] = working > 0.0 ? p.units / working : 0.0;
+      rate_sum += rate[t];
+    }
+    for (int t = 0; t < threads_; ++t)
+      if (per_thread_[t].pass == pass_) idle_seconds_ += last - per_thread_[t].end;
+    passes_ += passes;
+    ++regions_;
+    if (threads_ < 2 || !(rate_sum > 0.0)) return;
+    double total = 0.0;
+    for (int t = 0; t < threads_; ++t) {
+      share_[t] = std::max((1.0 - gain) * share_[t] + gain * rate[t] / rate_sum, 0.1 / threads_);
+      total += share_[t];
+    }
+    for (double& s : share_) s /= total;
+  }
+  bool claim(std::size_t c) { return claim(c, pass_); }
+  // Chunk c's claim for the pass (or step) `stamp`: one thread gets it. The stamps only
+  // grow: a thread a step behind must not take a chunk another has claimed for the
+  // next step already.
+  bool claim(std::size_t c, std::uint32_t stamp) {
+    std::uint32_t was = flags_[c].claimed.load(std::memory_order_relaxed);
+    while (was < stamp)
+      if (flags_[c].claimed.compare_exchange_weak(was, stamp, std::memory_order_acq_rel)) return true;
+    return false;
+  }
+  bool doneBy(std::size_t c, std::uint32_t stamp) const {
+    return flags_[c].done.load(std::memory_order_acquire) >= stamp;  // the stamps only grow
+  }
+  // In a run of steps: step k's chunk c may run (its odd chunks also wait for the gate).
+  bool readyAt(std::size_t c, long k) const {
+    const std::uint32_t stamp = first_ + static_cast<std::uint32_t>(k);
+    if (c % 2 == 1) return doneBy(c - 1, stamp) && (c + 1 >= chunks_ || doneBy(c + 1, stamp));
+    if (k == 0 || chunks_ < 2) return true;  // the steps before the run are all done
+    // the odd chunks that finish chunks c and c + 1 in step k - 1
+    return doneBy(c == 0 ? 1 : c - 1, stamp - 1) && (c + 1 >= chunks_ || doneBy(c + 1, stamp - 1));
+  }
+  bool stopped() const { return stopped_.load(std::memory_order_acquire); }
+  template <typename Until>
+  void waitUntil(PerThread& me, Until&& until) {
+    if (until()) return;
+    const double t0 = omp_get_wtime();
+    for (int k = 0; !until(); ++k) {
+      if (k < 2000) {
+#if defined(__x86_64__) || defined(__i386__)
+        _mm_pause();
+#endif
+      } else {
+        std::this_thread::yield();  // more threads than cores: let the one it waits for run
+      }
+    }
+    const double waited = omp_get_wtime() - t0;
+    me.wait_seconds += waited;
+    me.pass_wait += waited;
   }
   bool isDone(std::size_t c) const { return flags_[c].done.load(std::memory_order_acquire) == pass_; }
   // Even chunks are always ready; odd chunk c once even chunks c - 1 and c + 1 are done.
@@ -192,21 +325,7 @@ class ChunkSchedule {
   }
   template <typename Run>
   void take(std::size_t c, PerThread& me, Run& run) {
-    if (!ready(c)) {
-      const double t0 = omp_get_wtime();
-      for (int k = 0; !ready(c); ++k) {
-        if (k < 2000) {
-#if defined(__x86_64__) || defined(__i386__)
-          _mm_pause();
-#endif
-        } else {
-          std::this_thread::yield();  // more threads than cores: let the one it waits for run
-        }
-      }
-      const double waited = omp_get_wtime() - t0;
-      me.wait_seconds += waited;
-      me.pass_wait += waited;
-    }
+    waitUntil(me, [&] { return ready(c); });
     run(c);
     me.units += static_cast<double>((*cost_)[c + 1] - (*cost_)[c]);
     flags_[c].done.store(pass_, std::memory_order_release);
@@ -215,13 +334,21 @@ class ChunkSchedule {
   std::unique_ptr<Flags[]> flags_;
   std::size_t capacity_ = 0, chunks_ = 0;
   std::uint32_t pass_ = 0;
+  // a run of steps: step k's stamp is first_ + k; gate_ the stamp of the last step whose
+  // odd chunks may run; the odd chunks done in the run so far
+  std::uint32_t first_ = 0;
+  long steps_ = 0;
+  std::size_t odd_chunks_ = 0;
+  std::atomic<long> odd_done_{0};
+  std::atomic<std::uint32_t> gate_{0};
+  std::atomic<bool> stopped_{false};
   int threads_ = 0;
   std::vector<std::size_t> home_ = {0, 0};
   const std::vector<std::size_t>* cost_ = nullptr;
   std::vector<double> share_, rate_;
   std::vector<PerThread> per_thread_;
   double idle_seconds_ = 0.0;
-  long passes_ = 0;
+  long passes_ = 0, regions_ = 0;
 };
 
 }  // namespace dem

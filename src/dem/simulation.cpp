@@ -131,9 +131,28 @@ SimulationState Simulation::state() const {
 
 void Simulation::advance(long steps) {
   // Between two steps of one call nobody looks, so the first half kick and drift of
-  // the next step run in the force pass of this one, while its particles are in cache.
+  // the next step run in the force pass of this one, while its particles are in cache;
+  // and the steps that need no exit handled and no rebuild run as one run of steps
+  // (runSteps), one parallel region over many force passes.
   std::optional<DriftSummary> drifted;
-  for (long s = 0; s < steps; ++s) drifted = step(drifted, /*drift_next=*/s + 1 < steps);
+  std::optional<StepNeeds> begun;  // the next step's bookkeeping, when a closed gate did it
+  for (long done = 0; done < steps;) {
+    if (!drifted) {
+      ScopedTimer t(timers_.integrate);
+      drifted = kickAndDrift();
+    }
+    const StepNeeds needs = begun ? *begun : beginStep(*drifted);
+    begun.reset();
+    if (needs.serial() || done + 1 == steps) {
+      drifted = finishStep(needs, /*drift_next=*/done + 1 < steps);
+      ++done;
+      continue;
+    }
+    const StepRun run = runSteps(steps - done);
+    done += run.steps;
+    drifted = run.drifted;
+    begun = run.next;
+  }
   publishMotion();
 }
 
@@ -147,30 +166,35 @@ std::optional<Simulation::DriftSummary> Simulation::step(std::optional<DriftSumm
     ScopedTimer t(timers_.integrate);
     drifted = kickAndDrift();
   }
-  // No sphere has moved further than the sum of dt times the largest speed of each
-  // drift since the list was built, so no pair has closed more than twice that: the
-  // list holds while that stays below the skin. The same per chunk for its near pairs:
-  // both spheres of each lie in chunks c and c + 1 (or one is fixed), so its gap has
-  // closed by at most twice the sum of dt times the larger of the two chunks' largest
-  // speeds; a chunk in the dense, slow bulk keeps its near pairs longer than one that
-  // holds a fast grain. The margins cover the rounding of the positions.
-  const std::size_t chunks = list_.chunkCount();
+  return finishStep(beginStep(*drifted), drift_next);
+}
+
+// No sphere has moved further than the sum of dt times the largest speed of each drift
+// since the list was built, so no pair has closed more than twice that: the list holds
+// while that stays below the skin (the margin covers the rounding of the positions).
+// The same per chunk for its near pairs, in chunkForces.
+Simulation::StepNeeds Simulation::beginStep(const DriftSummary& drifted) {
   double max_speed_sq = 0.0;
-  for (std::size_t c = 0; c < chunks; ++c) {
-    max_speed_sq = std::max(max_speed_sq, chunk_speed_sq_[c]);
-    const double s2 = std::max(chunk_speed_sq_[c], c + 1 < chunks ? chunk_speed_sq_[c + 1] : 0.0);
-    near_travel_[c] += spec_.dt * std::sqrt(s2);
-    if (2.0 * near_travel_[c] + 1e-9 >= spec_.near_skin) near_refresh_[c] = 1;
-  }
+  for (std::size_t c = 0; c < list_.chunkCount(); ++c) max_speed_sq = std::max(max_speed_sq, chunk_speed_sq_[c]);
   list_travel_ += spec_.dt * std::sqrt(max_speed_sq);
-  const bool list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
-  if (spec_.outlet && spec_.base && drifted->lowest_y < spec_.base->height - spec_.outlet->exit_depth) {
+  ++steps_since_build_;
+  StepNeeds needs;
+  needs.list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
+  needs.exit = spec_.outlet && spec_.base && drifted.lowest_y < spec_.base->height - spec_.outlet->exit_depth;
+  needs.reinsertion_due = reinsertionDue();
+  return needs;
+}
+
+bool Simulation::reinsertionDue() const {
+  return !pending_.empty() && steps_since_build_ >= spec_.rebuild_delay_steps;
+}
+
+std::optional<Simulation::DriftSummary> Simulation::finishStep(const StepNeeds& needs, bool drift_next) {
+  if (needs.exit) {
     ScopedTimer t(timers_.outlet);
     handleOutlet();
   }
-  ++steps_since_build_;
-  const bool due = !pending_.empty() && steps_since_build_ >= spec_.rebuild_delay_steps;
-  if (due || list_expired) {
+  if (needs.list_expired || reinsertionDue()) {  // an exit just handled may make one due
     ScopedTimer t(timers_.neighbour);
     rebuild();
   }
@@ -277,9 +301,9 @@ void Simulation::rebuild() {
   near_j_.resize(list_.pairCount());
   near_gamma_.resize(list_.pairCount());
   near_end_.resize(p_.size());
-  near_refresh_.assign(list_.chunkCount(), 1);
-  near_travel_.assign(list_.chunkCount(), 0.0);
+  near_state_.assign(list_.chunkCount(), NearState{});  // every chunk refreshes in the next pass
   chunk_speed_sq_.assign(list_.chunkCount(), 0.0);
+  chunk_lowest_.assign(list_.chunkCount(), 1e300);
   list_travel_ = 0.0;
   // gamma_n depends on the pair only: once per build, not once per step
   const auto& nb = list_.neighbours();
@@ -356,11 +380,17 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
 // all listed pairs that compacts the touching ones (about a third of the list at skin
 // 0.2), then the contact law on those alone.
 //
-// A sphere's sum is complete once its own chunk and the one before have run: the
-// task of odd chunk c then gives the second half kick to chunks c and c + 1 (and
-// chunk 1's task to chunk 0), which no task still running reads.
-std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces after) {
-  const std::size_t chunks = list_.chunkCount();
+// The owners of chunk c, a block of kOwnerBlock at a time. Each of the two loops runs flat
+// over the block's slots (then its contacts), not per owner: an inner loop of one or
+// two contacts would end in a mispredicted branch per owner, and the core could not
+// overlap the long dependent chain of one contact law with the next.
+//
+// A chunk's near pairs (see near_i_) are refreshed when its spheres may have closed the
+// near gap since the last refresh: both spheres of each lie in chunks c and c + 1 (or
+// one is fixed), so its gap has closed by at most twice the sum of dt times the larger
+// of the two chunks' largest speeds; a chunk in the dense, slow bulk keeps its near
+// pairs longer than one that holds a fast grain. A step (`in_step`) adds its drift.
+void Simulation::chunkForces(std::size_t c, bool in_step, ForceScratch& scratch) {
   const double Lx = spec_.domain.x_length, Lz = spec_.domain.z_length;
   const std::int32_t* nb = list_.neighbours().data();
   const std::int32_t* own = list_.owners().data();
@@ -371,112 +401,189 @@ std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces af
   const std::uint8_t* active = active_.data();
   const double* gamma = pair_damping_.data();
   const ContactCoefficients kc = coefficients_;
-
-  // The owners of chunk c, a block of kBlock at a time. Each of the two loops runs
-  // flat over the block's slots (then its contacts), not per owner: an inner loop of
-  // one or two contacts would end in a mispredicted branch per owner, and the core
-  // could not overlap the long dependent chain of one contact law with the next.
-  // A chunk's near pairs (see near_i_) are refreshed in this pass when its spheres may
-  // have closed the near gap since the last refresh.
   const double near_gap = spec_.near_skin;
   std::int32_t *near_i = near_i_.data(), *near_j = near_j_.data();
   double* near_gamma = near_gamma_.data();
-  auto owners = [&](std::size_t c, std::vector<std::uint32_t>& slot, ContactBlock& q) {
-    const bool refresh = near_refresh_[c] != 0;
-    for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
-      const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
-      // Branch-free distance test over the block's pairs, compacting the touching ones
-      // (slot: their place among the near pairs). Fixed owners own no pair; an owner
-      // that has left (parked far below) touches nothing.
-      const std::size_t b = list_.begin(i0), e = list_.begin(i1);
-      q.reserve(e - b);  // room for every pair: the compaction writes before it knows
-      if (slot.size() < e - b) slot.resize(e - b);
-      std::size_t nh = 0;
-      if (refresh) {
-        // every listed pair, keeping the near ones in place from b on (a touching pair
-        // is near)
-        std::size_t nn = b;
-        for (std::size_t k = b; k < e; ++k) {
-          const std::int32_t i = own[k], j = nb[k];
-          double sx, sy, sz;
-          const double r2 =
-              pairSeparation(x, y, z, Lx, Lz, static_cast<std::size_t>(i), static_cast<std::size_t>(j), sx, sy, sz);
-          const double rc = R[i] + R[j], rn = rc + near_gap;
-          q.dx[nh] = sx; q.dy[nh] = sy; q.dz[nh] = sz; q.r2[nh] = r2;
-          near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
-          slot[nh] = static_cast<std::uint32_t>(nn);
-          nn += r2 < rn * rn ? 1 : 0;
-          nh += r2 < rc * rc ? 1 : 0;
-        }
-        near_end_[i0] = static_cast<std::uint32_t>(nn);
-      } else {
-        nh = touchingNearPairs(x, y, z, R, Lx, Lz, near_i, near_j, b, near_end_[i0], q.dx.data(), q.dy.data(),
-                               q.dz.data(), q.r2.data(), slot.data());
+  std::vector<std::uint32_t>& slot = scratch.slot;
+  ContactBlock& q = scratch.block;
+
+  NearState& near = near_state_[c];
+  near.travel_before = near.travel;
+  near.refresh_before = near.refresh;
+  if (in_step) {
+    const std::size_t chunks = list_.chunkCount();
+    const double s2 = std::max(chunk_speed_sq_[c], c + 1 < chunks ? chunk_speed_sq_[c + 1] : 0.0);
+    near.travel += spec_.dt * std::sqrt(s2);
+    if (2.0 * near.travel + 1e-9 >= spec_.near_skin) near.refresh = 1;
+  }
+  const bool refresh = near.refresh != 0;
+  for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
+    const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
+    // Branch-free distance test over the block's pairs, compacting the touching ones
+    // (slot: their place among the near pairs). Fixed owners own no pair; an owner
+    // that has left (parked far below) touches nothing.
+    const std::size_t b = list_.begin(i0), e = list_.begin(i1);
+    q.reserve(e - b);  // room for every pair: the compaction writes before it knows
+    if (slot.size() < e - b) slot.resize(e - b);
+    std::size_t nh = 0;
+    if (refresh) {
+      // every listed pair, keeping the near ones in place from b on (a touching pair
+      // is near)
+      std::size_t nn = b;
+      for (std::size_t k = b; k < e; ++k) {
+        const std::int32_t i = own[k], j = nb[k];
+        double sx, sy, sz;
+        const double r2 =
+            pairSeparation(x, y, z, Lx, Lz, static_cast<std::size_t>(i), static_cast<std::size_t>(j), sx, sy, sz);
+        const double rc = R[i] + R[j], rn = rc + near_gap;
+        q.dx[nh] = sx; q.dy[nh] = sy; q.dz[nh] = sz; q.r2[nh] = r2;
+        near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
+        slot[nh] = static_cast<std::uint32_t>(nn);
+        nn += r2 < rn * rn ? 1 : 0;
+        nh += r2 < rc * rc ? 1 : 0;
       }
-      q.size = nh;
-      // The contact law on each touching pair, added to both spheres, in three flat
-      // passes: gather each pair's kinematics, the law itself as one vector loop over
-      // the block's contacts, then add the results to both spheres.
-      // Each sphere's (v, w) and (f, T) is one line (dem/lanes8.hpp): a pair reads
-      // two lines in the gather and updates two in the scatter.
-      const BlockPairs pairs{slot.data(), near_i, near_j, near_gamma};
-      gatherKinematics(pairs, R, motion, q);
-      applyContactLaw(kc, q);
-      scatterResults(pairs, fixed, q, load);
-      if (!spec_.base) continue;
-      for (std::size_t i = i0; i < i1; ++i) {
-        if (!active[i] || fixed[i]) continue;
-        if (const std::optional<Touch> t = baseTouch(i)) {
-          const PairForce pf = forceOn(i, *t);
-          load[i].setLinear(load[i].linear() + pf.force_on_i);
-          load[i].setAngular(load[i].angular() + pf.torque_on_i);
-        }
+      near_end_[i0] = static_cast<std::uint32_t>(nn);
+    } else {
+      nh = touchingNearPairs(x, y, z, R, Lx, Lz, near_i, near_j, b, near_end_[i0], q.dx.data(), q.dy.data(),
+                             q.dz.data(), q.r2.data(), slot.data());
+    }
+    q.size = nh;
+    // The contact law on each touching pair, added to both spheres, in three flat
+    // passes: gather each pair's kinematics, the law itself as one vector loop over
+    // the block's contacts, then add the results to both spheres.
+    // Each sphere's (v, w) and (f, T) is one line (dem/lanes8.hpp): a pair reads
+    // two lines in the gather and updates two in the scatter.
+    const BlockPairs pairs{slot.data(), near_i, near_j, near_gamma};
+    gatherKinematics(pairs, R, motion, q);
+    applyContactLaw(kc, q);
+    scatterResults(pairs, fixed, q, load);
+    if (!spec_.base) continue;
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (!active[i] || fixed[i]) continue;
+      if (const std::optional<Touch> t = baseTouch(i)) {
+        const PairForce pf = forceOn(i, *t);
+        load[i].setLinear(load[i].linear() + pf.force_on_i);
+        load[i].setAngular(load[i].angular() + pf.torque_on_i);
       }
     }
-  };
-  // The second half kick, and (KickAndDriftAhead) the next step's first half kick
-  // and drift, of the spheres of chunk c, whose sums are complete.
+  }
+  if (refresh) {
+    near.refresh = 0;
+    near.travel = 0.0;
+    ++scratch.refreshes;
+  }
+}
+
+// A sphere's sum is complete once its own chunk and the one before have run: the
+// task of odd chunk c then gives the second half kick to chunks c and c + 1 (and
+// chunk 1's task to chunk 0), which no task still running reads; and
+// (KickAndDriftAhead) the next step's first half kick and drift.
+void Simulation::chunkTask(std::size_t c, AfterForces after, ForceScratch& scratch) {
+  chunkForces(c, after != AfterForces::Nothing, scratch);
+  if (c % 2 == 0 || after == AfterForces::Nothing) return;
   const VerletArrays va = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
-  auto finish = [&](std::size_t c, double& lowest_y) {
-    const std::size_t b = list_.chunkBegin(c), e = list_.chunkBegin(c + 1);
+  auto finish = [&](std::size_t f) {
+    const std::size_t b = list_.chunkBegin(f), e = list_.chunkBegin(f + 1);
     if (after != AfterForces::KickAndDriftAhead) return halfKicks(va, vc, b, e);
     const DriftResult r = dem::kickAndDrift(va, vc, 2, b, e);
-    chunk_speed_sq_[c] = r.max_speed_sq;  // each chunk is finished once per pass
-    lowest_y = std::min(lowest_y, r.lowest_y);
+    chunk_speed_sq_[f] = r.max_speed_sq;  // each chunk is finished once per pass
+    chunk_lowest_[f] = r.lowest_y;
   };
+  if (c == 1) finish(0);
+  finish(c);
+  if (c + 1 < list_.chunkCount()) finish(c + 1);
+}
 
-  // Chunks of one parity touch disjoint spheres, and an odd chunk runs only after the
-  // even ones beside it (ChunkSchedule): which thread runs each changes nothing in the
-  // result. The task of odd chunk c finishes chunks c and c + 1 (chunk 1's, chunk 0 too).
-  double lowest = 1e300;
+Simulation::DriftSummary Simulation::lowestDrifted() const {
+  return DriftSummary{*std::min_element(chunk_lowest_.begin(), chunk_lowest_.end())};
+}
+
+// One force pass. Chunks of one parity touch disjoint spheres, and an odd chunk runs
+// only after the even ones beside it (ChunkSchedule): which thread runs each changes
+// nothing in the result.
+std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces after) {
   const int nt = omp_get_max_threads();
   if (scratch_.size() < static_cast<std::size_t>(nt)) scratch_.resize(nt);
+  for (ForceScratch& f : scratch_) f.refreshes = 0;
   schedule_.start(chunk_cost_, nt);
-#pragma omp parallel num_threads(nt) reduction(min : lowest)
+#pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    std::vector<std::uint32_t>& slot = scratch_[t].slot;
-    ContactBlock& block = scratch_[t].block;
-    schedule_.work(t, omp_get_num_threads(), [&](std::size_t c) {
-      owners(c, slot, block);
-      if (c % 2 == 0 || after == AfterForces::Nothing) return;
-      if (c == 1) finish(0, lowest);
-      finish(c, lowest);
-      if (c + 1 < chunks) finish(c + 1, lowest);
-    });
+    schedule_.work(t, omp_get_num_threads(), [&](std::size_t c) { chunkTask(c, after, scratch_[t]); });
   }
   schedule_.finish();
-  std::size_t refreshed = 0;
-  for (std::size_t c = 0; c < chunks; ++c) {
-    if (!near_refresh_[c]) continue;
-    near_refresh_[c] = 0;
-    near_travel_[c] = 0.0;
-    ++refreshed;
-  }
-  near_refreshes_ += static_cast<double>(refreshed) / static_cast<double>(chunks);
+  countRefreshes(0);
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
-  return DriftSummary{lowest};
+  return lowestDrifted();
+}
+
+void Simulation::countRefreshes(long thrown_away) {
+  long refreshed = -thrown_away;
+  for (const ForceScratch& f : scratch_) refreshed += f.refreshes;
+  near_refreshes_ += static_cast<double>(refreshed) / static_cast<double>(list_.chunkCount());
+}
+
+// Steps whose bookkeeping needs nothing serial, as one parallel region: the first
+// (begun by the caller) and as many after it as their gates let through, up to
+// max_steps. Each step's gate (beginStep) is checked by the thread that finishes the
+// step before; a gate that closes ends the run, and the even chunks that ran ahead of
+// it are undone: their loads are zeroed again (the drift before had zeroed every
+// load) and their near pairs' travel and refresh flag put back. (Near pairs refreshed
+// ahead are kept: taken later than the ones they replace, they hold every pair that
+// touches for at least as long.) The step with the closed gate is then run serially
+// by the caller, with the bookkeeping its gate did.
+Simulation::StepRun Simulation::runSteps(long max_steps) {
+  StepRun out;
+  const int nt = omp_get_max_threads();
+  if (scratch_.size() < static_cast<std::size_t>(nt)) scratch_.resize(nt);
+  for (ForceScratch& f : scratch_) {
+    f.refreshes = 0;
+    f.refresh_step.assign(list_.chunkCount(), -1);
+  }
+  {
+    ScopedTimer timer(timers_.forces);
+    schedule_.startSteps(chunk_cost_, nt, max_steps);
+#pragma omp parallel num_threads(nt)
+    {
+      const int t = omp_get_thread_num();
+      schedule_.workSteps(
+          t, omp_get_num_threads(),
+          [&](std::size_t c, long k) {
+            ForceScratch& f = scratch_[t];
+            const long before = f.refreshes;
+            chunkTask(c, k + 1 < max_steps ? AfterForces::KickAndDriftAhead : AfterForces::Kick, f);
+            if (f.refreshes != before) f.refresh_step[c] = k;
+          },
+          [&](long) {
+            out.next = beginStep(lowestDrifted());
+            return !out.next->serial();
+          });
+    }
+    out.steps = schedule_.completedSteps();
+    const std::size_t chunks = list_.chunkCount();
+    long thrown_away = 0;
+    if (out.steps < max_steps) {
+      for (std::size_t c = 0; c < list_.chunkCount(); ++c) {
+        if (!schedule_.ranAfterClosedGate(c)) continue;
+        // an even chunk's task adds to the loads of chunks c and c + 1 alone
+        std::fill(load_.begin() + list_.chunkBegin(c), load_.begin() + list_.chunkBegin(std::min(c + 2, chunks)),
+                  Lanes8{});
+        for (const ForceScratch& f : scratch_) thrown_away += f.refresh_step[c] == out.steps ? 1 : 0;
+        NearState& near = near_state_[c];
+        near.travel = near.travel_before;
+        near.refresh = near.refresh_before;
+      }
+      out.drifted = lowestDrifted();
+    } else {
+      out.next.reset();  // the last gate's step has run
+    }
+    schedule_.finishSteps();
+    countRefreshes(thrown_away);
+  }
+  steps_ += out.steps;
+  time_ = steps_ * spec_.dt;
+  return out;
 }
 
 std::size_t Simulation::nearPairCount() const {
@@ -535,7 +642,7 @@ void Simulation::contacts(ContactList& out) const {
     out.push_back(ContactSample{point, force, ri - on_j});
   };
   const bool near_pairs_hold =
-      std::none_of(near_refresh_.begin(), near_refresh_.end(), [](std::uint8_t f) { return f != 0; });
+      std::none_of(near_state_.begin(), near_state_.end(), [](const NearState& n) { return n.refresh != 0; });
   if (!near_pairs_hold) {
     // right after a rebuild, before any force pass: every listed pair, one at a time
     for (std::size_t i = 0; i < p_.size(); ++i) {

@@ -113,15 +113,43 @@ class Simulation {
   struct DriftSummary {
     double lowest_y = 0.0;
   };
+  // What a step's bookkeeping finds before its force pass: the list has expired, an
+  // exit needs handling, a re-insertion is due. Any of them needs the serial path.
+  struct StepNeeds {
+    bool list_expired = false, exit = false, reinsertion_due = false;
+    bool serial() const { return list_expired || exit || reinsertion_due; }
+  };
+  // What a run of steps did: the steps it completed; when a gate closed, the drift
+  // summary and the bookkeeping of the step it closed on.
+  struct StepRun {
+    long steps = 0;
+    std::optional<DriftSummary> drifted;
+    std::optional<StepNeeds> next;
+  };
   // One step; the first half kick and drift are done already when `drifted` holds
   // their summary. drift_next: do those of the next step in this one's force pass and
   // return their summary.
   std::optional<DriftSummary> step(std::optional<DriftSummary> drifted, bool drift_next);
+  // A step in two halves: the bookkeeping (travel of the list, the outlet, the
+  // re-insertions due), then what it needs, the force pass and the clock.
+  StepNeeds beginStep(const DriftSummary& drifted);
+  std::optional<DriftSummary> finishStep(const StepNeeds& needs, bool drift_next);
+  bool reinsertionDue() const;
+  // Steps that need nothing serial, up to max_steps, in one parallel region.
+  StepRun runSteps(long max_steps);
   VerletArrays verletArrays();
   DriftSummary kickAndDrift();
   enum class AfterForces { Nothing, Kick, KickAndDriftAhead };
   // Pairs and walls, then what `after` says; returns the drift's summary if it drifted.
   std::optional<DriftSummary> computeForces(AfterForces after);
+  struct ForceScratch;
+  // The pairs of chunk c's owners (in_step: a step's pass, which adds its drift to the
+  // near pairs' travel); and the task of chunk c in a force pass, those and for an odd
+  // chunk what `after` says.
+  void chunkForces(std::size_t c, bool in_step, ForceScratch& scratch);
+  void chunkTask(std::size_t c, AfterForces after, ForceScratch& scratch);
+  DriftSummary lowestDrifted() const;  // over the chunks finished by the last pass
+  void countRefreshes(long thrown_away);
   void handleOutlet();
   void rebuild();
   void initialise(bool compute_forces);
@@ -164,11 +192,19 @@ class Simulation {
   std::vector<std::int32_t> near_i_, near_j_;
   std::vector<double> near_gamma_;
   std::vector<std::uint32_t> near_end_;
-  // Per chunk of the list: refresh its near pairs in the next pass; the sum of dt
-  // times the larger largest speed of chunks c and c + 1 since its refresh; its
-  // largest squared speed in the last drift.
-  std::vector<std::uint8_t> near_refresh_;
-  std::vector<double> near_travel_, chunk_speed_sq_;
+  // Per chunk of the list: refresh its near pairs in its next pass; the sum of dt
+  // times the larger largest speed of chunks c and c + 1 since its refresh. Written by
+  // the chunk's task, so a cache line of its own: no false sharing between threads.
+  struct alignas(64) NearState {
+    double travel = 0.0;
+    std::uint8_t refresh = 1;
+    // as they were before the chunk's last pass: a pass run ahead of a closed gate is undone
+    double travel_before = 0.0;
+    std::uint8_t refresh_before = 1;
+  };
+  std::vector<NearState> near_state_;
+  // Per chunk: its largest squared speed and lowest mobile centre in the last drift.
+  std::vector<double> chunk_speed_sq_, chunk_lowest_;
   double list_travel_ = 0.0;  // sum of dt times the largest speed since the list's build
   double near_refreshes_ = 0.0;  // in passes: a pass refreshing every chunk counts 1
   std::vector<std::size_t> chunk_cost_;  // prefix sums of each chunk's counted work
@@ -179,6 +215,8 @@ class Simulation {
   struct alignas(64) ForceScratch {  // a cache line of its own per thread: no false sharing
     std::vector<std::uint32_t> slot;
     ContactBlock block;
+    long refreshes = 0;                    // chunks whose near pairs it refreshed, this pass or run
+    std::vector<long> refresh_step;        // per chunk, the step of a run it last refreshed it in
   };
   std::vector<ForceScratch> scratch_;
   // contacts()'s scratch, kept from sample to sample (so contacts() is not for

@@ -108,3 +108,126 @@ TEST(ChunkSchedule, FewerThreadsThanPlannedStillRunEveryChunk) {
   for (std::size_t c = 0; c < 17; ++c) EXPECT_EQ(rec.runs[c].load(), 1) << c;
   EXPECT_EQ(rec.order_violations.load(), 0);
 }
+
+namespace {
+
+// What a run of steps did, per chunk: the steps it has run (its next step's index).
+struct StepsRecord {
+  std::size_t chunks;
+  std::unique_ptr<std::atomic<long>[]> steps_run;
+  std::unique_ptr<std::atomic<int>[]> gate_calls;
+  std::atomic<long> last_open_gate{0};
+  std::atomic<int> violations{0}, after_closed_gate{0};
+  StepsRecord(std::size_t n, long steps)
+      : chunks(n),
+        steps_run(std::make_unique<std::atomic<long>[]>(n)),
+        gate_calls(std::make_unique<std::atomic<int>[]>(steps + 1)) {}
+  long run(std::size_t c) const { return steps_run[c].load(); }
+};
+
+// A run of `steps` steps; gate(k) closes at step close_at (never if < 0). Each task
+// checks what the run promises before it runs: its own step before, and the chunks
+// whose spheres it reads or writes.
+void runSteps(ChunkSchedule& schedule, const std::vector<std::size_t>& cost, int threads, long steps,
+              StepsRecord& rec, long close_at = -1, int slow = -1, double slowdown = 1.0) {
+  const std::size_t chunks = cost.size() - 1;
+  schedule.startSteps(cost, threads, steps);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    schedule.workSteps(
+        t, omp_get_num_threads(),
+        [&](std::size_t c, long k) {
+          bool ok = rec.run(c) == k;  // step k - 1 done, step k not yet: once per step, in order
+          if (c % 2 == 1) {
+            // both even neighbours of this step done, and the step's gate passed
+            ok = ok && rec.run(c - 1) >= k + 1 && (c + 1 >= chunks || rec.run(c + 1) >= k + 1);
+            ok = ok && rec.last_open_gate.load() >= k;
+          } else if (k > 0) {
+            // the odd chunks that finish chunks c and c + 1 in step k - 1
+            ok = ok && rec.run(c == 0 ? 1 : c - 1) >= k && (c + 1 >= chunks || rec.run(c + 1) >= k);
+          }
+          if (!ok) ++rec.violations;
+          if (close_at >= 0 && k >= close_at) ++rec.after_closed_gate;
+          spin(1e-6 * static_cast<double>(cost[c + 1] - cost[c]) * (t == slow ? slowdown : 1.0));
+          rec.steps_run[c].store(k + 1);
+        },
+        [&](long k) {
+          ++rec.gate_calls[k];
+          // every odd chunk of step k - 1 done
+          for (std::size_t c = 1; c < chunks; c += 2)
+            if (rec.run(c) < k) ++rec.violations;
+          if (k == close_at) return false;
+          rec.last_open_gate.store(k);
+          return true;
+        });
+  }
+  schedule.finishSteps();
+}
+
+}  // namespace
+
+// A run of steps: every chunk once per step; an even chunk only after the odd chunks
+// that finished its spheres in the step before, an odd one after its even neighbours
+// and its step's gate; each gate once, after the step before is done. With threads of
+// unequal speeds some run ahead into the next step (and take chunks of the other's run).
+TEST(ChunkSchedule, ARunOfStepsKeepsEveryChunksOrderAcrossSteps) {
+  for (const std::size_t chunks : {2u, 3u, 17u, 40u}) {
+    for (const int threads : {1, 2, 3, 4}) {
+      ChunkSchedule schedule;
+      const std::vector<std::size_t> cost = randomCost(chunks, static_cast<unsigned>(chunks * 7 + threads));
+      for (int run = 0; run < 3; ++run) {
+        const long steps = 25;
+        StepsRecord rec(chunks, steps);
+        runSteps(schedule, cost, threads, steps, rec, /*close_at=*/-1, /*slow=*/run % threads, /*slowdown=*/3.0);
+        EXPECT_EQ(rec.violations.load(), 0) << chunks << " chunks, " << threads << " threads";
+        EXPECT_EQ(schedule.completedSteps(), steps);
+        for (std::size_t c = 0; c < chunks; ++c) ASSERT_EQ(rec.run(c), steps) << "chunk " << c;
+        for (long k = 1; k < steps; ++k) ASSERT_EQ(rec.gate_calls[k].load(), 1) << "gate of step " << k;
+        EXPECT_EQ(rec.gate_calls[0].load(), 0) << "step 0's gate is the caller's";
+      }
+    }
+  }
+}
+
+// A gate that closes ends the run: no odd chunk of its step runs, nothing of the steps
+// after it, and the even chunks that ran ahead of it are the ones reported to undo.
+TEST(ChunkSchedule, AClosedGateEndsTheRunAndNamesTheChunksThatRanAhead) {
+  for (const int threads : {1, 2, 3}) {
+    const std::size_t chunks = 17;
+    const std::vector<std::size_t> cost = randomCost(chunks, 11);
+    ChunkSchedule schedule;
+    const long steps = 20, close_at = 7;
+    StepsRecord rec(chunks, steps);
+    runSteps(schedule, cost, threads, steps, rec, close_at, /*slow=*/0, /*slowdown=*/3.0);
+    EXPECT_EQ(rec.violations.load(), 0);
+    EXPECT_EQ(schedule.completedSteps(), close_at);
+    for (std::size_t c = 0; c < chunks; ++c) {
+      if (c % 2 == 1) EXPECT_EQ(rec.run(c), close_at) << "odd chunk " << c << " past the closed gate";
+      else EXPECT_LE(rec.run(c), close_at + 1) << "even chunk " << c << " two steps on";
+      EXPECT_EQ(schedule.ranAfterClosedGate(c), rec.run(c) == close_at + 1) << "chunk " << c;
+    }
+    EXPECT_EQ(rec.gate_calls[close_at].load(), 1);
+    EXPECT_EQ(rec.gate_calls[close_at + 1].load(), 0);
+    // the next run starts afresh
+    StepsRecord next(chunks, 5);
+    for (std::size_t c = 0; c < chunks; ++c) next.steps_run[c].store(0);
+    runSteps(schedule, cost, threads, 5, next);
+    EXPECT_EQ(next.violations.load(), 0);
+    for (std::size_t c = 0; c < chunks; ++c) EXPECT_EQ(next.run(c), 5) << c;
+  }
+}
+
+// Over runs of steps the home runs follow the threads' speeds, as over single passes.
+TEST(ChunkSchedule, RunsOfStepsMoveTheSharesTowardTheThreadsSpeeds) {
+  const std::vector<std::size_t> cost = randomCost(40, 5);
+  ChunkSchedule schedule;
+  for (int run = 0; run < 6; ++run) {
+    StepsRecord rec(40, 20);
+    runSteps(schedule, cost, 2, 20, rec, /*close_at=*/-1, /*slow=*/0, /*slowdown=*/4.0);
+    ASSERT_EQ(rec.violations.load(), 0);
+  }
+  EXPECT_GT(schedule.steals(), 0);
+  EXPECT_LT(schedule.share(0), 0.45);
+  EXPECT_NEAR(schedule.share(0) + schedule.share(1), 1.0, 1e-12);
+}

@@ -257,15 +257,27 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalStates) {
 // advance(n) does the next step's first half kick and drift inside this step's
 // force pass; that must change no bit against n single steps, across rebuilds, exits
 // and re-insertions.
+// With two threads, advance(n) runs its steps as runs of steps whose gates close at
+// each exit and rebuild, undoing the work done ahead of them: no bit may change
+// either, nor the count of near-pair refreshes.
 TEST(Advance, ManyStepsAtOnceEqualSingleSteps) {
   const SimulationConfig c = smallOpenBin(600);
   BuiltSystem b = buildSystem(c, 9);
-  Simulation at_once(b.spec, b.particles), single(b.spec, b.particles);
-  at_once.advance(30000);
+  Simulation single(b.spec, b.particles);
   for (int s = 0; s < 30000; ++s) single.step();
   EXPECT_GT(single.reinsertionCount(), 0);
   EXPECT_GT(single.rebuildCount(), 20);
-  expectIdenticalStates(at_once, single);
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation at_once(b.spec, b.particles);
+    at_once.advance(30000);
+    expectIdenticalStates(at_once, single);
+    // the same refreshes, summed in another grouping: one chunk more or less would be >= 1/chunks
+    EXPECT_NEAR(at_once.nearRefreshCount(), single.nearRefreshCount(), 1e-9 * single.nearRefreshCount())
+        << threads << " threads";
+    EXPECT_EQ(at_once.rebuildCount(), single.rebuildCount());
+  }
+  omp_set_num_threads(1);
 }
 
 // Between refreshes the force pass tests only the listed pairs that were near; if it
