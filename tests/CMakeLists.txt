@@ -18,8 +18,10 @@ foreach(area_dir ${TEST_AREAS})
                                  GR_BINARY_DIR="${CMAKE_BINARY_DIR}")
       set_target_properties(test_${area} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
       # One OpenMP thread per test process: ctest -j runs several at once (tests that
-      # compare thread counts set their own).
-      gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area} ENVIRONMENT OMP_NUM_THREADS=1)
+      # compare thread counts set their own). A test that hangs (a schedule that waits
+      # for a chunk no thread will run) fails after 10 minutes instead of holding CI.
+      gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60
+                           PROPERTIES LABELS ${area} ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 600)
     endif()
   endif()
 endforeach()
