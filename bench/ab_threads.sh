@@ -33,7 +33,8 @@ for _ in $(seq "$rounds"); do
     taken=$(grep -oE '[0-9.]+ chunks taken' <<<"$out" | grep -oE '^[0-9.]+' || echo -)
     wait=$(grep -oE '[0-9.]+ us waiting at the end' <<<"$out" | grep -oE '^[0-9.]+' || echo -)
     share=$(grep -oE 'reach [0-9]+%' <<<"$out" | grep -oE '[0-9]+%' || echo -)
-    printf '%-28s %10s %10s %8s %8s %10s %8s\n' "$(basename "$(dirname "$(dirname "$b")")")/$(basename "$b")" \
-      "$one" "$two" "$scaling" "$taken" "$wait" "$share"
+    name=$b
+    [ ${#name} -gt 28 ] && name="...${name: -25}"
+    printf '%-28s %10s %10s %8s %8s %10s %8s\n' "$name" "$one" "$two" "$scaling" "$taken" "$wait" "$share"
   done
 done
