@@ -76,6 +76,13 @@ class ChunkSchedule {
       before += share_[k];
     }
     for (PerThread& p : per_thread_) p.units = 0.0, p.pass_wait = 0.0;
+    // a single pass is a run of one step, whose gate is never asked
+    first_ = pass_;
+    steps_ = 1;
+    odd_chunks_ = chunks_ / 2;
+    odd_done_.store(0, std::memory_order_relaxed);
+    gate_.store(first_, std::memory_order_relaxed);
+    stopped_.store(false, std::memory_order_relaxed);
   }
 
   // Thread t's chunks [first, last): its home run.
@@ -86,48 +93,20 @@ class ChunkSchedule {
   // takes. When fewer threads than planned turn up, the ones there sweep up the rest.
   template <typename Run>
   void work(int t, int threads_here, Run&& run) {
-    PerThread& me = per_thread_[t];
-    me.begin = omp_get_wtime();
-    me.pass = pass_;
-    for (int parity = 0; parity < 2; ++parity) {
-      const RunOrder mine = runOf(t, parity);
-      for (std::size_t k = 0; k < mine.count; ++k)
-        if (const std::size_t c = mine.at(k); claim(c)) take(c, me, run);
-      // the others' runs from the ends they get to last, while the chunks there are
-      // free and ready
-      for (int d = 1; d < threads_; ++d) {
-        const RunOrder theirs = runOf((t + d) % threads_, parity);
-        for (std::size_t k = theirs.count; k-- > 0;) {
-          const std::size_t c = theirs.at(k);
-          if (!ready(c) || !claim(c)) break;
-          take(c, me, run);
-          ++me.steals;
-        }
-      }
-      if (threads_here != threads_)
-        for (std::size_t c = parity; c < chunks_; c += 2)
-          if (claim(c)) take(c, me, run);
-    }
-    me.end = omp_get_wtime();
-    me.busy_seconds += me.end - me.begin;
+    workSteps(t, threads_here, [&](std::size_t c, long) { run(c); }, [](long) { return true; });
   }
 
   // After the pass, outside its parallel region: the statistics, and each share
   // moved a fraction of the way to the thread's part of the summed speed (counted
   // work per second working): slow enough to ride over the noise of a shared machine.
-  void finish() { account(kGain, 1); }
+  void finish() { finishSteps(); }
 
   // Before a run of at most `steps` steps, outside its parallel region: one pass per
   // step, with the home runs of start(). Step 0's gate is taken as open (the caller
   // checked it); the gate of step k > 0 is gate(k), called once by one thread.
   void startSteps(const std::vector<std::size_t>& cost, int threads, long steps) {
     start(cost, threads);
-    first_ = pass_;
     steps_ = steps;
-    odd_chunks_ = chunks_ / 2;
-    odd_done_.store(0, std::memory_order_relaxed);
-    gate_.store(first_, std::memory_order_relaxed);
-    stopped_.store(false, std::memory_order_relaxed);
   }
 
   // Thread t's part of the run, inside the parallel region: run(c, k) for each chunk c
@@ -191,7 +170,7 @@ class ChunkSchedule {
     return stopped_.load(std::memory_order_relaxed) &&
            flags_[c].done.load(std::memory_order_relaxed) == first_ + static_cast<std::uint32_t>(completedSteps());
   }
-  // The statistics, and the shares moved as finish() moves them once per step.
+  // The statistics, and each share moved as finish() says, once per step completed.
   void finishSteps() {
     const long steps = completedSteps();
     account(1.0 - std::pow(1.0 - kGain, static_cast<double>(std::max(1L, steps))), steps);
@@ -278,7 +257,6 @@ class ChunkSchedule {
     }
     for (double& s : share_) s /= total;
   }
-  bool claim(std::size_t c) { return claim(c, pass_); }
   // Chunk c's claim for the pass (or step) `stamp`: one thread gets it. The stamps only
   // grow: a thread a step behind must not take a chunk another has claimed for the
   // next step already.
@@ -291,7 +269,7 @@ class ChunkSchedule {
   bool doneBy(std::size_t c, std::uint32_t stamp) const {
     return flags_[c].done.load(std::memory_order_acquire) >= stamp;  // the stamps only grow
   }
-  // In a run of steps: step k's chunk c may run (its odd chunks also wait for the gate).
+  // Step k's chunk c may run (its odd chunks also wait for the step's gate).
   bool readyAt(std::size_t c, long k) const {
     const std::uint32_t stamp = first_ + static_cast<std::uint32_t>(k);
     if (c % 2 == 1) return doneBy(c - 1, stamp) && (c + 1 >= chunks_ || doneBy(c + 1, stamp));
@@ -316,19 +294,6 @@ class ChunkSchedule {
     const double waited = omp_get_wtime() - t0;
     me.wait_seconds += waited;
     me.pass_wait += waited;
-  }
-  bool isDone(std::size_t c) const { return flags_[c].done.load(std::memory_order_acquire) == pass_; }
-  // Even chunks are always ready; odd chunk c once even chunks c - 1 and c + 1 are done.
-  bool ready(std::size_t c) const {
-    if (c % 2 == 0) return true;
-    return isDone(c - 1) && (c + 1 >= chunks_ || isDone(c + 1));
-  }
-  template <typename Run>
-  void take(std::size_t c, PerThread& me, Run& run) {
-    waitUntil(me, [&] { return ready(c); });
-    run(c);
-    me.units += static_cast<double>((*cost_)[c + 1] - (*cost_)[c]);
-    flags_[c].done.store(pass_, std::memory_order_release);
   }
 
   std::unique_ptr<Flags[]> flags_;

@@ -410,6 +410,7 @@ void Simulation::chunkForces(std::size_t c, bool in_step, ForceScratch& scratch)
   NearState& near = near_state_[c];
   near.travel_before = near.travel;
   near.refresh_before = near.refresh;
+  near.refreshed = 0;
   if (in_step) {
     const std::size_t chunks = list_.chunkCount();
     const double s2 = std::max(chunk_speed_sq_[c], c + 1 < chunks ? chunk_speed_sq_[c + 1] : 0.0);
@@ -470,6 +471,7 @@ void Simulation::chunkForces(std::size_t c, bool in_step, ForceScratch& scratch)
   if (refresh) {
     near.refresh = 0;
     near.travel = 0.0;
+    near.refreshed = 1;
     ++scratch.refreshes;
   }
 }
@@ -502,17 +504,27 @@ Simulation::DriftSummary Simulation::lowestDrifted() const {
 // One force pass. Chunks of one parity touch disjoint spheres, and an odd chunk runs
 // only after the even ones beside it (ChunkSchedule): which thread runs each changes
 // nothing in the result.
-std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces after) {
+template <typename Gate>
+void Simulation::forcePasses(long steps, AfterForces last, Gate&& gate) {
   const int nt = omp_get_max_threads();
   if (scratch_.size() < static_cast<std::size_t>(nt)) scratch_.resize(nt);
   for (ForceScratch& f : scratch_) f.refreshes = 0;
-  schedule_.start(chunk_cost_, nt);
+  schedule_.startSteps(chunk_cost_, nt, steps);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    schedule_.work(t, omp_get_num_threads(), [&](std::size_t c) { chunkTask(c, after, scratch_[t]); });
+    schedule_.workSteps(
+        t, omp_get_num_threads(),
+        [&](std::size_t c, long k) {
+          chunkTask(c, k + 1 < steps ? AfterForces::KickAndDriftAhead : last, scratch_[t]);
+        },
+        gate);
   }
-  schedule_.finish();
+}
+
+std::optional<Simulation::DriftSummary> Simulation::computeForces(AfterForces after) {
+  forcePasses(1, after, [](long) { return true; });  // one step: no gate is asked
+  schedule_.finishSteps();
   countRefreshes(0);
   if (after != AfterForces::KickAndDriftAhead) return std::nullopt;
   return lowestDrifted();
@@ -535,31 +547,12 @@ void Simulation::countRefreshes(long thrown_away) {
 // by the caller, with the bookkeeping its gate did.
 Simulation::StepRun Simulation::runSteps(long max_steps) {
   StepRun out;
-  const int nt = omp_get_max_threads();
-  if (scratch_.size() < static_cast<std::size_t>(nt)) scratch_.resize(nt);
-  for (ForceScratch& f : scratch_) {
-    f.refreshes = 0;
-    f.refresh_step.assign(list_.chunkCount(), -1);
-  }
   {
     ScopedTimer timer(timers_.forces);
-    schedule_.startSteps(chunk_cost_, nt, max_steps);
-#pragma omp parallel num_threads(nt)
-    {
-      const int t = omp_get_thread_num();
-      schedule_.workSteps(
-          t, omp_get_num_threads(),
-          [&](std::size_t c, long k) {
-            ForceScratch& f = scratch_[t];
-            const long before = f.refreshes;
-            chunkTask(c, k + 1 < max_steps ? AfterForces::KickAndDriftAhead : AfterForces::Kick, f);
-            if (f.refreshes != before) f.refresh_step[c] = k;
-          },
-          [&](long) {
-            out.next = beginStep(lowestDrifted());
-            return !out.next->serial();
-          });
-    }
+    forcePasses(max_steps, AfterForces::Kick, [&](long) {
+      out.next = beginStep(lowestDrifted());
+      return !out.next->serial();
+    });
     out.steps = schedule_.completedSteps();
     const std::size_t chunks = list_.chunkCount();
     long thrown_away = 0;
@@ -569,8 +562,8 @@ Simulation::StepRun Simulation::runSteps(long max_steps) {
         // an even chunk's task adds to the loads of chunks c and c + 1 alone
         std::fill(load_.begin() + list_.chunkBegin(c), load_.begin() + list_.chunkBegin(std::min(c + 2, chunks)),
                   Lanes8{});
-        for (const ForceScratch& f : scratch_) thrown_away += f.refresh_step[c] == out.steps ? 1 : 0;
         NearState& near = near_state_[c];
+        thrown_away += near.refreshed;
         near.travel = near.travel_before;
         near.refresh = near.refresh_before;
       }

@@ -149,6 +149,11 @@ class Simulation {
   void chunkForces(std::size_t c, bool in_step, ForceScratch& scratch);
   void chunkTask(std::size_t c, AfterForces after, ForceScratch& scratch);
   DriftSummary lowestDrifted() const;  // over the chunks finished by the last pass
+  // The force passes of up to `steps` steps as one parallel region (ChunkSchedule):
+  // each step's odd chunks end with KickAndDriftAhead, the last step's with `last`;
+  // gate(k) as in ChunkSchedule::workSteps.
+  template <typename Gate>
+  void forcePasses(long steps, AfterForces last, Gate&& gate);
   void countRefreshes(long thrown_away);
   void handleOutlet();
   void rebuild();
@@ -198,9 +203,11 @@ class Simulation {
   struct alignas(64) NearState {
     double travel = 0.0;
     std::uint8_t refresh = 1;
-    // as they were before the chunk's last pass: a pass run ahead of a closed gate is undone
+    // as they were before the chunk's last pass, and whether that pass refreshed: a
+    // pass run ahead of a closed gate is undone
     double travel_before = 0.0;
     std::uint8_t refresh_before = 1;
+    std::uint8_t refreshed = 0;
   };
   std::vector<NearState> near_state_;
   // Per chunk: its largest squared speed and lowest mobile centre in the last drift.
@@ -215,8 +222,7 @@ class Simulation {
   struct alignas(64) ForceScratch {  // a cache line of its own per thread: no false sharing
     std::vector<std::uint32_t> slot;
     ContactBlock block;
-    long refreshes = 0;                    // chunks whose near pairs it refreshed, this pass or run
-    std::vector<long> refresh_step;        // per chunk, the step of a run it last refreshed it in
+    long refreshes = 0;  // chunks whose near pairs it refreshed, this pass or run
   };
   std::vector<ForceScratch> scratch_;
   // contacts()'s scratch, kept from sample to sample (so contacts() is not for
