@@ -26,7 +26,11 @@ echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); $system, $rounds rounds"
 printf '%-28s %10s %10s %8s %8s %10s %8s\n' build "1 thread" "2 threads" scaling taken "end wait" "of 2x1"
 for _ in $(seq "$rounds"); do
   for b in "$@"; do
-    out=$(OMP_NUM_THREADS=2 "$b" --cache "$cache" --system "$system" --threads 1,2 --steps 3000 2>&1)
+    if ! out=$(OMP_NUM_THREADS=2 "$b" --cache "$cache" --system "$system" --threads 1,2 --steps 3000 2>&1); then
+      echo "ab_threads: $b failed:" >&2
+      tail -n 5 <<<"$out" >&2
+      exit 1
+    fi
     one=$(awk '/^threads 1 / {print $6; exit}' <<<"$out")
     two=$(awk '/^threads 2 / {print $6; exit}' <<<"$out")
     scaling=$(grep -oE 'scaling vs 1 thread: [0-9.]+x' <<<"$out" | grep -oE '[0-9.]+x' || echo -)
