@@ -15,6 +15,7 @@
 #include "io/cli.hpp"
 #include "io/config_json.hpp"
 #include "restitution_probe.hpp"
+#include "core_latency.hpp"
 #include "steady_state_cache.hpp"
 
 namespace {
@@ -92,6 +93,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const long rebuilds_before = sim.rebuildCount();
     const double near_before = sim.nearRefreshCount();
     const double load = loadAverage();
+    const double line_ns = nt > 1 ? bench::coreToCoreNanoseconds() : 0.0;
     const double wall0 = omp_get_wtime(), cpu0 = cpuSeconds();
     const long start_step = sim.stepCount();
     double observe_seconds = 0.0;
@@ -116,6 +118,9 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
                 " (cpu %.3g s for %.3g s wall)\n",
                 nt, load, rate, per_cpu_second, cpu, wall);
     if (nt != 1 && one_thread_rate > 0.0) std::printf("  scaling vs 1 thread: %.2fx\n", rate / one_thread_rate);
+    if (line_ns > 0.0)
+      std::printf("  core to core: a cache line takes %.0f ns from one core to the other (measured just before)\n",
+                  line_ns);
     auto share = [&](double seconds) { return 100.0 * seconds / engine; };
     std::printf("  per step: neighbour %.1f us (%.1f%%), forces+kick %.1f us (%.1f%%), kick+drift %.1f us"
                 " (%.1f%%), outlet %.1f us (%.1f%%)\n",
