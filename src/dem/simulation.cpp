@@ -228,6 +228,7 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
       for (std::size_t c = schedule_.homeBegin(u); c < schedule_.homeEnd(u); ++c) {
         const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(c), list_.chunkBegin(c + 1));
         chunk_speed_sq_[c] = r.max_speed_sq;
+        chunk_lowest_[c] = r.lowest_y;
         lowest = std::min(lowest, r.lowest_y);
       }
   }
@@ -304,14 +305,25 @@ void Simulation::rebuild() {
   near_state_.assign(list_.chunkCount(), NearState{});  // every chunk refreshes in the next pass
   chunk_speed_sq_.assign(list_.chunkCount(), 0.0);
   chunk_lowest_.assign(list_.chunkCount(), 1e300);
+  largest_mobile_radius_ = 0.0;
+  for (std::size_t c = 0; c < list_.chunkCount(); ++c)
+    for (std::size_t i = list_.chunkBegin(c); i < list_.chunkBegin(c + 1); ++i) {
+      if (mobile_[i] == 0.0) continue;
+      chunk_lowest_[c] = std::min(chunk_lowest_[c], p_.y[i]);
+      largest_mobile_radius_ = std::max(largest_mobile_radius_, p_.radius[i]);
+    }
   list_travel_ = 0.0;
-  // gamma_n depends on the pair only: once per build, not once per step
-  const auto& nb = list_.neighbours();
-  pair_damping_.resize(list_.pairCount());
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
-      pair_damping_[k] = normalDamping(coefficients_, p_.inv_mass[i] + p_.inv_mass[static_cast<std::size_t>(nb[k])]);
+  // gamma_n depends on the pair only: once per build, not once per step; one flat
+  // (vector) loop over the slots, not an inner loop of four or five per owner
+  const std::int32_t* nb = list_.neighbours().data();
+  const std::int32_t* own = list_.owners().data();
+  const double* inv_mass = p_.inv_mass.data();
+  const std::size_t pairs = list_.pairCount();
+  pair_damping_.resize(pairs);
+  double* gamma = pair_damping_.data();
+  const ContactCoefficients kc = coefficients_;
+#pragma omp parallel for schedule(static) firstprivate(nb, own, inv_mass, gamma, kc)  // private: no reload per slot
+  for (std::size_t k = 0; k < pairs; ++k) gamma[k] = normalDamping(kc, inv_mass[own[k]] + inv_mass[nb[k]]);
   // Work per chunk, prefix sums for the schedule's home runs, in units of one listed
   // pair's distance test (profile of the bin): a contact about 4, the kicks and drift
   // of a sphere about 2.
@@ -418,6 +430,9 @@ void Simulation::chunkForces(std::size_t c, bool in_step, ForceScratch& scratch)
     if (2.0 * near.travel + 1e-9 >= spec_.near_skin) near.refresh = 1;
   }
   const bool refresh = near.refresh != 0;
+  // The base's test per sphere only where a sphere of the chunk may reach it (in the
+  // bin, the lowest few chunks): a sphere whose centre is R_max above it misses it.
+  const bool base_in_reach = spec_.base && chunk_lowest_[c] - spec_.base->height < largest_mobile_radius_;
   for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
     const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
     // Branch-free distance test over the block's pairs, compacting the touching ones
@@ -458,7 +473,7 @@ void Simulation::chunkForces(std::size_t c, bool in_step, ForceScratch& scratch)
     gatherKinematics(pairs, R, motion, q);
     applyContactLaw(kc, q);
     scatterResults(pairs, fixed, q, load);
-    if (!spec_.base) continue;
+    if (!base_in_reach) continue;
     for (std::size_t i = i0; i < i1; ++i) {
       if (!active[i] || fixed[i]) continue;
       if (const std::optional<Touch> t = baseTouch(i)) {

@@ -210,8 +210,10 @@ class Simulation {
     std::uint8_t refreshed = 0;
   };
   std::vector<NearState> near_state_;
-  // Per chunk: its largest squared speed and lowest mobile centre in the last drift.
+  // Per chunk: its largest squared speed and lowest mobile centre in the last drift
+  // (or the rebuild after it).
   std::vector<double> chunk_speed_sq_, chunk_lowest_;
+  double largest_mobile_radius_ = 0.0;  // a chunk whose lowest centre is this far above the base misses it
   double list_travel_ = 0.0;  // sum of dt times the largest speed since the list's build
   double near_refreshes_ = 0.0;  // in passes: a pass refreshing every chunk counts 1
   std::vector<std::size_t> chunk_cost_;  // prefix sums of each chunk's counted work

@@ -89,6 +89,33 @@ TEST(ContactLaw, HeadOnParticleWallRestitutionAtSmallStep) {
   EXPECT_NEAR(sim.particles().vx[0], 0.0, 1e-12);         // head-on: no tangential motion
 }
 
+// The force pass tests a chunk's spheres against the base only when its lowest centre
+// is within the largest radius of it; that lowest must follow every drift, not only
+// the rebuilds. A sphere stepped one step at a time (each step's drift outside the
+// force pass) reaches the base 0.09 below where the list's build saw it, before the
+// list expires: it must bounce there, with its restitution, not sink into the base.
+TEST(ContactLaw, SphereSteppedSinglyMeetsTheBaseBeforeTheListExpires) {
+  SystemSpec s = emptySpace(1e-5);
+  s.base = FlatBase{0.0, 0.0, 0.0};
+  Particles p;
+  p.add({5.0, 0.59, 5.0}, 1.0, 1.0);
+  p.vy[0] = -1.0;
+  Simulation sim(s, p);
+  const long rebuilds = sim.rebuildCount();
+  double lowest = 1.0;
+  long rebuilds_at_contact = -1;
+  for (int k = 0; k < 12000; ++k) {  // contact at t = 0.09, over by t ~ 0.0923
+    sim.step();
+    if (rebuilds_at_contact < 0 && sim.particles().y[0] < 0.5) rebuilds_at_contact = sim.rebuildCount();
+    lowest = std::min(lowest, sim.particles().y[0]);
+  }
+  ASSERT_GE(rebuilds_at_contact, 0) << "the sphere never reached the base";
+  EXPECT_EQ(rebuilds_at_contact, rebuilds) << "the list was rebuilt before the contact: the case is not tested";
+  // the linear spring's largest overlap: v sqrt(m / k) = sqrt(0.52e-6) ~ 7.2e-4
+  EXPECT_GT(lowest, 0.5 - 1e-3);
+  EXPECT_NEAR(sim.particles().vy[0], 0.9, 1e-2);
+}
+
 TEST(ContactLaw, FrictionIsCappedByCoulomb) {
   ContactParameters p;
   const ContactCoefficients k = makeCoefficients(p);
