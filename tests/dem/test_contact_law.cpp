@@ -36,6 +36,17 @@ double measuredRestitution(double d1, double d2, double dt) {
   return -after / before;
 }
 
+// A sphere of diameter 1 with its centre at `height` above a closed flat base at y = 0,
+// falling onto it at speed 1, no gravity.
+Simulation sphereFallingOnBase(double dt, double height) {
+  SystemSpec s = emptySpace(dt);
+  s.base = FlatBase{0.0, 0.0, 0.0};
+  Particles p;
+  p.add({5.0, height, 5.0}, 1.0, 1.0);
+  p.vy[0] = -1.0;
+  return Simulation(s, p);
+}
+
 }  // namespace
 
 TEST(ContactLaw, DampingForRestitutionMatchesTheBriefsValue) {
@@ -78,12 +89,7 @@ TEST(ContactLaw, PairApproachingFromBeyondTheSkinIsSeenInTime) {
 }
 
 TEST(ContactLaw, HeadOnParticleWallRestitutionAtSmallStep) {
-  SystemSpec s = emptySpace(1e-6);
-  s.base = FlatBase{0.0, 0.0, 0.0};
-  Particles p;
-  p.add({5.0, 0.51, 5.0}, 1.0, 1.0);
-  p.vy[0] = -1.0;
-  Simulation sim(s, p);
+  Simulation sim = sphereFallingOnBase(1e-6, 0.51);
   sim.advance(30000);
   EXPECT_NEAR(sim.particles().vy[0] / 1.0, 0.9, 1e-3);  // e = v_out / v_in
   EXPECT_NEAR(sim.particles().vx[0], 0.0, 1e-12);         // head-on: no tangential motion
@@ -95,12 +101,7 @@ TEST(ContactLaw, HeadOnParticleWallRestitutionAtSmallStep) {
 // force pass) reaches the base 0.09 below where the list's build saw it, before the
 // list expires: it must bounce there, with its restitution, not sink into the base.
 TEST(ContactLaw, SphereSteppedSinglyMeetsTheBaseBeforeTheListExpires) {
-  SystemSpec s = emptySpace(1e-5);
-  s.base = FlatBase{0.0, 0.0, 0.0};
-  Particles p;
-  p.add({5.0, 0.59, 5.0}, 1.0, 1.0);
-  p.vy[0] = -1.0;
-  Simulation sim(s, p);
+  Simulation sim = sphereFallingOnBase(1e-5, 0.59);
   const long rebuilds = sim.rebuildCount();
   double lowest = 1.0;
   long rebuilds_at_contact = -1;
