@@ -119,8 +119,8 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
                 nt, load, rate, per_cpu_second, cpu, wall);
     if (nt != 1 && one_thread_rate > 0.0) std::printf("  scaling vs 1 thread: %.2fx\n", rate / one_thread_rate);
     if (line_ns > 0.0)
-      std::printf("  core to core: a cache line takes %.0f ns from one core to the other (measured just before)\n",
-                  line_ns);
+      std::printf("  core to core: a cache line takes %.0f ns from one core to the other (measured just before)%s\n",
+                  line_ns, line_ns > 5000.0 ? "; that long, the two threads share one core" : "");
     auto share = [&](double seconds) { return 100.0 * seconds / engine; };
     std::printf("  per step: neighbour %.1f us (%.1f%%), forces+kick %.1f us (%.1f%%), kick+drift %.1f us"
                 " (%.1f%%), outlet %.1f us (%.1f%%)\n",
