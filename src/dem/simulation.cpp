@@ -216,10 +216,9 @@ VerletArrays Simulation::verletArrays() {
 Simulation::DriftSummary Simulation::kickAndDrift() {
   const VerletArrays a = verletArrays();
   const VerletConstants vc{spec_.dt, spec_.gravity};
-  double lowest = 1e300;
   const int nt = omp_get_max_threads();
   schedule_.start(chunk_cost_, nt);
-#pragma omp parallel num_threads(nt) reduction(min : lowest)
+#pragma omp parallel num_threads(nt)
   {
     // the particles of this thread's home run of chunks, as in the force pass: they
     // stay in its cache (with fewer threads than planned, each takes several runs)
@@ -229,10 +228,9 @@ Simulation::DriftSummary Simulation::kickAndDrift() {
         const DriftResult r = dem::kickAndDrift(a, vc, 1, list_.chunkBegin(c), list_.chunkBegin(c + 1));
         chunk_speed_sq_[c] = r.max_speed_sq;
         chunk_lowest_[c] = r.lowest_y;
-        lowest = std::min(lowest, r.lowest_y);
       }
   }
-  return DriftSummary{lowest};
+  return lowestDrifted();
 }
 
 void Simulation::handleOutlet() {
@@ -572,7 +570,7 @@ Simulation::StepRun Simulation::runSteps(long max_steps) {
     const std::size_t chunks = list_.chunkCount();
     long thrown_away = 0;
     if (out.steps < max_steps) {
-      for (std::size_t c = 0; c < list_.chunkCount(); ++c) {
+      for (std::size_t c = 0; c < chunks; ++c) {
         if (!schedule_.ranAfterClosedGate(c)) continue;
         // an even chunk's task adds to the loads of chunks c and c + 1 alone
         std::fill(load_.begin() + list_.chunkBegin(c), load_.begin() + list_.chunkBegin(std::min(c + 2, chunks)),

@@ -148,7 +148,7 @@ class Simulation {
   // chunk what `after` says.
   void chunkForces(std::size_t c, bool in_step, ForceScratch& scratch);
   void chunkTask(std::size_t c, AfterForces after, ForceScratch& scratch);
-  DriftSummary lowestDrifted() const;  // over the chunks finished by the last pass
+  DriftSummary lowestDrifted() const;  // over chunk_lowest_: the last drift, in a pass or serial
   // The force passes of up to `steps` steps as one parallel region (ChunkSchedule):
   // each step's odd chunks end with KickAndDriftAhead, the last step's with `last`;
   // gate(k) as in ChunkSchedule::workSteps.
