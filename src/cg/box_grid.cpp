@@ -27,37 +27,10 @@ void validateAxis(int a, const GridAxis& g) {
                                 ", must be smaller than the period");
 }
 
-// Coordinate relative to lo, wrapped into [0, period) on a periodic axis.
-double relative(const GridAxis& g, double coord) {
-  double u = coord - g.lo;
-  if (g.periodic) {
-    const double period = g.period();
-    if (u >= 0.0 && u < period) return u;  // inside already (most points): floor(u / period) = 0
-    u -= period * std::floor(u / period);
-    if (u >= period) u = 0.0;  // round-off of the wrap
-  }
-  return u;
-}
-
 }  // namespace
 
 BoxGrid::BoxGrid(GridAxis x, GridAxis y, GridAxis z) : axes_{x, y, z} {
   for (int a = 0; a < 3; ++a) validateAxis(a, axes_[a]);
-}
-
-bool BoxGrid::tiledHit(int a, double coord, AxisHit& hit) const {
-  const GridAxis& g = axes_[a];
-  const double u = relative(g, coord);
-  if (!(u >= 0.0)) return false;  // below lo (or NaN)
-  const double cell = std::floor(u / g.spacing);
-  if (cell >= static_cast<double>(g.count)) {
-    if (!g.periodic) return false;  // above the top of a bounded axis
-  }
-  std::size_t b = static_cast<std::size_t>(cell);
-  if (b >= g.count) b = g.count - 1;  // periodic round-off at u just below the period
-  hit.box = b;
-  hit.offset = u - (static_cast<double>(b) + 0.5) * g.spacing;
-  return true;
 }
 
 void BoxGrid::axisHits(int a, double coord, std::vector<AxisHit>& hits) const {

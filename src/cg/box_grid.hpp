@@ -7,6 +7,7 @@
 // two boxes then goes to the upper box (floor), so it is counted once.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -53,8 +54,31 @@ class BoxGrid {
   // `coord`, with the offset coord - x_b. At most ceil(w/h) + 1 hits.
   void axisHits(int a, double coord, std::vector<AxisHit>& hits) const;
   // Fast-path lookup for an exactly tiled axis (h == w): the one box, or false
-  // when the coordinate is outside a non-periodic axis.
-  bool tiledHit(int a, double coord, AxisHit& hit) const;
+  // when the coordinate is outside a non-periodic axis. Inline: a sample calls it
+  // three times for every particle and contact.
+  bool tiledHit(int a, double coord, AxisHit& hit) const {
+    const GridAxis& g = axes_[a];
+    const double u = relative(g, coord);
+    if (!(u >= 0.0)) return false;  // below lo (or NaN)
+    const double cell = std::floor(u / g.spacing);
+    if (cell >= static_cast<double>(g.count) && !g.periodic) return false;  // above a bounded axis
+    std::size_t b = static_cast<std::size_t>(cell);
+    if (b >= g.count) b = g.count - 1;  // periodic round-off at u just below the period
+    hit.box = b;
+    hit.offset = u - (static_cast<double>(b) + 0.5) * g.spacing;
+    return true;
+  }
+  // Coordinate relative to lo, wrapped into [0, period) on a periodic axis.
+  static double relative(const GridAxis& g, double coord) {
+    double u = coord - g.lo;
+    if (g.periodic) {
+      const double period = g.period();
+      if (u >= 0.0 && u < period) return u;  // inside already (most points): floor(u / period) = 0
+      u -= period * std::floor(u / period);
+      if (u >= period) u = 0.0;  // round-off of the wrap
+    }
+    return u;
+  }
 
   // The grid averaged over the periodic z: one z box covering all of them, with
   // width n_z w so the box volume is the summed volume of the z boxes.

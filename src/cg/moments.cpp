@@ -74,6 +74,7 @@ std::vector<std::string> momentNames() {
 MomentAccumulator::MomentAccumulator(const BoxGrid& grid)
     : grid_(grid),
       sums_(grid.boxCount() * moment::kPerBox, 0.0),
+      contact_sums_(grid.boxCount() * kContactSlots, 0.0),
       tiled_(grid.x().exactTiling() && grid.y().exactTiling() && grid.z().exactTiling()) {}
 
 void MomentAccumulator::addParticle(double* box, const double dr[3], const double c[3], double m,
@@ -169,37 +170,53 @@ void MomentAccumulator::addParticles(std::size_t n, const double* x, const doubl
   }
 }
 
-void MomentAccumulator::addContacts(const dem::ContactList& contacts) {
-  auto add = [&](std::size_t box, const dem::ContactSample& contact) {
-    const double f[3] = {contact.force_on_i.x, contact.force_on_i.y, contact.force_on_i.z};
-    const double branch[3] = {contact.branch.x, contact.branch.y, contact.branch.z};
-    double* slot = &sums_[box * moment::kPerBox];
-    slot[moment::kContacts] += 1.0;
-    addOuter(slot + moment::kForceBranch, f, branch, 1.0);
-  };
+void MomentAccumulator::addContact(std::size_t box, const dem::ContactSample& contact) {
+  const double f[3] = {contact.force_on_i.x, contact.force_on_i.y, contact.force_on_i.z};
+  const double branch[3] = {contact.branch.x, contact.branch.y, contact.branch.z};
+  double* slot = &contact_sums_[box * kContactSlots];
+  slot[0] += 1.0;
+  addOuter(slot + 1, f, branch, 1.0);
+}
+
+void MomentAccumulator::addContacts(const dem::ContactSample* contacts, std::size_t count) {
+  contacts_folded_ = false;
   if (tiled_) {
-    boxOrder(contacts.size(), [&](std::size_t k) {
-      const dem::Vec3& r = contacts[k].point;
-      return std::array<double, 3>{r.x, r.y, r.z};
-    });
-    const std::size_t items = item_order_.size();
-    for (std::size_t h = 0; h < items; ++h) {
-      if (h + kAhead < items) {
-        const std::size_t ahead = item_order_[h + kAhead];
-        const double* next = &sums_[item_box_[ahead] * moment::kPerBox];
-        __builtin_prefetch(next + moment::kContacts, 1, 3);
-        prefetchSlots(next, moment::kForceBranch, moment::kPerBox);
-        __builtin_prefetch(&contacts[ahead], 0, 3);
-        __builtin_prefetch(reinterpret_cast<const char*>(&contacts[ahead]) + sizeof(dem::ContactSample) - 1, 0, 3);
-      }
-      const std::size_t k = item_order_[h];
-      add(item_box_[k], contacts[k]);
+    for (std::size_t k = 0; k < count; ++k) {
+      const dem::ContactSample& contact = contacts[k];
+      AxisHit hx, hy, hz;
+      const dem::Vec3& r = contact.point;
+      if (grid_.tiledHit(0, r.x, hx) && grid_.tiledHit(1, r.y, hy) && grid_.tiledHit(2, r.z, hz))
+        addContact(grid_.index(hx.box, hy.box, hz.box), contact);
     }
     return;
   }
-  for (const dem::ContactSample& contact : contacts)
-    forEachBox(contact.point.x, contact.point.y, contact.point.z,
-               [&](std::size_t box, const double*) { add(box, contact); });
+  for (std::size_t k = 0; k < count; ++k)
+    forEachBox(contacts[k].point.x, contacts[k].point.y, contacts[k].point.z,
+               [&](std::size_t box, const double*) { addContact(box, contacts[k]); });
+}
+
+void MomentAccumulator::foldContacts() const {
+  if (contacts_folded_) return;
+  const std::size_t boxes = grid_.boxCount();
+  for (std::size_t b = 0; b < boxes; ++b) {
+    const double* from = &contact_sums_[b * kContactSlots];
+    double* box = &sums_[b * moment::kPerBox];
+    box[moment::kContacts] = from[0];
+    for (std::size_t k = 0; k < 9; ++k) box[moment::kForceBranch + k] = from[1 + k];
+  }
+  contacts_folded_ = true;
+}
+
+// The contact slots of sums_ (all of which it holds) into contact_sums_.
+void MomentAccumulator::splitContacts() {
+  const std::size_t boxes = grid_.boxCount();
+  for (std::size_t b = 0; b < boxes; ++b) {
+    double* to = &contact_sums_[b * kContactSlots];
+    const double* box = &sums_[b * moment::kPerBox];
+    to[0] = box[moment::kContacts];
+    for (std::size_t k = 0; k < 9; ++k) to[1 + k] = box[moment::kForceBranch + k];
+  }
+  contacts_folded_ = true;
 }
 
 void MomentAccumulator::merge(const MomentAccumulator& other) {
@@ -207,7 +224,10 @@ void MomentAccumulator::merge(const MomentAccumulator& other) {
     throw std::invalid_argument("MomentAccumulator::merge: other has " +
                                 std::to_string(other.sums_.size()) + " moment slots, this has " +
                                 std::to_string(sums_.size()));
-  for (std::size_t k = 0; k < sums_.size(); ++k) sums_[k] += other.sums_[k];
+  foldContacts();
+  const std::vector<double>& theirs = other.sums();
+  for (std::size_t k = 0; k < sums_.size(); ++k) sums_[k] += theirs[k];
+  splitContacts();
   samples_ += other.samples_;
 }
 
@@ -216,6 +236,7 @@ void MomentAccumulator::restore(std::vector<double> sums, std::size_t samples) {
     throw std::invalid_argument("coarse-graining restore: " + std::to_string(sums.size()) + " sums for a grid of " +
                                 std::to_string(sums_.size()));
   sums_ = std::move(sums);
+  splitContacts();
   samples_ = samples;
 }
 

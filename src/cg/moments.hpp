@@ -56,8 +56,10 @@ class MomentAccumulator {
   void addParticles(std::size_t n, const double* x, const double* y, const double* z,
                     const double* vx, const double* vy, const double* vz,
                     const double* radius, const double* mass);
-  // One sample's contacts, each binned by its contact point r_c.
-  void addContacts(const dem::ContactList& contacts);
+  // One sample's contacts, each binned by its contact point r_c; a sample's
+  // contacts may come in several calls.
+  void addContacts(const dem::ContactList& contacts) { addContacts(contacts.data(), contacts.size()); }
+  void addContacts(const dem::ContactSample* contacts, std::size_t count);
   // Closes the sample: the fields divide by the number of samples.
   void endSample() { ++samples_; }
 
@@ -66,15 +68,32 @@ class MomentAccumulator {
 
   const BoxGrid& grid() const { return grid_; }
   // [n_z, n_y, n_x, K], row-major.
-  const std::vector<double>& sums() const { return sums_; }
+  const std::vector<double>& sums() const {
+    foldContacts();
+    return sums_;
+  }
   std::size_t samples() const { return samples_; }
   // Sets the sums and sample count from a checkpoint (same grid shape; throws otherwise).
   void restore(std::vector<double> sums, std::size_t samples);
 
  private:
   void addParticle(double* box, const double dr[3], const double c[3], double m, double volume);
+  void addContact(std::size_t box, const dem::ContactSample& contact);
+  // Copies the contact sums into their slots of sums_.
+  void foldContacts() const;
+  // Sets the contact sums from their slots of sums_ (after a restore or a merge).
+  void splitContacts();
   BoxGrid grid_;
-  std::vector<double> sums_;
+  // The particles' slots of each box; its contact slots are written from
+  // contact_sums_ when sums() is asked for.
+  mutable std::vector<double> sums_;
+  mutable bool contacts_folded_ = true;
+  // The contact slots of each box, apart: [box][count, f_branch (9)], 80 bytes a box
+  // instead of three of the box's ten cache lines. The contacts come in the order of
+  // their owners, near in space, so adding each where it falls runs through a
+  // compact array a few rows at a time (no sort by box).
+  static constexpr std::size_t kContactSlots = 10;
+  std::vector<double> contact_sums_;
   std::size_t samples_ = 0;
   bool tiled_;                    // every axis has h == w: one box per point
   // Reused per-axis membership lists of the general (h != w) path.

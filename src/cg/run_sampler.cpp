@@ -69,8 +69,8 @@ void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHis
     r.push_back(p.radius[i]); m.push_back(p.mass[i]);
   }
   moments.addParticles(x.size(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), r.data(), m.data());
-  sim.contacts(scratch.contacts);
-  moments.addContacts(scratch.contacts);
+  // binned a batch at a time as the engine hands them over, never as a whole list
+  sim.forEachContactBatch([&](const dem::ContactSample* first, std::size_t count) { moments.addContacts(first, count); });
   moments.endSample();
   profile.addHeights(y.size(), y.data());
   profile.endSample();

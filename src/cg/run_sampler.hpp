@@ -25,7 +25,6 @@ BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& do
 // their first touch of some 5 MB of new pages each time.
 struct SampleScratch {
   std::vector<double> x, y, z, vx, vy, vz, radius, mass;  // the mobile particles
-  dem::ContactList contacts;
 };
 
 // One sample: the mobile particles and every contact of the current state into the

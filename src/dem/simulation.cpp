@@ -639,6 +639,12 @@ void Simulation::contacts(ContactList& out) const {
   out.clear();
   // every contact is a listed pair or one sphere's contact with the base: no regrowth
   out.reserve(list_.pairCount() + p_.size());
+  forEachContactBatch([&](const ContactSample* first, std::size_t count) { out.insert(out.end(), first, first + count); });
+}
+
+void Simulation::forEachContactBatch(const ContactBatchVisitor& visit) const {
+  ContactList& out = contact_batch_;
+  out.clear();
   const Domain& d = spec_.domain;
   // r_c = r_j + R_j n with n = (r_i - r_j)/|r_i - r_j| = -n_ij (paper Sec. II)
   auto add = [&](const Vec3& ri, const Vec3& on_j, const Vec3& n_ij, double R_j, const Vec3& force) {
@@ -646,6 +652,10 @@ void Simulation::contacts(ContactList& out) const {
     point.x = d.wrapX(point.x);
     point.z = d.wrapZ(point.z);
     out.push_back(ContactSample{point, force, ri - on_j});
+  };
+  auto flush = [&] {
+    if (!out.empty()) visit(out.data(), out.size());
+    out.clear();
   };
   const bool near_pairs_hold =
       std::none_of(near_state_.begin(), near_state_.end(), [](const NearState& n) { return n.refresh != 0; });
@@ -655,7 +665,9 @@ void Simulation::contacts(ContactList& out) const {
       if (!active_[i] || p_.fixed[i]) continue;
       const Vec3 ri = p_.position(i);
       forEachContactOf(i, [&](const Touch& c) { add(ri, c.point_on_j, c.n_ij, c.R_j, forceOn(i, c).force_on_i); });
+      if (out.size() >= 4 * kOwnerBlock) flush();
     }
+    flush();
     return;
   }
   // The near pairs of the last force pass hold every pair that touches now: the
@@ -687,6 +699,7 @@ void Simulation::contacts(ContactList& out) const {
         if (!active_[i] || p_.fixed[i]) continue;
         if (const std::optional<Touch> t = baseTouch(i)) add(ri, t->point_on_j, t->n_ij, 0.0, forceOn(i, *t).force_on_i);
       }
+      flush();
     }
 }
 

@@ -12,6 +12,7 @@
 // of dt times the largest speed of each drift.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -102,6 +103,11 @@ class Simulation {
   std::size_t contactCount() const;  // touching pairs + wall contacts
   ContactList contacts() const;      // each pair once, wall contacts included
   void contacts(ContactList& out) const;  // the same into out, its capacity kept
+  // The same contacts in the same order, handed over a few hundred at a time
+  // (visit(first, count)) from a buffer kept in cache: a caller that bins them as
+  // they come never writes or reads back a list of the whole state.
+  using ContactBatchVisitor = std::function<void(const ContactSample*, std::size_t)>;
+  void forEachContactBatch(const ContactBatchVisitor& visit) const;
   const PhaseTimers& timers() const { return timers_; }
   const NeighbourList& neighbourList() const { return list_; }  // for diagnostics
   const ChunkSchedule& chunkSchedule() const { return schedule_; }
@@ -230,6 +236,7 @@ class Simulation {
   // contacts()'s scratch, kept from sample to sample (so contacts() is not for
   // concurrent calls on one Simulation)
   mutable ForceScratch contacts_scratch_;
+  mutable ContactList contact_batch_;
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -57,6 +58,59 @@ TEST(Pooling, TwoBatchesInOneAccumulatorEqualTheMergeOfTwo) {
     largest = std::max(largest, std::abs(together.sums()[k]));
   }
   EXPECT_GT(largest, 1.0);  // something was accumulated
+}
+
+TEST(Pooling, TiledSumsAreTheSameBitForBitThroughBatchesReadsAndARestore) {
+  // h = w = 1: the tiled path, whose contact sums live apart until sums() is asked for.
+  const cg::BoxGrid grid({-16.0, 32, 1.0, 1.0, true}, {0.0, 6, 1.0, 1.0, false}, {0.0, 8, 1.0, 1.0, true});
+  std::mt19937_64 rng(9);
+  std::vector<cg_test::ParticleBatch> batches;
+  std::vector<dem::ContactList> contacts;
+  for (int s = 0; s < 4; ++s) {
+    batches.push_back(randomBatch(rng, 400));
+    contacts.push_back(randomContacts(rng, 600));
+  }
+  // straight through, each sample's contacts in one call, sums() never asked in between
+  cg::MomentAccumulator straight(grid);
+  for (int s = 0; s < 4; ++s) {
+    batches[s].addTo(straight);
+    straight.addContacts(contacts[s]);
+    straight.endSample();
+  }
+  // the contacts in uneven batches, sums() read after every sample, and the first two
+  // samples' sums restored into a fresh accumulator that does the last two
+  cg::MomentAccumulator first_half(grid), resumed(grid);
+  for (int s = 0; s < 4; ++s) {
+    cg::MomentAccumulator& acc = s < 2 ? first_half : resumed;
+    if (s == 2) resumed.restore(first_half.sums(), first_half.samples());
+    batches[s].addTo(acc);
+    const dem::ContactList& list = contacts[s];
+    for (std::size_t k = 0; k < list.size(); k += 1 + k % 97)
+      acc.addContacts(list.data() + k, std::min<std::size_t>(1 + k % 97, list.size() - k));
+    acc.endSample();
+    ASSERT_EQ(acc.sums().size(), grid.boxCount() * cg::moment::kPerBox);
+  }
+  EXPECT_EQ(resumed.samples(), 4u);
+  double contact_total = 0.0;
+  for (std::size_t b = 0; b < grid.boxCount(); ++b)
+    contact_total += straight.sums()[b * cg::moment::kPerBox + cg::moment::kContacts];
+  EXPECT_GT(contact_total, 2000.0);  // most of the 2400 contacts fell in a box
+  for (std::size_t k = 0; k < straight.sums().size(); ++k)
+    ASSERT_EQ(resumed.sums()[k], straight.sums()[k]) << "slot " << k % cg::moment::kPerBox << " of box "
+                                                     << k / cg::moment::kPerBox;
+  // a merge adds the contact sums too: the two halves merged hold the same contacts
+  cg::MomentAccumulator second_half(grid);
+  for (int s = 2; s < 4; ++s) {
+    batches[s].addTo(second_half);
+    second_half.addContacts(contacts[s]);
+    second_half.endSample();
+  }
+  first_half.merge(second_half);
+  for (std::size_t b = 0; b < grid.boxCount(); ++b)
+    for (std::size_t k = cg::moment::kForceBranch; k < cg::moment::kPerBox; ++k) {
+      const double want = straight.sums()[b * cg::moment::kPerBox + k];
+      EXPECT_NEAR(first_half.sums()[b * cg::moment::kPerBox + k], want, 1e-12 * (1.0 + std::abs(want)));
+    }
 }
 
 TEST(Pooling, MergeRejectsAnotherGridShape) {
