@@ -1,5 +1,7 @@
 #include "cg/moments.hpp"
 
+#include <omp.h>
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -126,17 +128,19 @@ void MomentAccumulator::boxOrder(std::size_t n, Point point) {
   item_box_.resize(n);
   item_offset_.resize(3 * n);
   box_start_.assign(grid_.boxCount() + 1, 0);
+#pragma omp parallel for schedule(static) if (n >= kParallelItems)
   for (std::size_t j = 0; j < n; ++j) {
     AxisHit hx, hy, hz;
     const std::array<double, 3> r = point(j);
     if (grid_.tiledHit(0, r[0], hx) && grid_.tiledHit(1, r[1], hy) && grid_.tiledHit(2, r[2], hz)) {
       item_box_[j] = grid_.index(hx.box, hy.box, hz.box);
       item_offset_[3 * j] = hx.offset; item_offset_[3 * j + 1] = hy.offset; item_offset_[3 * j + 2] = hz.offset;
-      ++box_start_[item_box_[j] + 1];
     } else {
       item_box_[j] = kNoBox;
     }
   }
+  for (std::size_t j = 0; j < n; ++j)
+    if (item_box_[j] != kNoBox) ++box_start_[item_box_[j] + 1];
   for (std::size_t b = 0; b < grid_.boxCount(); ++b) box_start_[b + 1] += box_start_[b];
   item_order_.resize(box_start_.back());
   for (std::size_t j = 0; j < n; ++j)
@@ -146,21 +150,32 @@ void MomentAccumulator::boxOrder(std::size_t n, Point point) {
 void MomentAccumulator::addParticles(std::size_t n, const double* x, const double* y,
                                      const double* z, const double* vx, const double* vy,
                                      const double* vz, const double* radius, const double* mass) {
-  // Serial on purpose: the sums then do not depend on the thread count, and
-  // one sample of 10^4 particles and 2 x 10^4 contacts costs about 1 ms.
   if (tiled_) {
     boxOrder(n, [&](std::size_t j) { return std::array<double, 3>{x[j], y[j], z[j]}; });
+    // Each thread sweeps a run of whole boxes: every box's sum runs over its
+    // particles in their given order, whatever the thread count.
     const std::size_t items = item_order_.size();
-    for (std::size_t k = 0; k < items; ++k) {
-      const std::size_t j = item_order_[k];
-      if (k + kAhead < items)  // the particle moments lie in the slots before f_branch
-        prefetchSlots(&sums_[item_box_[item_order_[k + kAhead]] * moment::kPerBox], 0, moment::kForceBranch);
-      const double c[3] = {vx[j], vy[j], vz[j]};
-      const double volume = (4.0 / 3.0) * kPi * radius[j] * radius[j] * radius[j];
-      addParticle(&sums_[item_box_[j] * moment::kPerBox], &item_offset_[3 * j], c, mass[j], volume);
+    auto boxBoundary = [&](std::size_t k) {
+      while (k > 0 && k < items && item_box_[item_order_[k]] == item_box_[item_order_[k - 1]]) ++k;
+      return k;
+    };
+#pragma omp parallel if (items >= kParallelItems)
+    {
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()),
+                        nt = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t k1 = boxBoundary(items * (t + 1) / nt);
+      for (std::size_t k = boxBoundary(items * t / nt); k < k1; ++k) {
+        const std::size_t j = item_order_[k];
+        if (k + kAhead < k1)  // the particle moments lie in the slots before f_branch
+          prefetchSlots(&sums_[item_box_[item_order_[k + kAhead]] * moment::kPerBox], 0, moment::kForceBranch);
+        const double c[3] = {vx[j], vy[j], vz[j]};
+        const double volume = (4.0 / 3.0) * kPi * radius[j] * radius[j] * radius[j];
+        addParticle(&sums_[item_box_[j] * moment::kPerBox], &item_offset_[3 * j], c, mass[j], volume);
+      }
     }
     return;
   }
+  // the general path (h != w, tests and offline use): serial
   for (std::size_t j = 0; j < n; ++j) {
     const double c[3] = {vx[j], vy[j], vz[j]};
     const double volume = (4.0 / 3.0) * kPi * radius[j] * radius[j] * radius[j];
@@ -193,6 +208,65 @@ void MomentAccumulator::addContacts(const dem::ContactSample* contacts, std::siz
   for (std::size_t k = 0; k < count; ++k)
     forEachBox(contacts[k].point.x, contacts[k].point.y, contacts[k].point.z,
                [&](std::size_t box, const double*) { addContact(box, contacts[k]); });
+}
+
+void MomentAccumulator::addContactLists(const std::vector<dem::ContactList>& lists) {
+  std::size_t total = 0;
+  for (const dem::ContactList& list : lists) total += list.size();
+  const int nt = omp_get_max_threads();
+  if (!tiled_ || total < kParallelItems || nt == 1) {
+    for (const dem::ContactList& list : lists) addContacts(list);
+    return;
+  }
+  contacts_folded_ = false;
+  const std::size_t nx = grid_.x().count, ny = grid_.y().count;
+  contact_box_.resize(lists.size());
+  row_count_.assign(static_cast<std::size_t>(nt) * (ny + 1), 0);
+  row_split_.assign(nt + 1, ny);
+#pragma omp parallel num_threads(nt)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()),
+                      here = static_cast<std::size_t>(omp_get_num_threads());
+    // the boxes of the lists in about this thread's share, in order (those the engine
+    // made on this thread, when its share was even), and a count per row of boxes
+    std::size_t* rows = &row_count_[t * (ny + 1)];
+    for (std::size_t l = lists.size() * t / here; l < lists.size() * (t + 1) / here; ++l) {
+      const dem::ContactList& list = lists[l];
+      std::vector<std::size_t>& box = contact_box_[l];
+      box.resize(list.size());
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        AxisHit hx, hy, hz;
+        const dem::Vec3& r = list[k].point;
+        const bool in = grid_.tiledHit(0, r.x, hx) && grid_.tiledHit(1, r.y, hy) && grid_.tiledHit(2, r.z, hz);
+        box[k] = in ? grid_.index(hx.box, hy.box, hz.box) : kNoBox;
+        ++rows[in ? hy.box : ny];
+      }
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // rows of boxes shared out in order by their contacts: thread u adds the
+      // contacts of rows [row_split_[u], row_split_[u + 1]), which lie mostly in its
+      // own lists (the engine's chunks are layers in height)
+      std::size_t in_boxes = 0;
+      for (std::size_t u = 0; u < here; ++u)
+        for (std::size_t r = 0; r < ny; ++r) in_boxes += row_count_[u * (ny + 1) + r];
+      std::size_t seen = 0, u = 1;
+      row_split_[0] = 0;
+      for (std::size_t r = 0; r < ny && u < here; ++r) {
+        for (std::size_t v = 0; v < here; ++v) seen += row_count_[v * (ny + 1) + r];
+        while (u < here && seen >= in_boxes * u / here) row_split_[u++] = r + 1;
+      }
+      for (; u <= here; ++u) row_split_[u] = ny;
+    }  // its barrier: the splits known
+    const std::size_t lo = row_split_[t], hi = row_split_[t + 1];
+    for (std::size_t l = 0; l < lists.size(); ++l)
+      for (std::size_t k = 0; k < lists[l].size(); ++k) {
+        const std::size_t b = contact_box_[l][k];
+        if (b == kNoBox) continue;
+        if (const std::size_t row = (b / nx) % ny; row >= lo && row < hi) addContact(b, lists[l][k]);
+      }
+  }
 }
 
 void MomentAccumulator::foldContacts() const {

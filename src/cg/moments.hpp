@@ -60,6 +60,10 @@ class MomentAccumulator {
   // contacts may come in several calls.
   void addContacts(const dem::ContactList& contacts) { addContacts(contacts.data(), contacts.size()); }
   void addContacts(const dem::ContactSample* contacts, std::size_t count);
+  // The contacts of the lists in order, as if added list by list; on the tiled path
+  // with more than one OpenMP thread, each thread adds those of its own run of boxes
+  // (the same sums bit for bit).
+  void addContactLists(const std::vector<dem::ContactList>& lists);
   // Closes the sample: the fields divide by the number of samples.
   void endSample() { ++samples_; }
 
@@ -77,8 +81,11 @@ class MomentAccumulator {
   void restore(std::vector<double> sums, std::size_t samples);
 
  private:
-  void addParticle(double* box, const double dr[3], const double c[3], double m, double volume);
-  void addContact(std::size_t box, const dem::ContactSample& contact);
+  // The one place each adds its terms, compiled once (noinline): the compiler's
+  // choice of fused multiply-adds then cannot differ between the serial and the
+  // parallel callers, and the sums are the same bit for bit on any thread count.
+  [[gnu::noinline]] void addParticle(double* box, const double dr[3], const double c[3], double m, double volume);
+  [[gnu::noinline]] void addContact(std::size_t box, const dem::ContactSample& contact);
   // Copies the contact sums into their slots of sums_.
   void foldContacts() const;
   // Sets the contact sums from their slots of sums_ (after a restore or a merge).
@@ -101,6 +108,12 @@ class MomentAccumulator {
   // The tiled path's items of one call in box order (boxOrder): each item's box (or
   // kNoBox) and offset, the items' order, the count per box.
   static constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
+  // Below this many particles or contacts a call runs on one thread.
+  static constexpr std::size_t kParallelItems = 2048;
+  // addContactLists': each contact's box, the contacts per row of boxes found by each
+  // thread, and the rows each thread adds
+  std::vector<std::vector<std::size_t>> contact_box_;
+  std::vector<std::size_t> row_count_, row_split_;
   std::vector<std::size_t> item_box_, item_order_, box_start_;
   std::vector<double> item_offset_;
   template <class Point>

@@ -69,8 +69,14 @@ void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHis
     r.push_back(p.radius[i]); m.push_back(p.mass[i]);
   }
   moments.addParticles(x.size(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), r.data(), m.data());
-  // binned a batch at a time as the engine hands them over, never as a whole list
-  sim.forEachContactBatch([&](const dem::ContactSample* first, std::size_t count) { moments.addContacts(first, count); });
+  if (omp_get_max_threads() > 1) {
+    // made in parallel over the engine's chunks, then binned in parallel by rows of boxes
+    sim.contactsByChunk(scratch.chunk_contacts);
+    moments.addContactLists(scratch.chunk_contacts);
+  } else {
+    // binned a batch at a time as the engine hands them over, never as a whole list
+    sim.forEachContactBatch([&](const dem::ContactSample* first, std::size_t count) { moments.addContacts(first, count); });
+  }
   moments.endSample();
   profile.addHeights(y.size(), y.data());
   profile.endSample();

@@ -25,6 +25,7 @@ BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& do
 // their first touch of some 5 MB of new pages each time.
 struct SampleScratch {
   std::vector<double> x, y, z, vx, vy, vz, radius, mass;  // the mobile particles
+  std::vector<dem::ContactList> chunk_contacts;           // with more than one thread
 };
 
 // One sample: the mobile particles and every contact of the current state into the

@@ -643,7 +643,36 @@ void Simulation::contacts(ContactList& out) const {
 }
 
 void Simulation::forEachContactBatch(const ContactBatchVisitor& visit) const {
-  ContactList& out = contact_batch_;
+  contactsOfChunks(0, list_.chunkCount(), contacts_scratch_, contact_batch_, visit);
+}
+
+void Simulation::contactsByChunk(std::vector<ContactList>& lists) const {
+  const std::size_t chunks = list_.chunkCount();
+  lists.resize(chunks);
+  const int nt = omp_get_max_threads();
+  if (chunk_contacts_scratch_.size() < static_cast<std::size_t>(nt)) {
+    chunk_contacts_scratch_.resize(nt);
+    chunk_contacts_batch_.resize(nt);
+  }
+  // each thread the chunks of its home run in the force passes, whose particles are
+  // in its cache already
+  const bool homes = schedule_.threads() == nt && schedule_.homeEnd(nt - 1) == chunks;
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num(), here = omp_get_num_threads();
+    const std::size_t c0 = homes && here == nt ? schedule_.homeBegin(t) : chunks * t / here,
+                      c1 = homes && here == nt ? schedule_.homeEnd(t) : chunks * (t + 1) / here;
+    for (std::size_t c = c0; c < c1; ++c) {
+      ContactList& list = lists[c];
+      list.clear();
+      contactsOfChunks(c, c + 1, chunk_contacts_scratch_[t], chunk_contacts_batch_[t],
+                       [&](const ContactSample* first, std::size_t count) { list.insert(list.end(), first, first + count); });
+    }
+  }
+}
+
+void Simulation::contactsOfChunks(std::size_t c0, std::size_t c1, ForceScratch& scratch, ContactList& out,
+                                  const ContactBatchVisitor& visit) const {
   out.clear();
   const Domain& d = spec_.domain;
   // r_c = r_j + R_j n with n = (r_i - r_j)/|r_i - r_j| = -n_ij (paper Sec. II)
@@ -661,7 +690,7 @@ void Simulation::forEachContactBatch(const ContactBatchVisitor& visit) const {
       std::none_of(near_state_.begin(), near_state_.end(), [](const NearState& n) { return n.refresh != 0; });
   if (!near_pairs_hold) {
     // right after a rebuild, before any force pass: every listed pair, one at a time
-    for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::size_t i = list_.chunkBegin(c0); i < list_.chunkBegin(c1); ++i) {
       if (!active_[i] || p_.fixed[i]) continue;
       const Vec3 ri = p_.position(i);
       forEachContactOf(i, [&](const Touch& c) { add(ri, c.point_on_j, c.n_ij, c.R_j, forceOn(i, c).force_on_i); });
@@ -674,10 +703,10 @@ void Simulation::forEachContactBatch(const ContactBatchVisitor& visit) const {
   // positions have not moved since. Tested and put through the law a block at a time,
   // as in the force pass (with the present, full-step velocities); the contacts come
   // in the same order as above, each owner's pairs and then its base contact.
-  ContactBlock& q = contacts_scratch_.block;
-  std::vector<std::uint32_t>& slot = contacts_scratch_.slot;
+  ContactBlock& q = scratch.block;
+  std::vector<std::uint32_t>& slot = scratch.slot;
   const double* R = p_.radius.data();
-  for (std::size_t c = 0; c < list_.chunkCount(); ++c)
+  for (std::size_t c = c0; c < c1; ++c)
     for (std::size_t i0 = list_.chunkBegin(c); i0 < list_.chunkBegin(c + 1); i0 += kOwnerBlock) {
       const std::size_t i1 = std::min(i0 + kOwnerBlock, list_.chunkBegin(c + 1));
       const std::size_t b = list_.begin(i0), e = near_end_[i0];

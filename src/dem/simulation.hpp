@@ -108,6 +108,10 @@ class Simulation {
   // they come never writes or reads back a list of the whole state.
   using ContactBatchVisitor = std::function<void(const ContactSample*, std::size_t)>;
   void forEachContactBatch(const ContactBatchVisitor& visit) const;
+  // The same contacts, those of chunk c's owners (NeighbourList) in lists[c], in
+  // parallel over the chunks (lists resized to chunkCount(), capacities kept): in
+  // chunk order they are contacts(), for any thread count.
+  void contactsByChunk(std::vector<ContactList>& lists) const;
   const PhaseTimers& timers() const { return timers_; }
   const NeighbourList& neighbourList() const { return list_; }  // for diagnostics
   const ChunkSchedule& chunkSchedule() const { return schedule_; }
@@ -235,8 +239,13 @@ class Simulation {
   std::vector<ForceScratch> scratch_;
   // contacts()'s scratch, kept from sample to sample (so contacts() is not for
   // concurrent calls on one Simulation)
+  // contacts()'s work on the owners of chunks [c0, c1), a batch at a time
+  void contactsOfChunks(std::size_t c0, std::size_t c1, ForceScratch& scratch, ContactList& batch,
+                        const ContactBatchVisitor& visit) const;
   mutable ForceScratch contacts_scratch_;
   mutable ContactList contact_batch_;
+  mutable std::vector<ForceScratch> chunk_contacts_scratch_;  // contactsByChunk's, one per thread
+  mutable std::vector<ContactList> chunk_contacts_batch_;
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;

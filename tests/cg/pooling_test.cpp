@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -111,6 +112,46 @@ TEST(Pooling, TiledSumsAreTheSameBitForBitThroughBatchesReadsAndARestore) {
       const double want = straight.sums()[b * cg::moment::kPerBox + k];
       EXPECT_NEAR(first_half.sums()[b * cg::moment::kPerBox + k], want, 1e-12 * (1.0 + std::abs(want)));
     }
+}
+
+// The tiled path shares a sample among the OpenMP threads: particles by runs of
+// boxes, contacts by rows of boxes. Every box's sums must still run over its
+// particles and contacts in their given order: the same bits on any thread count.
+TEST(Pooling, TiledSumsAreTheSameBitForBitOnOneTwoAndThreeThreads) {
+  const cg::BoxGrid grid({-16.0, 32, 1.0, 1.0, true}, {0.0, 6, 1.0, 1.0, false}, {0.0, 8, 1.0, 1.0, true});
+  std::mt19937_64 rng(17);
+  const auto batch = randomBatch(rng, 6000);
+  // contacts in lists a layer of height each, as the engine's chunks come, with a few
+  // strays (outside the grid, or in another list's layer)
+  std::vector<dem::ContactList> lists(12);
+  std::uniform_real_distribution<double> x(-16.0, 16.0), dy(0.0, 0.5), z(0.0, 8.0), f(-2.0, 2.0), u(0.0, 1.0);
+  for (std::size_t l = 0; l < lists.size(); ++l)
+    for (int k = 0; k < 700; ++k) {
+      const double y = u(rng) < 0.05 ? 7.0 * u(rng) - 0.5 : 0.5 * static_cast<double>(l) + dy(rng);
+      lists[l].push_back({{x(rng), y, z(rng)}, {f(rng), f(rng), f(rng)}, {f(rng), f(rng), f(rng)}});
+    }
+  auto sums = [&](int threads) {
+    omp_set_num_threads(threads);
+    cg::MomentAccumulator acc(grid);
+    for (int s = 0; s < 2; ++s) {
+      batch.addTo(acc);
+      acc.addContactLists(lists);
+      acc.endSample();
+    }
+    return acc.sums();
+  };
+  const std::vector<double> one = sums(1), two = sums(2), three = sums(3);
+  omp_set_num_threads(2);
+  double contacts = 0.0, count = 0.0;
+  for (std::size_t b = 0; b < grid.boxCount(); ++b) {
+    contacts += one[b * cg::moment::kPerBox + cg::moment::kContacts];
+    count += one[b * cg::moment::kPerBox + cg::moment::kCount];
+  }
+  EXPECT_GT(contacts, 2 * 8000.0);  // most of the 2 x 8400 contacts fell in a box
+  EXPECT_GT(count, 2 * 4000.0);     // and of the 2 x 6000 particles
+  for (const std::vector<double>* other : {&two, &three})
+    for (std::size_t k = 0; k < one.size(); ++k)
+      ASSERT_EQ((*other)[k], one[k]) << "slot " << k % cg::moment::kPerBox << " of box " << k / cg::moment::kPerBox;
 }
 
 TEST(Pooling, MergeRejectsAnotherGridShape) {

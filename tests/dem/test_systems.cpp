@@ -361,6 +361,48 @@ TEST(Contacts, ListFromTheNearPairsEqualsTheOneFromEveryListedPair) {
   EXPECT_GT(base_contacts, 0u);
 }
 
+// The contacts made in parallel chunk by chunk, on the threads' home runs (2) or an
+// even split (3, which no force pass has used), or as the batches of
+// forEachContactBatch, are contacts(), bit for bit and in its order.
+TEST(Contacts, ByChunkAndInBatchesEqualTheListOnAnyThreadCount) {
+  omp_set_num_threads(2);
+  const DensePack d = densePack();
+  const Simulation passed(d.spec, d.particles);        // the near pairs, a block at a time
+  const Simulation unpassed(d.spec, passed.state());  // every listed pair, one at a time
+  for (const Simulation* s : {static_cast<const Simulation*>(&passed), &unpassed}) {
+    const ContactList whole = s->contacts();
+    ASSERT_GT(whole.size(), 300u);
+    ASSERT_GE(s->neighbourList().chunkCount(), 4u);
+    ContactList batched;
+    std::size_t calls = 0;
+    s->forEachContactBatch([&](const ContactSample* first, std::size_t count) {
+      batched.insert(batched.end(), first, first + count);
+      ++calls;
+    });
+    EXPECT_GE(calls, s == &passed ? s->neighbourList().chunkCount() : 1u);  // a batch per block
+    for (int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+      std::vector<ContactList> lists;
+      s->contactsByChunk(lists);
+      ASSERT_EQ(lists.size(), s->neighbourList().chunkCount());
+      ContactList joined;
+      for (const ContactList& l : lists) joined.insert(joined.end(), l.begin(), l.end());
+      for (const ContactList* got : {&joined, &batched}) {
+        ASSERT_EQ(got->size(), whole.size()) << threads << " threads";
+        for (std::size_t k = 0; k < whole.size(); ++k) {
+          const ContactSample &g = (*got)[k], &w = whole[k];
+          ASSERT_TRUE(g.point.x == w.point.x && g.point.y == w.point.y && g.point.z == w.point.z &&
+                      g.force_on_i.x == w.force_on_i.x && g.force_on_i.y == w.force_on_i.y &&
+                      g.force_on_i.z == w.force_on_i.z && g.branch.x == w.branch.x && g.branch.y == w.branch.y &&
+                      g.branch.z == w.branch.z)
+              << "contact " << k << ", " << threads << " threads";
+        }
+      }
+    }
+  }
+  omp_set_num_threads(2);
+}
+
 TEST(Checkpoint, StateTakenAfterARebuildContinuesBitForBit) {
   const SimulationConfig c = smallOpenBin(600);
   BuiltSystem b = buildSystem(c, 5);
