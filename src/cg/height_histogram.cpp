@@ -20,8 +20,9 @@ HeightHistogram::HeightHistogram(double y_lo, double y_hi, double bin_width)
   for (std::size_t k = 0; k <= bins; ++k) edges_[k] = y_lo + static_cast<double>(k) * bin_width;
 }
 
-void HeightHistogram::addHeights(std::size_t n, const double* y) {
+void HeightHistogram::addHeights(std::size_t n, const double* y, const std::uint8_t* include) {
   for (std::size_t j = 0; j < n; ++j) {
+    if (include && !include[j]) continue;
     const double cell = std::floor((y[j] - y_lo_) / bin_width_);
     if (!(cell >= 0.0) || cell >= static_cast<double>(counts_.size())) continue;
     counts_[static_cast<std::size_t>(cell)] += 1.0;

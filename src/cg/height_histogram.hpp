@@ -4,6 +4,7 @@
 // Bin k covers [y_lo + k dy, y_lo + (k+1) dy); heights outside are skipped.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace cg {
@@ -13,7 +14,8 @@ class HeightHistogram {
   // Throws std::invalid_argument unless y_hi > y_lo and 0 < bin_width <= y_hi - y_lo.
   HeightHistogram(double y_lo, double y_hi, double bin_width = 0.05);
 
-  void addHeights(std::size_t n, const double* y);
+  // The heights y[j] of the n points, or of those with include[j] != 0.
+  void addHeights(std::size_t n, const double* y, const std::uint8_t* include = nullptr);
   void endSample() { ++samples_; }
 
   const std::vector<double>& edges() const { return edges_; }    // [nb + 1]

@@ -117,41 +117,52 @@ void MomentAccumulator::forEachBox(double x, double y, double z, Visit visit) {
       }
 }
 
-// The box of each of n points (point(j): the j-th as x, y, z) and a stable counting
-// sort of the points by box: item_order_ lists the points box by box, each box's in
-// their given order. Adding them in that order gives every box
-// the same sums, bit for bit, as adding them as they come, but the sweep runs
-// through the 7 MB of sums in memory order instead of jumping a box's ten cache
-// lines at a time: that was most of a sample's cost.
+// The box of each of n points (point(j): the j-th as x, y, z; only those with
+// include[j] != 0 when include is given) and a stable counting sort of the points by
+// box: item_order_ lists the points box by box, each box's in their given order.
+// Adding them in that order gives every box the same sums, bit for bit, as adding
+// them as they come, but the sweep runs through the 7 MB of sums a row of boxes at a
+// time instead of jumping a box's ten cache lines at a time: that was most of a
+// sample's cost. The boxes go y slowest, then z, then x: a row in height is a few
+// stretches of memory (one per z), and a run of rows is a layer of the engine's
+// chunks, which the thread that sweeps it has in its cache.
 template <class Point>
-void MomentAccumulator::boxOrder(std::size_t n, Point point) {
+void MomentAccumulator::boxOrder(std::size_t n, Point point, const std::uint8_t* include) {
   item_box_.resize(n);
+  item_key_.resize(n);
   item_offset_.resize(3 * n);
   box_start_.assign(grid_.boxCount() + 1, 0);
+  const std::size_t nx = grid_.x().count, nz = grid_.z().count;
 #pragma omp parallel for schedule(static) if (n >= kParallelItems)
   for (std::size_t j = 0; j < n; ++j) {
     AxisHit hx, hy, hz;
+    if (include && !include[j]) {
+      item_box_[j] = kNoBox;
+      continue;
+    }
     const std::array<double, 3> r = point(j);
     if (grid_.tiledHit(0, r[0], hx) && grid_.tiledHit(1, r[1], hy) && grid_.tiledHit(2, r[2], hz)) {
       item_box_[j] = grid_.index(hx.box, hy.box, hz.box);
+      item_key_[j] = (hy.box * nz + hz.box) * nx + hx.box;
       item_offset_[3 * j] = hx.offset; item_offset_[3 * j + 1] = hy.offset; item_offset_[3 * j + 2] = hz.offset;
     } else {
       item_box_[j] = kNoBox;
     }
   }
   for (std::size_t j = 0; j < n; ++j)
-    if (item_box_[j] != kNoBox) ++box_start_[item_box_[j] + 1];
+    if (item_box_[j] != kNoBox) ++box_start_[item_key_[j] + 1];
   for (std::size_t b = 0; b < grid_.boxCount(); ++b) box_start_[b + 1] += box_start_[b];
   item_order_.resize(box_start_.back());
   for (std::size_t j = 0; j < n; ++j)
-    if (item_box_[j] != kNoBox) item_order_[box_start_[item_box_[j]]++] = j;
+    if (item_box_[j] != kNoBox) item_order_[box_start_[item_key_[j]]++] = j;
 }
 
 void MomentAccumulator::addParticles(std::size_t n, const double* x, const double* y,
                                      const double* z, const double* vx, const double* vy,
-                                     const double* vz, const double* radius, const double* mass) {
+                                     const double* vz, const double* radius, const double* mass,
+                                     const std::uint8_t* include) {
   if (tiled_) {
-    boxOrder(n, [&](std::size_t j) { return std::array<double, 3>{x[j], y[j], z[j]}; });
+    boxOrder(n, [&](std::size_t j) { return std::array<double, 3>{x[j], y[j], z[j]}; }, include);
     // Each thread sweeps a run of whole boxes: every box's sum runs over its
     // particles in their given order, whatever the thread count.
     const std::size_t items = item_order_.size();
@@ -177,6 +188,7 @@ void MomentAccumulator::addParticles(std::size_t n, const double* x, const doubl
   }
   // the general path (h != w, tests and offline use): serial
   for (std::size_t j = 0; j < n; ++j) {
+    if (include && !include[j]) continue;
     const double c[3] = {vx[j], vy[j], vz[j]};
     const double volume = (4.0 / 3.0) * kPi * radius[j] * radius[j] * radius[j];
     forEachBox(x[j], y[j], z[j], [&](std::size_t box, const double dr[3]) {

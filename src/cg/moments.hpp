@@ -14,6 +14,7 @@
 // linear in c and dr. Tensors are 3x3 row-major: slot + 3 i + j holds a_i b_j.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,18 +52,22 @@ class MomentAccumulator {
  public:
   explicit MomentAccumulator(const BoxGrid& grid);
 
-  // One sample's particles (arrays of length n). Particles outside a bounded
-  // axis (e.g. below the bin's outlet) fall in no box and are skipped.
+  // One sample's particles (arrays of length n), or those with include[j] != 0 (the
+  // engine's arrays can be passed as they are). Particles outside a bounded axis
+  // (e.g. below the bin's outlet) fall in no box and are skipped. On the tiled path
+  // the OpenMP threads share the sweep by runs of whole boxes, taken row by row in
+  // height (the engine's chunks are layers: each thread reads mostly its own).
   void addParticles(std::size_t n, const double* x, const double* y, const double* z,
                     const double* vx, const double* vy, const double* vz,
-                    const double* radius, const double* mass);
+                    const double* radius, const double* mass, const std::uint8_t* include = nullptr);
   // One sample's contacts, each binned by its contact point r_c; a sample's
   // contacts may come in several calls.
   void addContacts(const dem::ContactList& contacts) { addContacts(contacts.data(), contacts.size()); }
   void addContacts(const dem::ContactSample* contacts, std::size_t count);
   // The contacts of the lists in order, as if added list by list; on the tiled path
-  // with more than one OpenMP thread, each thread adds those of its own run of boxes
-  // (the same sums bit for bit).
+  // with more than one OpenMP thread, each thread adds those that fall in its own rows
+  // of boxes (the same sums bit for bit). The lists are meant to be the engine's
+  // chunks (Simulation::contactsByChunk): layers in height.
   void addContactLists(const std::vector<dem::ContactList>& lists);
   // Closes the sample: the fields divide by the number of samples.
   void endSample() { ++samples_; }
@@ -106,7 +111,8 @@ class MomentAccumulator {
   // Reused per-axis membership lists of the general (h != w) path.
   std::vector<AxisHit> hits_x_, hits_y_, hits_z_;
   // The tiled path's items of one call in box order (boxOrder): each item's box (or
-  // kNoBox) and offset, the items' order, the count per box.
+  // kNoBox), its place in the sweep's order of boxes (y slowest, then z, then x), and
+  // its offset; the items' order; the count per box.
   static constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
   // Below this many particles or contacts a call runs on one thread.
   static constexpr std::size_t kParallelItems = 2048;
@@ -114,10 +120,10 @@ class MomentAccumulator {
   // thread, and the rows each thread adds
   std::vector<std::vector<std::size_t>> contact_box_;
   std::vector<std::size_t> row_count_, row_split_;
-  std::vector<std::size_t> item_box_, item_order_, box_start_;
+  std::vector<std::size_t> item_box_, item_key_, item_order_, box_start_;
   std::vector<double> item_offset_;
   template <class Point>
-  void boxOrder(std::size_t n, Point point);
+  void boxOrder(std::size_t n, Point point, const std::uint8_t* include);
   template <class Visit>
   void forEachBox(double x, double y, double z, Visit visit);
 };

@@ -55,20 +55,13 @@ void RunSampler::sample(const dem::Simulation& sim) {
 
 void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHistogram& profile,
                SampleScratch& scratch) {
+  // the mobile particles, read where the engine keeps them
   const dem::Particles& p = sim.particles();
-  std::vector<double> &x = scratch.x, &y = scratch.y, &z = scratch.z, &vx = scratch.vx, &vy = scratch.vy,
-                      &vz = scratch.vz, &r = scratch.radius, &m = scratch.mass;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &r, &m}) {
-    v->clear();
-    v->reserve(p.size());
-  }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!sim.active()[i] || p.fixed[i]) continue;
-    x.push_back(p.x[i]); y.push_back(p.y[i]); z.push_back(p.z[i]);
-    vx.push_back(p.vx[i]); vy.push_back(p.vy[i]); vz.push_back(p.vz[i]);
-    r.push_back(p.radius[i]); m.push_back(p.mass[i]);
-  }
-  moments.addParticles(x.size(), x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), r.data(), m.data());
+  std::vector<std::uint8_t>& mobile = scratch.mobile;
+  mobile.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) mobile[i] = sim.active()[i] && !p.fixed[i];
+  moments.addParticles(p.size(), p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                       p.radius.data(), p.mass.data(), mobile.data());
   if (omp_get_max_threads() > 1) {
     // made in parallel over the engine's chunks, then binned in parallel by rows of boxes
     sim.contactsByChunk(scratch.chunk_contacts);
@@ -78,7 +71,7 @@ void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHis
     sim.forEachContactBatch([&](const dem::ContactSample* first, std::size_t count) { moments.addContacts(first, count); });
   }
   moments.endSample();
-  profile.addHeights(y.size(), y.data());
+  profile.addHeights(p.size(), p.y.data(), mobile.data());
   profile.endSample();
 }
 

@@ -21,11 +21,11 @@ struct TimeSeries {
 // The box grid a config asks for: x and z periodic over the box, y from 0 to y_max.
 BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& domain);
 
-// The arrays one sample fills, kept from sample to sample: fresh ones would cost
-// their first touch of some 5 MB of new pages each time.
+// What one sample fills, kept from sample to sample: fresh contact lists (1.3 MB in
+// the bin) would pay their first touch of new pages each time.
 struct SampleScratch {
-  std::vector<double> x, y, z, vx, vy, vz, radius, mass;  // the mobile particles
-  std::vector<dem::ContactList> chunk_contacts;           // with more than one thread
+  std::vector<std::uint8_t> mobile;              // per particle: active and not fixed
+  std::vector<dem::ContactList> chunk_contacts;  // with more than one thread
 };
 
 // One sample: the mobile particles and every contact of the current state into the

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 
@@ -152,6 +153,35 @@ TEST(Pooling, TiledSumsAreTheSameBitForBitOnOneTwoAndThreeThreads) {
   for (const std::vector<double>* other : {&two, &three})
     for (std::size_t k = 0; k < one.size(); ++k)
       ASSERT_EQ((*other)[k], one[k]) << "slot " << k % cg::moment::kPerBox << " of box " << k / cg::moment::kPerBox;
+}
+
+// The engine's arrays are passed whole, with a mask of the mobile particles: the
+// sums must be those of the masked-in particles alone, bit for bit, on both paths.
+TEST(Pooling, AMaskAddsExactlyTheParticlesItKeeps) {
+  const cg::BoxGrid tiled({-16.0, 32, 1.0, 1.0, true}, {0.0, 6, 1.0, 1.0, false}, {0.0, 8, 1.0, 1.0, true});
+  const cg::BoxGrid overlapping({-15.0, 60, 0.5, 1.0, true}, {0.0, 10, 0.5, 1.0, false}, {0.0, 16, 0.5, 1.0, true});
+  std::mt19937_64 rng(23);
+  const auto all = randomBatch(rng, 5000);
+  std::vector<std::uint8_t> keep(all.size());
+  cg_test::ParticleBatch kept;
+  for (std::size_t j = 0; j < all.size(); ++j) {
+    keep[j] = rng() % 3 != 0;
+    if (keep[j]) kept.add(all.x[j], all.y[j], all.z[j], all.vx[j], all.vy[j], all.vz[j], all.radius[j], all.mass[j]);
+  }
+  for (const cg::BoxGrid* grid : {&tiled, &overlapping}) {
+    cg::MomentAccumulator masked(*grid), plain(*grid), unmasked(*grid);
+    masked.addParticles(all.size(), all.x.data(), all.y.data(), all.z.data(), all.vx.data(), all.vy.data(),
+                        all.vz.data(), all.radius.data(), all.mass.data(), keep.data());
+    kept.addTo(plain);
+    all.addTo(unmasked);
+    double count = 0.0, count_all = 0.0;
+    for (std::size_t k = 0; k < plain.sums().size(); ++k) {
+      ASSERT_EQ(masked.sums()[k], plain.sums()[k]) << "slot " << k % cg::moment::kPerBox;
+      if (k % cg::moment::kPerBox == cg::moment::kCount) count += plain.sums()[k], count_all += unmasked.sums()[k];
+    }
+    EXPECT_GT(count, 0.5 * count_all);  // about two thirds kept
+    EXPECT_LT(count, 0.8 * count_all);
+  }
 }
 
 TEST(Pooling, MergeRejectsAnotherGridShape) {
