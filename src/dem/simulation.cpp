@@ -650,10 +650,7 @@ void Simulation::contactsByChunk(std::vector<ContactList>& lists) const {
   const std::size_t chunks = list_.chunkCount();
   lists.resize(chunks);
   const int nt = omp_get_max_threads();
-  if (chunk_contacts_scratch_.size() < static_cast<std::size_t>(nt)) {
-    chunk_contacts_scratch_.resize(nt);
-    chunk_contacts_batch_.resize(nt);
-  }
+  if (chunk_contacts_scratch_.size() < static_cast<std::size_t>(nt)) chunk_contacts_scratch_.resize(nt);
   // each thread the chunks of its home run in the force passes, whose particles are
   // in its cache already
   const bool homes = schedule_.threads() == nt && schedule_.homeEnd(nt - 1) == chunks;
@@ -662,12 +659,8 @@ void Simulation::contactsByChunk(std::vector<ContactList>& lists) const {
     const int t = omp_get_thread_num(), here = omp_get_num_threads();
     const std::size_t c0 = homes && here == nt ? schedule_.homeBegin(t) : chunks * t / here,
                       c1 = homes && here == nt ? schedule_.homeEnd(t) : chunks * (t + 1) / here;
-    for (std::size_t c = c0; c < c1; ++c) {
-      ContactList& list = lists[c];
-      list.clear();
-      contactsOfChunks(c, c + 1, chunk_contacts_scratch_[t], chunk_contacts_batch_[t],
-                       [&](const ContactSample* first, std::size_t count) { list.insert(list.end(), first, first + count); });
-    }
+    for (std::size_t c = c0; c < c1; ++c)
+      contactsOfChunks(c, c + 1, chunk_contacts_scratch_[t], lists[c], {});  // the whole chunk into its list
   }
 }
 
@@ -682,7 +675,8 @@ void Simulation::contactsOfChunks(std::size_t c0, std::size_t c1, ForceScratch& 
     point.z = d.wrapZ(point.z);
     out.push_back(ContactSample{point, force, ri - on_j});
   };
-  auto flush = [&] {
+  auto flush = [&] {  // with no visitor, out keeps them all
+    if (!visit) return;
     if (!out.empty()) visit(out.data(), out.size());
     out.clear();
   };

@@ -239,13 +239,13 @@ class Simulation {
   std::vector<ForceScratch> scratch_;
   // contacts()'s scratch, kept from sample to sample (so contacts() is not for
   // concurrent calls on one Simulation)
-  // contacts()'s work on the owners of chunks [c0, c1), a batch at a time
-  void contactsOfChunks(std::size_t c0, std::size_t c1, ForceScratch& scratch, ContactList& batch,
+  // contacts()'s work on the owners of chunks [c0, c1) into out (cleared first),
+  // handed to visit a batch at a time when there is one (out then a buffer)
+  void contactsOfChunks(std::size_t c0, std::size_t c1, ForceScratch& scratch, ContactList& out,
                         const ContactBatchVisitor& visit) const;
   mutable ForceScratch contacts_scratch_;
   mutable ContactList contact_batch_;
   mutable std::vector<ForceScratch> chunk_contacts_scratch_;  // contactsByChunk's, one per thread
-  mutable std::vector<ContactList> chunk_contacts_batch_;
   std::vector<std::size_t> pending_;  // exited, waiting for re-insertion
   double time_ = 0.0;
   long steps_ = 0;
