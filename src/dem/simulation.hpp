@@ -237,12 +237,12 @@ class Simulation {
     long refreshes = 0;  // chunks whose near pairs it refreshed, this pass or run
   };
   std::vector<ForceScratch> scratch_;
-  // contacts()'s scratch, kept from sample to sample (so contacts() is not for
-  // concurrent calls on one Simulation)
   // contacts()'s work on the owners of chunks [c0, c1) into out (cleared first),
   // handed to visit a batch at a time when there is one (out then a buffer)
   void contactsOfChunks(std::size_t c0, std::size_t c1, ForceScratch& scratch, ContactList& out,
                         const ContactBatchVisitor& visit) const;
+  // contacts()'s scratch, kept from sample to sample (so contacts() is not for
+  // concurrent calls on one Simulation)
   mutable ForceScratch contacts_scratch_;
   mutable ContactList contact_batch_;
   mutable std::vector<ForceScratch> chunk_contacts_scratch_;  // contactsByChunk's, one per thread
