@@ -96,16 +96,14 @@ void MomentAccumulator::addParticle(double* box, const double dr[3], const doubl
   addOuter(box + moment::kMassOffsetOffset, dr, dr, m);
 }
 
+std::size_t MomentAccumulator::tiledBox(double x, double y, double z, AxisHit& hx, AxisHit& hy, AxisHit& hz) const {
+  return grid_.tiledHit(0, x, hx) && grid_.tiledHit(1, y, hy) && grid_.tiledHit(2, z, hz)
+             ? grid_.index(hx.box, hy.box, hz.box)
+             : kNoBox;
+}
+
 template <class Visit>
 void MomentAccumulator::forEachBox(double x, double y, double z, Visit visit) {
-  if (tiled_) {
-    AxisHit hx, hy, hz;
-    if (grid_.tiledHit(0, x, hx) && grid_.tiledHit(1, y, hy) && grid_.tiledHit(2, z, hz)) {
-      const double dr[3] = {hx.offset, hy.offset, hz.offset};
-      visit(grid_.index(hx.box, hy.box, hz.box), dr);
-    }
-    return;
-  }
   grid_.axisHits(0, x, hits_x_);
   grid_.axisHits(1, y, hits_y_);
   grid_.axisHits(2, z, hits_z_);
@@ -141,13 +139,10 @@ void MomentAccumulator::boxOrder(std::size_t n, Point point, const std::uint8_t*
       continue;
     }
     const std::array<double, 3> r = point(j);
-    if (grid_.tiledHit(0, r[0], hx) && grid_.tiledHit(1, r[1], hy) && grid_.tiledHit(2, r[2], hz)) {
-      item_box_[j] = grid_.index(hx.box, hy.box, hz.box);
-      item_key_[j] = (hy.box * nz + hz.box) * nx + hx.box;
-      item_offset_[3 * j] = hx.offset; item_offset_[3 * j + 1] = hy.offset; item_offset_[3 * j + 2] = hz.offset;
-    } else {
-      item_box_[j] = kNoBox;
-    }
+    item_box_[j] = tiledBox(r[0], r[1], r[2], hx, hy, hz);
+    if (item_box_[j] == kNoBox) continue;
+    item_key_[j] = (hy.box * nz + hz.box) * nx + hx.box;
+    item_offset_[3 * j] = hx.offset; item_offset_[3 * j + 1] = hy.offset; item_offset_[3 * j + 2] = hz.offset;
   }
   for (std::size_t j = 0; j < n; ++j)
     if (item_box_[j] != kNoBox) ++box_start_[item_key_[j] + 1];
@@ -209,11 +204,9 @@ void MomentAccumulator::addContacts(const dem::ContactSample* contacts, std::siz
   contacts_folded_ = false;
   if (tiled_) {
     for (std::size_t k = 0; k < count; ++k) {
-      const dem::ContactSample& contact = contacts[k];
       AxisHit hx, hy, hz;
-      const dem::Vec3& r = contact.point;
-      if (grid_.tiledHit(0, r.x, hx) && grid_.tiledHit(1, r.y, hy) && grid_.tiledHit(2, r.z, hz))
-        addContact(grid_.index(hx.box, hy.box, hz.box), contact);
+      const dem::Vec3& r = contacts[k].point;
+      if (const std::size_t box = tiledBox(r.x, r.y, r.z, hx, hy, hz); box != kNoBox) addContact(box, contacts[k]);
     }
     return;
   }
@@ -249,9 +242,8 @@ void MomentAccumulator::addContactLists(const std::vector<dem::ContactList>& lis
       for (std::size_t k = 0; k < list.size(); ++k) {
         AxisHit hx, hy, hz;
         const dem::Vec3& r = list[k].point;
-        const bool in = grid_.tiledHit(0, r.x, hx) && grid_.tiledHit(1, r.y, hy) && grid_.tiledHit(2, r.z, hz);
-        box[k] = in ? grid_.index(hx.box, hy.box, hz.box) : kNoBox;
-        ++rows[in ? hy.box : ny];
+        box[k] = tiledBox(r.x, r.y, r.z, hx, hy, hz);
+        ++rows[box[k] != kNoBox ? hy.box : ny];
       }
     }
 #pragma omp barrier
@@ -281,27 +273,24 @@ void MomentAccumulator::addContactLists(const std::vector<dem::ContactList>& lis
   }
 }
 
+// Slot k of a box's record in contact_sums_ is this slot of its record in sums_.
+std::size_t MomentAccumulator::contactSlot(std::size_t k) {
+  return k == 0 ? moment::kContacts : moment::kForceBranch + (k - 1);
+}
+
 void MomentAccumulator::foldContacts() const {
   if (contacts_folded_) return;
-  const std::size_t boxes = grid_.boxCount();
-  for (std::size_t b = 0; b < boxes; ++b) {
-    const double* from = &contact_sums_[b * kContactSlots];
-    double* box = &sums_[b * moment::kPerBox];
-    box[moment::kContacts] = from[0];
-    for (std::size_t k = 0; k < 9; ++k) box[moment::kForceBranch + k] = from[1 + k];
-  }
+  for (std::size_t b = 0; b < grid_.boxCount(); ++b)
+    for (std::size_t k = 0; k < kContactSlots; ++k)
+      sums_[b * moment::kPerBox + contactSlot(k)] = contact_sums_[b * kContactSlots + k];
   contacts_folded_ = true;
 }
 
 // The contact slots of sums_ (all of which it holds) into contact_sums_.
 void MomentAccumulator::splitContacts() {
-  const std::size_t boxes = grid_.boxCount();
-  for (std::size_t b = 0; b < boxes; ++b) {
-    double* to = &contact_sums_[b * kContactSlots];
-    const double* box = &sums_[b * moment::kPerBox];
-    to[0] = box[moment::kContacts];
-    for (std::size_t k = 0; k < 9; ++k) to[1 + k] = box[moment::kForceBranch + k];
-  }
+  for (std::size_t b = 0; b < grid_.boxCount(); ++b)
+    for (std::size_t k = 0; k < kContactSlots; ++k)
+      contact_sums_[b * kContactSlots + k] = sums_[b * moment::kPerBox + contactSlot(k)];
   contacts_folded_ = true;
 }
 

@@ -93,6 +93,7 @@ class MomentAccumulator {
   [[gnu::noinline]] void addContact(std::size_t box, const dem::ContactSample& contact);
   // Copies the contact sums into their slots of sums_.
   void foldContacts() const;
+  static std::size_t contactSlot(std::size_t k);
   // Sets the contact sums from their slots of sums_ (after a restore or a merge).
   void splitContacts();
   BoxGrid grid_;
@@ -124,6 +125,9 @@ class MomentAccumulator {
   std::vector<double> item_offset_;
   template <class Point>
   void boxOrder(std::size_t n, Point point, const std::uint8_t* include);
+  // The tiled path's one box of a point (and its axis hits), or kNoBox.
+  std::size_t tiledBox(double x, double y, double z, AxisHit& hx, AxisHit& hy, AxisHit& hz) const;
+  // The general path: every box containing the point, with its offset.
   template <class Visit>
   void forEachBox(double x, double y, double z, Visit visit);
 };

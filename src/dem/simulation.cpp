@@ -657,8 +657,9 @@ void Simulation::contactsByChunk(std::vector<ContactList>& lists) const {
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num(), here = omp_get_num_threads();
-    const std::size_t c0 = homes && here == nt ? schedule_.homeBegin(t) : chunks * t / here,
-                      c1 = homes && here == nt ? schedule_.homeEnd(t) : chunks * (t + 1) / here;
+    const bool own_run = homes && here == nt;
+    const std::size_t c0 = own_run ? schedule_.homeBegin(t) : chunks * t / here,
+                      c1 = own_run ? schedule_.homeEnd(t) : chunks * (t + 1) / here;
     for (std::size_t c = c0; c < c1; ++c)
       contactsOfChunks(c, c + 1, chunk_contacts_scratch_[t], lists[c], {});  // the whole chunk into its list
   }
