@@ -48,8 +48,11 @@ const char* kUsage =
     "with status \"failed\" and its reason, its points file holds the filtered points\n"
     "(possibly none) and its curve file only the header; a warning goes to stderr. A fit\n"
     "that converged with a singular covariance has status \"ok_no_covariance\" and\n"
-    "se null; the others \"ok\". The incline profile fits fall back to profile.fixed_m\n"
-    "when the eta_hat fit failed (fixed_params_source says which m was used).\n"
+    "se null. A fit that converged with a parameter on one of its bounds has status\n"
+    "\"ok_at_bound\": that parameter (at_bound \"lower\" or \"upper\", se null) is held\n"
+    "there, out of the dof, and the others' se are conditional on it. The others \"ok\".\n"
+    "The incline profile fits fall back to profile.fixed_m when the eta_hat fit failed or\n"
+    "gave m <= 0 or n >= 2 (fixed_params_source says which m was used and why).\n"
     "Exit status 1: bad settings, bad or missing inputs, I/O errors, or (with --strict)\n"
     "any failed fit.\n"
     "\n"
@@ -277,14 +280,19 @@ std::string formatTable(const std::string& header, const std::vector<std::vector
 json fitToJson(const fit::FitOutcome& f) {
   const fit::FitResult& r = f.result;
   const bool has_parameters = r.status != fit::FitStatus::kFailed;
-  const bool has_covariance = r.status == fit::FitStatus::kOk;
+  const bool has_covariance = fit::hasCovariance(r.status);
   json params = json::object();
   if (has_parameters) {
     for (std::size_t k = 0; k < r.parameters.size(); ++k) {
+      const fit::BoundState bound =
+          k < r.bound_state.size() ? r.bound_state[k] : fit::BoundState::kFree;
       params[r.parameter_names[k]] = {
           {"value", r.parameters[k]},
-          {"se", has_covariance ? json(r.standard_errors[k]) : json(nullptr)},
-          {"se_unscaled", has_covariance ? json(r.standard_errors_unscaled[k]) : json(nullptr)}};
+          {"se", has_covariance ? finiteOrNull(r.standard_errors[k]) : json(nullptr)},
+          {"se_unscaled", has_covariance ? finiteOrNull(r.standard_errors_unscaled[k]) : json(nullptr)},
+          {"at_bound", bound == fit::BoundState::kAtLower   ? json("lower")
+                       : bound == fit::BoundState::kAtUpper ? json("upper")
+                                                            : json(nullptr)}};
     }
   }
   json covariance = json(nullptr);
@@ -397,8 +405,8 @@ int main(int argc, char** argv) {
     };
     json fits = json::object();
     std::size_t n_failed = 0, n_no_covariance = 0;
-    json status_lists = {{"ok", json::array()}, {"ok_no_covariance", json::array()},
-                         {"failed", json::array()}};
+    json status_lists = {{"ok", json::array()}, {"ok_at_bound", json::array()},
+                         {"ok_no_covariance", json::array()}, {"failed", json::array()}};
     for (const fit::FitOutcome& f : set.fits) {
       status_lists[fit::toString(f.result.status)].push_back(f.name);
       if (f.failed()) {
@@ -408,6 +416,8 @@ int main(int argc, char** argv) {
         ++n_no_covariance;
         std::cerr << "warning: fit '" << f.name << "' has no standard errors: "
                   << f.result.status_reason << "\n";
+      } else if (f.result.status == fit::FitStatus::kOkAtBound) {
+        std::cerr << "warning: fit '" << f.name << "': " << f.result.status_reason << "\n";
       }
       json entry = fitToJson(f);
       std::vector<std::vector<double>> points;

@@ -539,8 +539,10 @@ RoiStats roiStats(const std::vector<std::string>& files, const std::function<dou
 }
 
 plot::ReproducedNumber fitParameter(const json& fits, const std::string& fit, const std::string& param) {
-  return {numberOrNaN(at(fits, "fits." + fit + ".params." + param + ".value")),
-          numberOrNaN(at(fits, "fits." + fit + ".params." + param + ".se")), kNaN, kNaN};
+  const std::string prefix = "fits." + fit + ".params." + param;
+  const json bound = at(fits, prefix + ".at_bound");
+  return {numberOrNaN(at(fits, prefix + ".value")), numberOrNaN(at(fits, prefix + ".se")), kNaN, kNaN,
+          bound.is_string() ? bound.get<std::string>() : std::string()};
 }
 
 // Every reproduced number that data/published.json can name ("source" of a claim).
@@ -649,6 +651,13 @@ std::vector<Comparison> compareAll(const Inputs& in) {
   return out;
 }
 
+// A reproduced number's key as a gnuplot variable: "incline.jop.I0" -> incline_jop_I0.
+std::string gnuplotVariable(std::string key) {
+  for (char& ch : key)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return key;
+}
+
 std::string significant(double x, int digits) {
   if (!std::isfinite(x)) return "n/a";
   std::ostringstream s;
@@ -671,6 +680,7 @@ std::string reproducedText(const Comparison& c) {
   if (c.claim.claim.kind == plot::ClaimKind::kRange) return significant(r.min, 4) + " to " + significant(r.max, 4);
   std::string text = significant(r.value, 4);
   if (std::isfinite(r.standard_error)) text += " +- " + significant(r.standard_error, 2);
+  if (!r.bound.empty()) text += " (on its " + r.bound + " bound)";
   return text;
 }
 
@@ -832,9 +842,7 @@ int macros(int argc, char** argv) {
     command(name + "Se", significant(r.standard_error, 2));
     command(name + "Min", significant(r.min, 3));
     command(name + "Max", significant(r.max, 3));
-    std::string var = key;
-    for (char& ch : var)
-      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    const std::string var = gnuplotVariable(key);
     gp << var << " = " << (std::isfinite(r.value) ? fmt(r.value) : "NaN") << "\n"
        << var << "_se = " << (std::isfinite(r.standard_error) ? fmt(r.standard_error) : "NaN") << "\n";
   }
@@ -850,6 +858,18 @@ int macros(int argc, char** argv) {
               description.is_string() ? latexRange(description.get<std::string>()) : "n/a");
       command(macroName("rep", family + "." + name + ".maxRelativeSe"),
               significant(numberOrNaN(at(fit, "filter.max_relative_se")), 3));
+      // "\pm se" after each fitted value, or why there is none (a parameter held on a bound)
+      const json params = at(fit, "params");
+      if (!params.is_object()) continue;
+      for (const auto& [param, entry] : params.items()) {
+        const json bound = at(entry, "at_bound");
+        const double se = numberOrNaN(at(entry, "se"));
+        gp << gnuplotVariable(family + "." + name + "." + param) << "_at_bound = " << (bound.is_string() ? 1 : 0) << "\n";
+        command(macroName("rep", family + "." + name + "." + param) + "Pm",
+                bound.is_string() ? "\\ (\\text{on its " + bound.get<std::string>() + " bound})"
+                : std::isfinite(se) ? "\\pm " + significant(se, 2)
+                                    : std::string("\\ (\\text{no s.e.})"));
+      }
     }
   }
   const std::vector<Comparison> rows = compareAll(in);
@@ -941,9 +961,13 @@ int phiTable(int argc, char** argv) {
       const plot::ReproducedNumber r = fitParameter(*row.fits, row.fit, p);
       const auto it = pub.find(row.published_prefix + "_" + p);
       const std::string published_value = it == pub.end() ? "n/a" : significant(it->second, 4);
-      const std::string cell = significant(r.value, 3) + " +- " + significant(r.standard_error, 2);
+      // a parameter held on its bound has no se: the cell says which bound instead
+      const bool held = !r.bound.empty();
+      const std::string cell = significant(r.value, 3) + (held ? " (" + r.bound + " bound)"
+                                                               : " +- " + significant(r.standard_error, 2));
       text << std::setw(28) << (cell + " [" + published_value + "]");
-      tex << " & $" << significant(r.value, 3) << " \\pm " << significant(r.standard_error, 2) << "$ ("
+      tex << " & $" << significant(r.value, 3)
+          << (held ? "$ (" + r.bound + " bound)" : " \\pm " + significant(r.standard_error, 2) + "$") << " ("
           << published_value << ")";
     }
     text << "\n";

@@ -14,6 +14,6 @@ do for [panel=1:2] {
        fv("bin_eta_hat_m")*x**fv("bin_eta_hat_n") with lines lc rgb "black" dt 2 title law_key("bin"), \
        fv("incline_eta_hat_m")*x**fv("incline_eta_hat_n") with lines lc rgb "black" title law_key("incline"), \
        fv("incline_eta_hat_m")*x**fv("incline_profile_joint_n") with lines lc rgb "#d62728" dt 4 \
-         title sprintf("incline, n = %.3f (profile fit)", fv("incline_profile_joint_n"))
+         title sprintf("incline, n = %.3f%s (profile fit)", fv("incline_profile_joint_n"), on_bound("incline_profile_joint_n"))
 }
 unset multiplot

@@ -7,8 +7,8 @@ set xlabel "I"; set ylabel "{/Symbol m}"
 set key bottom right font ",8"
 set xrange [0:*]
 set samples 300
-jop_key(f) = sprintf("Jop %s: {/Symbol m}_s = %.3f, {/Symbol m}_m = %.3f, I_0 = %.3f", f, \
-  fv(f."_jop_mu_s"), fv(f."_jop_mu_m"), fv(f."_jop_I0"))
+jop_key(f) = sprintf("Jop %s: {/Symbol m}_s = %.3f, {/Symbol m}_m = %.3f, I_0 = %.3f%s", f, \
+  fv(f."_jop_mu_s"), fv(f."_jop_mu_m"), fv(f."_jop_I0"), on_bound(f."_jop_I0"))
 plot for [i=1:words(OUTLETS)] P."/roi_mu_bin.dat" using 1:($5 == word(OUTLETS,i)+0 ? $3 : NaN):4 \
        with yerrorbars lc rgb case_colour(i) pt case_point(i) ps 0.4 title "bin D_o = ".word(OUTLETS,i), \
      P."/roi_mu_incline.dat" using 1:3:4 with yerrorbars lc rgb "#555555" pt 6 ps 0.4 title "incline, all {/Symbol q}", \
@@ -17,4 +17,5 @@ plot for [i=1:words(OUTLETS)] P."/roi_mu_bin.dat" using 1:($5 == word(OUTLETS,i)
      jop(x, fv("incline_jop_mu_s"), fv("incline_jop_mu_m"), fv("incline_jop_I0")) \
        with lines lc rgb "black" lw 1.5 title jop_key("incline"), \
      x**(2 - fv("incline_profile_joint_n"))/fv("incline_eta_hat_m") with lines lc rgb "#d62728" dt 4 lw 1.5 \
-       title sprintf("{/Symbol m} = I^{2-n}/m, m = %.3f, n = %.3f", fv("incline_eta_hat_m"), fv("incline_profile_joint_n"))
+       title sprintf("{/Symbol m} = I^{2-n}/m, m = %.3f, n = %.3f%s", fv("incline_eta_hat_m"), \
+         fv("incline_profile_joint_n"), on_bound("incline_profile_joint_n"))

@@ -14,6 +14,8 @@ set palette defined (0 "#000080", 1 "#0060ff", 2 "#00c0c0", 3 "#a0e000", 4 "#ffc
 # The fitted parameters written by `plot-data macros` (NaN where a fit is missing).
 if (exists("P")) { fit_values = P."/fit_values.gp"; if (system("test -s ".fit_values." && echo 1") eq "1") { load fit_values } }
 fv(name) = exists(name) ? value(name) : NaN
+# a parameter the fit held on one of its bounds is marked as such in a key, not read as a result
+on_bound(name) = fv(name."_at_bound") == 1 ? " (on its bound)" : ""
 # A file that may be absent (a fit that was not made): plotted as no data instead of failing.
 file_or_empty(f) = system("test -s ".f." && echo 1") eq "1" ? f : "/dev/null"
 # One colour and point type per case.

@@ -385,6 +385,10 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
         m_source = "profile.fixed_m (the eta_hat fit failed)";
       } else if (!(eta_hat->result.parameters[0] > 0.0)) {
         m_source = "profile.fixed_m (the eta_hat fit gave m <= 0)";
+      } else if (!(eta_hat->result.parameters[1] < 2.0)) {
+        // The profile rests on mu = I^(2-n)/m (appendix): with n >= 2 that m belongs to a
+        // law whose mu does not rise with I, which gives no steady layer to fit.
+        m_source = "profile.fixed_m (the eta_hat fit gave n >= 2)";
       } else {
         m = eta_hat->result.parameters[0];
         m_source = "eta_hat fit";

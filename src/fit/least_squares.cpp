@@ -1,6 +1,8 @@
 #include "fit/least_squares.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace fit {
@@ -8,13 +10,47 @@ namespace fit {
 std::string toString(FitStatus status) {
   switch (status) {
     case FitStatus::kOk: return "ok";
+    case FitStatus::kOkAtBound: return "ok_at_bound";
     case FitStatus::kOkNoCovariance: return "ok_no_covariance";
     case FitStatus::kFailed: return "failed";
   }
   return "failed";
 }
 
+bool hasCovariance(FitStatus status) {
+  return status == FitStatus::kOk || status == FitStatus::kOkAtBound;
+}
+
 namespace detail {
+
+namespace {
+
+// Ceres' bounded trust region projects onto the box, so a parameter the data push past
+// a bound ends exactly on it; the tolerance only absorbs the last rounding.
+BoundState boundState(double value, const ParameterBound& b) {
+  auto on = [value](double bound) {
+    return std::isfinite(bound) && std::fabs(value - bound) <= 1e-9 * std::max(1.0, std::fabs(bound));
+  };
+  if (on(b.lower)) return BoundState::kAtLower;
+  if (on(b.upper)) return BoundState::kAtUpper;
+  return BoundState::kFree;
+}
+
+// "I0 at its upper bound 10, b at its lower bound 0"
+std::string describeBounds(const std::vector<std::string>& names, const std::vector<double>& values,
+                           const std::vector<BoundState>& states) {
+  std::ostringstream out;
+  const char* separator = "";
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    if (states[k] == BoundState::kFree) continue;
+    out << separator << names[k] << " at its "
+        << (states[k] == BoundState::kAtLower ? "lower" : "upper") << " bound " << values[k];
+    separator = ", ";
+  }
+  return out.str();
+}
+
+}  // namespace
 
 void checkInputs(const FitSpec& spec, const std::vector<DataPoint>& points, int num_parameters,
                  std::size_t num_names) {
@@ -109,8 +145,25 @@ FitResult solveAndEstimate(ceres::Problem& problem, std::vector<double>& paramet
       return result;
     }
   }
+  // A parameter on a bound is not estimated by the data near the optimum: it is held
+  // there (not counted in the dof) and the covariance of the others is conditional on it.
+  std::vector<int> held;
+  result.bound_state.assign(n, BoundState::kFree);
+  for (int k = 0; k < static_cast<int>(spec.bounds.size()); ++k) {
+    result.bound_state[k] = boundState(parameters[k], spec.bounds[k]);
+    if (result.bound_state[k] != BoundState::kFree) held.push_back(k);
+  }
+  const std::string bound_text = describeBounds(result.parameter_names, parameters, result.bound_state);
+  const int n_free = n - static_cast<int>(held.size());
+  result.dof = static_cast<int>(num_points) - n_free;
   result.chi2 = 2.0 * summary.final_cost;  // Ceres minimises 0.5 * sum r^2
   result.reduced_chi2 = result.chi2 / result.dof;
+  if (n_free == 0) {
+    result.status = FitStatus::kOkNoCovariance;
+    result.status_reason = "every parameter sits on a bound (" + bound_text + ")";
+    return result;
+  }
+  if (!held.empty()) problem.SetManifold(block, new ceres::SubsetManifold(n, held));
 
   ceres::Covariance::Options covariance_options;
   covariance_options.algorithm_type = ceres::DENSE_SVD;  // tells a rank-deficient fit apart
@@ -118,8 +171,9 @@ FitResult solveAndEstimate(ceres::Problem& problem, std::vector<double>& paramet
   ceres::Covariance covariance(covariance_options);
   const std::vector<std::pair<const double*, const double*>> blocks = {{block, block}};
   if (!covariance.Compute(blocks, &problem)) {
-    const std::string singular = "parameter covariance is singular (parameters not "
-                                 "determined by the " + std::to_string(num_points) + " points)";
+    std::string singular = "parameter covariance is singular (parameters not "
+                           "determined by the " + std::to_string(num_points) + " points";
+    singular += held.empty() ? ")" : ", with " + bound_text + " held there)";
     // Converged parameters are still a result (without standard errors); parameters the
     // solver stopped on before converging, with a singular J^T J, are not.
     if (summary.termination_type == ceres::CONVERGENCE) {
@@ -137,9 +191,16 @@ FitResult solveAndEstimate(ceres::Problem& problem, std::vector<double>& paramet
   const double scale = spec.options.scale_errors_by_reduced_chi2 ? result.reduced_chi2 : 1.0;
   result.errors_scaled = spec.options.scale_errors_by_reduced_chi2;
   result.covariance = c * scale;
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < n; ++k) {
-    result.standard_errors_unscaled.push_back(std::sqrt(c(k, k)));
-    result.standard_errors.push_back(std::sqrt(result.covariance(k, k)));
+    const bool free = result.bound_state[k] == BoundState::kFree;
+    result.standard_errors_unscaled.push_back(free ? std::sqrt(c(k, k)) : kNaN);
+    result.standard_errors.push_back(free ? std::sqrt(result.covariance(k, k)) : kNaN);
+  }
+  if (!held.empty()) {
+    result.status = FitStatus::kOkAtBound;
+    result.status_reason = bound_text + ", held there: the data do not place it inside its "
+                           "bounds, and the other standard errors are conditional on it";
   }
   return result;
 }

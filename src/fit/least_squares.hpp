@@ -11,8 +11,10 @@
 // which one it holds and always carries the unscaled standard errors as well.
 //
 // A fit that cannot be done is a result, not an exception, once the solver has run:
-// FitResult::status is kOk, kOkNoCovariance (the solver converged but J^T J is
-// singular, so the parameters are reported without standard errors) or kFailed (no
+// FitResult::status is kOk, kOkAtBound (converged with some parameters on a bound:
+// those are held there and the others' covariance is conditional on them),
+// kOkNoCovariance (the solver converged but J^T J is singular, so the parameters
+// are reported without standard errors) or kFailed (no
 // usable Ceres solution, non-finite parameters, or a singular covariance without
 // convergence), with status_reason saying why. Too few points for the parameters is
 // found before solving and thrown as InsufficientDataError; unusable settings throw
@@ -68,23 +70,29 @@ struct SolverSummary {
   std::string message;
 };
 
-enum class FitStatus { kOk, kOkNoCovariance, kFailed };
-std::string toString(FitStatus status);  // "ok", "ok_no_covariance", "failed"
+enum class FitStatus { kOk, kOkAtBound, kOkNoCovariance, kFailed };
+std::string toString(FitStatus status);  // "ok", "ok_at_bound", "ok_no_covariance", "failed"
+bool hasCovariance(FitStatus status);    // kOk or kOkAtBound
+
+// Where a fitted parameter ended: inside its bounds, or on one of them.
+enum class BoundState { kFree, kAtLower, kAtUpper };
 
 struct FitResult {
   std::string name;
   FitStatus status = FitStatus::kOk;
-  std::string status_reason;  // empty for kOk; why no covariance or why it failed (the fit's
-                              // name is not repeated in it)
+  std::string status_reason;  // empty for kOk; which parameters sit on a bound, why no
+                              // covariance or why it failed (the fit's name is not repeated)
   std::vector<std::string> parameter_names;
   std::vector<double> parameters;
-  // The next three are empty unless status is kOk.
+  std::vector<BoundState> bound_state;  // one per parameter once the solver has run
+  // The next three are empty unless hasCovariance(status). A parameter held on its bound
+  // has standard errors NaN and a zero row and column in the covariance.
   std::vector<double> standard_errors;           // sqrt(diag(covariance))
   std::vector<double> standard_errors_unscaled;  // sqrt(diag((J^T J)^{-1})): se_k taken as exact
   Eigen::MatrixXd covariance;                    // as reported (scaled when errors_scaled)
   bool errors_scaled = false;                    // covariance = (J^T J)^{-1} chi^2/dof
   double chi2 = 0.0;
-  int dof = 0;  // points - parameters
+  int dof = 0;  // points - parameters not on a bound
   double reduced_chi2 = 0.0;
   std::size_t n_points = 0;
   SolverSummary solver;

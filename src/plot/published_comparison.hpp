@@ -27,6 +27,7 @@ struct ReproducedNumber {
   double value = 0.0;   // value / bound kinds (NaN = missing)
   double standard_error = 0.0;
   double min = 0.0, max = 0.0;  // range kind
+  std::string bound{};          // "lower" or "upper": a fit held this parameter on that bound
 };
 
 struct Verdict {

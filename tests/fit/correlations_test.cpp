@@ -255,6 +255,41 @@ TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatFails) {
   EXPECT_FALSE(set.derived.has_mu_from_eta_hat);  // no (m, n) from a failed fit
 }
 
+TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatGivesNAtLeastTwo) {
+  // 1/eta_hat = m I^2.1: a law whose mu = I^(2-n)/m falls with I, so its m cannot feed the
+  // profile; the profile takes profile.fixed_m and still recovers n from exact data.
+  Truth t;
+  t.n = 2.1;
+  const double n_profile = 1.905;
+  std::mt19937_64 rng(27);
+  fit::CaseData c;
+  c.control = 21.0;
+  c.layer_height = 20.0;
+  for (int k = 0; k < 20; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.005 * k, 0.002, rng));
+  double phi_sum = 0.0;
+  for (const auto& p : c.points) phi_sum += p.solid_fraction.mean;
+  fit::InclineVelocityProfile exact;
+  exact.m = 2.5;
+  exact.conditions = {{21.0 * kDeg, phi_sum / c.points.size(), c.layer_height}};
+  for (double y = 0.5; y < c.layer_height; y += 1.0) {
+    const double v = exact(&n_profile, y, 0);
+    c.profile.height.push_back(y);
+    c.profile.velocity_x.push_back({v, 1e-4 * v});
+  }
+  fit::CorrelationSettings s = baseSettings();
+  s.profile.fixed_m = 2.5;
+  s.profile.angles_deg = {21.0};
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, {c}, s);
+  const fit::FitOutcome& eta_hat = byName(set, "eta_hat");
+  ASSERT_FALSE(eta_hat.failed()) << eta_hat.result.status_reason;
+  EXPECT_GT(eta_hat.result.parameters[1], 2.0);
+  const fit::FitOutcome& joint = byName(set, "profile_joint");
+  ASSERT_EQ(joint.result.status, fit::FitStatus::kOk) << joint.result.status_reason;
+  EXPECT_EQ(joint.fixed_parameter_values[0], 2.5);
+  EXPECT_EQ(joint.fixed_parameter_sources[0], "profile.fixed_m (the eta_hat fit gave n >= 2)");
+  EXPECT_NEAR(joint.result.parameters[0], n_profile, 1e-6);
+}
+
 TEST(Correlations, NoRequestedAngleGivesOneFailedProfileFit) {
   const Truth t;
   std::mt19937_64 rng(26);

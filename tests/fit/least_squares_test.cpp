@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "fit/jop_friction.hpp"
@@ -95,6 +96,47 @@ TEST(LeastSquares, BoundsHoldAndBadInitialGuessIsRejected) {
   spec.initial_guess = {1.0};  // wrong length
   EXPECT_THROW(fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec),
                std::invalid_argument);
+}
+
+TEST(LeastSquares, ParameterOnABoundIsHeldThereAndTheOthersGetConditionalErrors) {
+  // Exact y = 2 x^1.5, se = 0.01, b capped at 1.2: b ends on its bound, and a's error is
+  // that of the one-parameter fit y = a x^1.2, var(a) = 1 / sum (x^1.2 / se)^2 (unscaled).
+  std::vector<fit::DataPoint> points;
+  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  fit::FitSpec spec;
+  spec.name = "held";
+  spec.initial_guess = {1.0, 1.0};
+  spec.bounds = {fit::ParameterBound{}, fit::ParameterBound{0.0, 1.2}};
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec);
+  ASSERT_EQ(r.status, fit::FitStatus::kOkAtBound) << r.status_reason;
+  EXPECT_EQ(fit::toString(r.status), "ok_at_bound");
+  EXPECT_TRUE(fit::hasCovariance(r.status));
+  EXPECT_NE(r.status_reason.find("b at its upper bound 1.2"), std::string::npos) << r.status_reason;
+  ASSERT_EQ(r.bound_state.size(), 2u);
+  EXPECT_EQ(r.bound_state[0], fit::BoundState::kFree);
+  EXPECT_EQ(r.bound_state[1], fit::BoundState::kAtUpper);
+  EXPECT_EQ(r.dof, 4);  // 5 points - 1 free parameter
+  double sum = 0.0;
+  for (const fit::DataPoint& p : points) sum += std::pow(std::pow(p.x, 1.2) / p.se, 2);
+  EXPECT_NEAR(r.standard_errors_unscaled[0], 1.0 / std::sqrt(sum), 1e-9 / std::sqrt(sum));
+  EXPECT_TRUE(std::isnan(r.standard_errors[1]));
+  EXPECT_EQ(r.covariance(1, 1), 0.0);
+  EXPECT_EQ(r.covariance(0, 1), 0.0);
+}
+
+TEST(LeastSquares, EveryParameterOnABoundGivesOkNoCovariance) {
+  std::vector<fit::DataPoint> points;
+  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  fit::FitSpec spec;
+  spec.name = "all_held";
+  spec.initial_guess = {1.0, 1.0};
+  spec.bounds = {fit::ParameterBound{0.0, 1.5}, fit::ParameterBound{0.0, 1.2}};  // both below the truth
+  const fit::FitResult r = fit::fitWeightedLeastSquares(fit::PowerLaw{"a", "b"}, points, spec);
+  EXPECT_EQ(r.status, fit::FitStatus::kOkNoCovariance) << r.status_reason;
+  EXPECT_NE(r.status_reason.find("every parameter"), std::string::npos) << r.status_reason;
+  EXPECT_EQ(r.bound_state, (std::vector<fit::BoundState>{fit::BoundState::kAtUpper,
+                                                         fit::BoundState::kAtUpper}));
+  EXPECT_TRUE(r.standard_errors.empty());
 }
 
 TEST(LeastSquares, UndeterminedParameterGivesOkNoCovariance) {

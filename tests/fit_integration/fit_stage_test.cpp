@@ -185,6 +185,28 @@ TEST_F(FitStage, InclineFamilyFitsProfilesOfTheAnglesGiven) {
   EXPECT_LT(n, 2.0);
 }
 
+TEST_F(FitStage, AParameterOnItsBoundIsHeldAndMarkedInTheJson) {
+  // The synthetic bin data have I0 = Truth().i0; capping I0 below it puts the fit on the cap.
+  const Truth t;
+  const std::string settings = settingsWith(dir_, "capped_jop.json", [&t](json& s) {
+    s["bin"]["jop"]["bounds"]["I0"] = {1e-6, 0.5 * t.i0};
+    s["bin"]["jop"]["initial_guess"]["I0"] = 0.25 * t.i0;  // inside the bounds
+  });
+  const fs::path out = dir_ / "bin_fits.json";
+  ASSERT_EQ(runFitWith(settings, "--family bin " + manifests_ + " --out " + out.string()), 0);
+  const json fits = json::parse(io::readText(out.string()));
+  const json& jop = fits.at("fits").at("jop");
+  EXPECT_EQ(jop.at("status"), "ok_at_bound");
+  const json& i0 = jop.at("params").at("I0");
+  EXPECT_EQ(i0.at("at_bound"), "upper");
+  EXPECT_DOUBLE_EQ(i0.at("value").get<double>(), 0.5 * t.i0);
+  EXPECT_TRUE(i0.at("se").is_null());
+  EXPECT_TRUE(jop.at("params").at("mu_s").at("at_bound").is_null());
+  EXPECT_GT(jop.at("params").at("mu_s").at("se").get<double>(), 0.0);  // conditional on I0
+  EXPECT_EQ(jop.at("dof").get<int>(), 124);  // 126 points - 2 free parameters
+  EXPECT_NE(jop.at("reason").get<std::string>().find("I0 at its upper bound"), std::string::npos);
+}
+
 TEST_F(FitStage, AFilterLeavingNoPointsFailsThatFitAndTheStageGoesOn) {
   // The synthetic I runs from 0.005 to 0.15: I > 0.5 leaves no jop point.
   const std::string settings = settingsWith(dir_, "no_jop.json", [](json& s) {
