@@ -858,6 +858,18 @@ int macros(int argc, char** argv) {
               description.is_string() ? latexRange(description.get<std::string>()) : "n/a");
       command(macroName("rep", family + "." + name + ".maxRelativeSe"),
               significant(numberOrNaN(at(fit, "filter.max_relative_se")), 3));
+      // a parameter the fit held at a given value (the profile's m) and where that came from
+      const json fixed = at(fit, "fixed_params"), fixed_source = at(fit, "fixed_params_source");
+      if (fixed.is_object()) {
+        for (const auto& [param, value] : fixed.items()) {
+          const std::string key = family + "." + name + "." + param;
+          const json source = at(fixed_source, param);
+          command(macroName("rep", key) + "Fixed", significant(numberOrNaN(value), 4));
+          command(macroName("rep", key) + "Source",
+                  source.is_string() ? latexEscape(source.get<std::string>()) : "n/a");
+          gp << gnuplotVariable(key) << " = " << (value.is_number() ? fmt(value.get<double>()) : "NaN") << "\n";
+        }
+      }
       // "\pm se" after each fitted value, or why there is none (a parameter held on a bound)
       const json params = at(fit, "params");
       if (!params.is_object()) continue;

@@ -9,6 +9,6 @@ curve = file_or_empty(FITS."/incline_profile_joint_curve.dat")
 plot for [i=1:words(ANGLES)] points using ($4 == word(ANGLES,i)+0 ? $2 : NaN):1:3 with xerrorbars \
        lc rgb case_colour(i) pt case_point(i) ps 0.5 title "{/Symbol q} = ".word(ANGLES,i)."°", \
      for [i=1:words(ANGLES)] curve using ($3 == word(ANGLES,i)+0 ? $2 : NaN):1 with lines lc rgb case_colour(i) \
-       title (i == 1 ? sprintf("fit: m = %.3f, n = %.3f", fv("incline_eta_hat_m"), fv("incline_profile_joint_n")) \
+       title (i == 1 ? sprintf("fit: m = %.3f (held), n = %.3f", fv("incline_profile_joint_m"), fv("incline_profile_joint_n")) \
               .(fv("incline_profile_joint_n_at_bound") == 1 ? on_bound("incline_profile_joint_n") \
                 : sprintf(" {/Symbol \261} %.3f", fv("incline_profile_joint_n_se"))) : "")

@@ -13,7 +13,8 @@ do for [panel=1:2] {
        P."/roi_eta_hat_incline.dat" using 1:(1/$3):($4/$3**2) with yerrorbars lc rgb "#555555" pt 6 ps 0.4 title "incline", \
        fv("bin_eta_hat_m")*x**fv("bin_eta_hat_n") with lines lc rgb "black" dt 2 title law_key("bin"), \
        fv("incline_eta_hat_m")*x**fv("incline_eta_hat_n") with lines lc rgb "black" title law_key("incline"), \
-       fv("incline_eta_hat_m")*x**fv("incline_profile_joint_n") with lines lc rgb "#d62728" dt 4 \
-         title sprintf("incline, n = %.3f%s (profile fit)", fv("incline_profile_joint_n"), on_bound("incline_profile_joint_n"))
+       fv("incline_profile_joint_m")*x**fv("incline_profile_joint_n") with lines lc rgb "#d62728" dt 4 \
+         title sprintf("incline, m = %.3f (held), n = %.3f%s (profile fit)", fv("incline_profile_joint_m"), \
+           fv("incline_profile_joint_n"), on_bound("incline_profile_joint_n"))
 }
 unset multiplot

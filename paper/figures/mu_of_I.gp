@@ -16,6 +16,6 @@ plot for [i=1:words(OUTLETS)] P."/roi_mu_bin.dat" using 1:($5 == word(OUTLETS,i)
        with lines lc rgb "black" dt 2 lw 1.5 title jop_key("bin"), \
      jop(x, fv("incline_jop_mu_s"), fv("incline_jop_mu_m"), fv("incline_jop_I0")) \
        with lines lc rgb "black" lw 1.5 title jop_key("incline"), \
-     x**(2 - fv("incline_profile_joint_n"))/fv("incline_eta_hat_m") with lines lc rgb "#d62728" dt 4 lw 1.5 \
-       title sprintf("{/Symbol m} = I^{2-n}/m, m = %.3f, n = %.3f%s", fv("incline_eta_hat_m"), \
+     x**(2 - fv("incline_profile_joint_n"))/fv("incline_profile_joint_m") with lines lc rgb "#d62728" dt 4 lw 1.5 \
+       title sprintf("{/Symbol m} = I^{2-n}/m, m = %.3f, n = %.3f%s", fv("incline_profile_joint_m"), \
          fv("incline_profile_joint_n"), on_bound("incline_profile_joint_n"))

@@ -77,17 +77,28 @@ TEST(ChunkSchedule, EveryChunkRunsOnceAndOddChunksAfterTheirEvenNeighbours) {
 
 // A thread that has finished its home run takes chunks of the slow one's, and the
 // home runs move toward the threads' speeds: the slow thread's share shrinks.
+//
+// The speeds are wall-clock spins of microseconds, so a host that time-slices the two
+// threads on one core (ctest -j beside another test) can drown them in its slices of
+// milliseconds for a whole attempt. Up to three attempts are made: a schedule whose
+// shares do not follow the speeds fails every one.
 TEST(ChunkSchedule, TheFastThreadTakesOverAndTheSlowOnesShareShrinks) {
   const std::vector<std::size_t> cost = randomCost(40, 7);
-  ChunkSchedule schedule;
-  for (int pass = 0; pass < 150; ++pass) {
-    PassRecord rec(40);
-    runPass(schedule, cost, 2, rec, /*slow=*/0, /*slowdown=*/4.0);
-    ASSERT_EQ(rec.order_violations.load(), 0);
+  double share = 0.5;
+  long steals = 0;
+  for (int attempt = 0; attempt < 3 && !(share < 0.45 && steals > 0); ++attempt) {
+    ChunkSchedule schedule;
+    for (int pass = 0; pass < 150; ++pass) {
+      PassRecord rec(40);
+      runPass(schedule, cost, 2, rec, /*slow=*/0, /*slowdown=*/4.0);
+      ASSERT_EQ(rec.order_violations.load(), 0);
+    }
+    EXPECT_NEAR(schedule.share(0) + schedule.share(1), 1.0, 1e-12);
+    share = schedule.share(0);
+    steals = schedule.steals();
   }
-  EXPECT_GT(schedule.steals(), 0);
-  EXPECT_LT(schedule.share(0), 0.45);  // even shares at the start; 0.2 at the rates' ratio
-  EXPECT_NEAR(schedule.share(0) + schedule.share(1), 1.0, 1e-12);
+  EXPECT_GT(steals, 0);
+  EXPECT_LT(share, 0.45);  // even shares at the start; 0.2 at the rates' ratio
 }
 
 // Fewer threads than planned (a nested or capped region): the ones there do it all.
