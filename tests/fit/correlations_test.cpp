@@ -221,10 +221,12 @@ TEST(Correlations, ConstantSolidFractionIsNotAnOkFitAndDoesNotThrow) {
   EXPECT_EQ(byName(set, "jop").result.status, fit::FitStatus::kOk);  // the others go on
 }
 
-TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatFails) {
-  const Truth t;
-  const double n_profile = 1.905;
-  std::mt19937_64 rng(25);
+namespace {
+
+// An incline case at 21 deg, layer 20 d: ROI points from `t` (seed `seed`) and an exact
+// velocity profile of the appendix's law with (m, n).
+fit::CaseData inclineCaseWithExactProfile(const Truth& t, unsigned seed, double m, double n) {
+  std::mt19937_64 rng(seed);
   fit::CaseData c;
   c.label = "theta=21";
   c.control = 21.0;
@@ -233,13 +235,22 @@ TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatFails) {
   double phi_sum = 0.0;
   for (const auto& p : c.points) phi_sum += p.solid_fraction.mean;
   fit::InclineVelocityProfile exact;
-  exact.m = 2.5;  // the fixed_m below: the fallback must reproduce n exactly
+  exact.m = m;
   exact.conditions = {{21.0 * kDeg, phi_sum / c.points.size(), c.layer_height}};
   for (double y = 0.5; y < c.layer_height; y += 1.0) {
-    const double v = exact(&n_profile, y, 0);
+    const double v = exact(&n, y, 0);
     c.profile.height.push_back(y);
     c.profile.velocity_x.push_back({v, 1e-4 * v});
   }
+  return c;
+}
+
+}  // namespace
+
+TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatFails) {
+  const double n_profile = 1.905;
+  // m = 2.5 is the fixed_m below: the fallback must reproduce n exactly
+  const fit::CaseData c = inclineCaseWithExactProfile(Truth{}, 25, 2.5, n_profile);
   fit::CorrelationSettings s = baseSettings();
   s.eta_hat.filter.x_greater_than = 1.0;  // no I above 1: eta_hat fails
   s.profile.fixed_m = 2.5;
@@ -261,21 +272,7 @@ TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatGivesNAtLeastTwo) {
   Truth t;
   t.n = 2.1;
   const double n_profile = 1.905;
-  std::mt19937_64 rng(27);
-  fit::CaseData c;
-  c.control = 21.0;
-  c.layer_height = 20.0;
-  for (int k = 0; k < 20; ++k) c.points.push_back(syntheticPoint(t, 0.01 + 0.005 * k, 0.002, rng));
-  double phi_sum = 0.0;
-  for (const auto& p : c.points) phi_sum += p.solid_fraction.mean;
-  fit::InclineVelocityProfile exact;
-  exact.m = 2.5;
-  exact.conditions = {{21.0 * kDeg, phi_sum / c.points.size(), c.layer_height}};
-  for (double y = 0.5; y < c.layer_height; y += 1.0) {
-    const double v = exact(&n_profile, y, 0);
-    c.profile.height.push_back(y);
-    c.profile.velocity_x.push_back({v, 1e-4 * v});
-  }
+  const fit::CaseData c = inclineCaseWithExactProfile(t, 27, 2.5, n_profile);
   fit::CorrelationSettings s = baseSettings();
   s.profile.fixed_m = 2.5;
   s.profile.angles_deg = {21.0};

@@ -10,6 +10,13 @@
 
 namespace {
 
+// y = 2 x^1.5 without noise at five x, se = 0.01.
+std::vector<fit::DataPoint> exactPowerLawPoints() {
+  std::vector<fit::DataPoint> points;
+  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  return points;
+}
+
 TEST(LeastSquares, TooFewPointsGivesClearError) {
   fit::FitSpec spec;
   spec.name = "jop";
@@ -39,8 +46,7 @@ TEST(LeastSquares, NoPointsAtAllGivesTheSameError) {
 
 TEST(LeastSquares, ExactDataGiveZeroChi2AndExactParameters) {
   // y = 2 x^1.5 without noise, se = 0.01: chi^2 = 0 at the truth.
-  std::vector<fit::DataPoint> points;
-  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  const std::vector<fit::DataPoint> points = exactPowerLawPoints();
   fit::FitSpec spec;
   spec.name = "exact";
   spec.initial_guess = {1.0, 1.0};
@@ -81,8 +87,7 @@ TEST(LeastSquares, LinearModelCovarianceMatchesClosedForm) {
 
 TEST(LeastSquares, BoundsHoldAndBadInitialGuessIsRejected) {
   // Data want B = 1.5; an upper bound of 1.2 must hold.
-  std::vector<fit::DataPoint> points;
-  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  const std::vector<fit::DataPoint> points = exactPowerLawPoints();
   fit::FitSpec spec;
   spec.name = "bounded";
   spec.initial_guess = {1.0, 1.0};
@@ -101,8 +106,7 @@ TEST(LeastSquares, BoundsHoldAndBadInitialGuessIsRejected) {
 TEST(LeastSquares, ParameterOnABoundIsHeldThereAndTheOthersGetConditionalErrors) {
   // Exact y = 2 x^1.5, se = 0.01, b capped at 1.2: b ends on its bound, and a's error is
   // that of the one-parameter fit y = a x^1.2, var(a) = 1 / sum (x^1.2 / se)^2 (unscaled).
-  std::vector<fit::DataPoint> points;
-  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  const std::vector<fit::DataPoint> points = exactPowerLawPoints();
   fit::FitSpec spec;
   spec.name = "held";
   spec.initial_guess = {1.0, 1.0};
@@ -125,8 +129,7 @@ TEST(LeastSquares, ParameterOnABoundIsHeldThereAndTheOthersGetConditionalErrors)
 }
 
 TEST(LeastSquares, EveryParameterOnABoundGivesOkNoCovariance) {
-  std::vector<fit::DataPoint> points;
-  for (double x : {0.5, 1.0, 1.5, 2.0, 3.0}) points.push_back({x, 2.0 * std::pow(x, 1.5), 0.01, 0});
+  const std::vector<fit::DataPoint> points = exactPowerLawPoints();
   fit::FitSpec spec;
   spec.name = "all_held";
   spec.initial_guess = {1.0, 1.0};
