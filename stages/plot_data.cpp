@@ -698,14 +698,17 @@ std::string statusText(const Comparison& c) {
 
 std::string latexEscape(const std::string& s) {
   std::string out;
-  for (char ch : s) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const char ch = s[k];
     if (ch == '_' || ch == '%' || ch == '&' || ch == '#') out += '\\';
     if (ch == '^' || ch == '~') {
       out += ch == '^' ? "\\textasciicircum{}" : "\\textasciitilde{}";
       continue;
     }
     if (ch == '<' || ch == '>') {
-      out += std::string("$") + ch + "$";
+      const bool or_equal = k + 1 < s.size() && s[k + 1] == '=';  // "<=" and ">=" as one sign
+      out += or_equal ? (ch == '<' ? "$\\leq$" : "$\\geq$") : std::string("$") + ch + "$";
+      k += or_equal ? 1 : 0;
       continue;
     }
     out += ch;

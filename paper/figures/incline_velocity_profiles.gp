@@ -6,8 +6,13 @@ set xlabel "v_x/(gd)^{1/2}"; set ylabel "y/d (above the bumpy base)"
 set key top left font ",8"
 points = FITS."/incline_profile_joint_points.dat"
 curve = file_or_empty(FITS."/incline_profile_joint_curve.dat")
+# the angles the profile fit used (a subset of ANGLES): only those get a key entry, each in
+# the colour its case has in every other figure
+FITTED = system("awk '!/^#/ && NF {printf \" %g \", $4}' ".file_or_empty(points)." | tr -s ' '")." "
+fitted(a) = strstrt(" ".FITTED, sprintf(" %g ", a + 0)) > 0
 plot for [i=1:words(ANGLES)] points using ($4 == word(ANGLES,i)+0 ? $2 : NaN):1:3 with xerrorbars \
-       lc rgb case_colour(i) pt case_point(i) ps 0.5 title "{/Symbol q} = ".word(ANGLES,i)."°", \
+       lc rgb case_colour(i) pt case_point(i) ps 0.5 \
+       title (fitted(word(ANGLES,i)) ? "{/Symbol q} = ".word(ANGLES,i)."°" : ""), \
      for [i=1:words(ANGLES)] curve using ($3 == word(ANGLES,i)+0 ? $2 : NaN):1 with lines lc rgb case_colour(i) \
        title (i == 1 ? sprintf("fit: m = %.3f (held), n = %.3f", fv("incline_profile_joint_m"), fv("incline_profile_joint_n")) \
               .(fv("incline_profile_joint_n_at_bound") == 1 ? on_bound("incline_profile_joint_n") \
