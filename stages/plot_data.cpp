@@ -538,10 +538,15 @@ RoiStats roiStats(const std::vector<std::string>& files, const std::function<dou
   return s;
 }
 
+// A fit's parameter, found key by key: fit names may hold dots ("profile_theta_19.5"),
+// which a dotted path would split.
 plot::ReproducedNumber fitParameter(const json& fits, const std::string& fit, const std::string& param) {
-  const std::string prefix = "fits." + fit + ".params." + param;
-  const json bound = at(fits, prefix + ".at_bound");
-  return {numberOrNaN(at(fits, prefix + ".value")), numberOrNaN(at(fits, prefix + ".se")), kNaN, kNaN,
+  auto child = [](const json& j, const std::string& key) {
+    return j.is_object() && j.contains(key) ? j.at(key) : json(nullptr);
+  };
+  const json entry = child(child(child(child(fits, "fits"), fit), "params"), param);
+  const json bound = child(entry, "at_bound");
+  return {numberOrNaN(child(entry, "value")), numberOrNaN(child(entry, "se")), kNaN, kNaN,
           bound.is_string() ? bound.get<std::string>() : std::string()};
 }
 
