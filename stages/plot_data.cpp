@@ -881,14 +881,14 @@ int macros(int argc, char** argv) {
       // "\pm se" after each fitted value, or why there is none (a parameter held on a bound)
       const json params = at(fit, "params");
       if (!params.is_object()) continue;
-      for (const auto& [param, entry] : params.items()) {
-        const json bound = at(entry, "at_bound");
-        const double se = numberOrNaN(at(entry, "se"));
-        gp << gnuplotVariable(family + "." + name + "." + param) << "_at_bound = " << (bound.is_string() ? 1 : 0) << "\n";
-        command(macroName("rep", family + "." + name + "." + param) + "Pm",
-                bound.is_string() ? "\\ (\\text{on its " + bound.get<std::string>() + " bound})"
-                : std::isfinite(se) ? "\\pm " + significant(se, 2)
-                                    : std::string("\\ (\\text{no s.e.})"));
+      for (const auto& item : params.items()) {
+        const std::string key = family + "." + name + "." + item.key();
+        const plot::ReproducedNumber r = fitParameter(fits, name, item.key());
+        gp << gnuplotVariable(key) << "_at_bound = " << (r.bound.empty() ? 0 : 1) << "\n";
+        command(macroName("rep", key) + "Pm",
+                !r.bound.empty() ? "\\ (\\text{on its " + r.bound + " bound})"
+                : std::isfinite(r.standard_error) ? "\\pm " + significant(r.standard_error, 2)
+                                                  : std::string("\\ (\\text{no s.e.})"));
       }
     }
   }
