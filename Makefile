@@ -24,9 +24,14 @@ PROFILES := smoke default paper
 ifeq ($(filter $(PROFILE),$(PROFILES)),)
 $(error PROFILE=$(PROFILE) is not one of: $(PROFILES))
 endif
+PROTOCOL ?= steady
+ifeq ($(filter $(PROTOCOL),steady literal),)
+$(error PROTOCOL=$(PROTOCOL) is not one of: steady literal)
+endif
 CONFIG_DIR := data/$(PROFILE)
 include data/$(PROFILE)/profile.mk
-B := build/$(PROFILE)
+B := build/$(PROFILE)$(if $(filter literal,$(PROTOCOL)),-literal)
+reverse = $(if $(1),$(call reverse,$(wordlist 2,$(words $(1)),$(1))) $(firstword $(1)))
 EXE := build/bin
 
 .DEFAULT_GOAL := all
@@ -53,36 +58,62 @@ TRANSFORM := $(EXE)/transform
 FIT := $(EXE)/fit
 
 # ---------------------------------------------------------------- 1. simulate
-# One target per ensemble member: build/<profile>/runs/<case>/seed<k>.manifest.json.
+# PROTOCOL=steady (the default): one spin-up per case from rest until its time series
+# is steady (simulate --until-steady, capped by SPINUP_SET's run.steps), then the
+# members, each branched from that state with its own seed (MEMBER_SET: a
+# decorrelation time, then the sampling window). PROTOCOL=literal: the paper's
+# protocol, every member from rest, sampled from the config's run block (LITERAL_SET),
+# into build/<profile>-literal/.
 # The simulate executable is an order-only prerequisite: editing code does not redo
-# hours of runs (make clean-runs does); editing a config does.
+# hours of runs (make clean-runs does); editing a config or the run lengths does.
 BIN_CASES := $(foreach D,$(OUTLETS),bin_D$(D))
 INCLINE_CASES := $(foreach A,$(ANGLES),incline_A$(A))
 CASES := $(BIN_CASES) $(INCLINE_CASES)
-bin_D%_CONFIG := $(CONFIG_DIR)/bin.json
 runs_of = $(foreach S,$(2),$(B)/runs/$(1)/seed$(S).manifest.json)
 BIN_SEEDS := $(shell seq 1 $(BIN_RUNS))
 INCLINE_SEEDS := $(shell seq 1 $(INCLINE_RUNS))
+spinup_of = $(B)/spinup/$(1).manifest.json
 
-# RUN_SET (a profile's run-length overrides, from the file RUN_LENGTH) applies to
-# every member.
+# spin-up: case, config, the case's overrides (seed 0: no member uses it)
+define spinup_rule
+$(call spinup_of,$(1)): $(2) $(RUN_LENGTH) | $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(LAUNCH) $(SIMULATE) --config $(2) $(3) --until-steady --seed 0 --threads $(THREADS) --out $(B)/spinup/$(1).h5
+endef
+# member: case, seed, config, the case's overrides
+ifeq ($(PROTOCOL),literal)
+BIN_MEMBER_SET := $(LITERAL_SET)
+INCLINE_MEMBER_SET := $(LITERAL_SET)
 define member_rule
 $(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) | $(BUILD_STAMP)
 	@mkdir -p $$(@D)
-	$(LAUNCH) $(SIMULATE) --config $(3) $(4) $(RUN_SET) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
+	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
 endef
+SPINUPS :=
+else
+define member_rule
+$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) $(call spinup_of,$(1)) | $(BUILD_STAMP)
+	@mkdir -p $$(@D)
+	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --from $(call spinup_of,$(1)) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
+endef
+$(foreach D,$(OUTLETS),$(eval $(call spinup_rule,bin_D$(D),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D) $(BIN_SPINUP_SET))))
+$(foreach A,$(ANGLES),$(eval $(call spinup_rule,incline_A$(A),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A) $(INCLINE_SPINUP_SET))))
+# the steepest angle first: its spin-up is the longest (make -j starts them in this order)
+SPINUPS := $(foreach C,$(call reverse,$(INCLINE_CASES)) $(BIN_CASES),$(call spinup_of,$(C)))
+endif
 $(foreach D,$(OUTLETS),$(foreach S,$(BIN_SEEDS),\
-  $(eval $(call member_rule,bin_D$(D),$(S),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D)))))
+  $(eval $(call member_rule,bin_D$(D),$(S),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D) $(BIN_MEMBER_SET)))))
 $(foreach A,$(ANGLES),$(foreach S,$(INCLINE_SEEDS),\
-  $(eval $(call member_rule,incline_A$(A),$(S),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A)))))
-runs: $(foreach C,$(BIN_CASES),$(call runs_of,$(C),$(BIN_SEEDS))) \
-      $(foreach C,$(INCLINE_CASES),$(call runs_of,$(C),$(INCLINE_SEEDS)))
+  $(eval $(call member_rule,incline_A$(A),$(S),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A) $(INCLINE_MEMBER_SET)))))
+spinups: $(SPINUPS)
+runs: $(SPINUPS) $(foreach C,$(INCLINE_CASES),$(call runs_of,$(C),$(INCLINE_SEEDS))) \
+      $(foreach C,$(BIN_CASES),$(call runs_of,$(C),$(BIN_SEEDS)))
 
 # ---------------------------------------------------------------- 2. coarse-grain
 define fields_rule
 $(B)/fields/$(1).manifest.json: $(2) $(BUILD_STAMP)
 	@mkdir -p $$(@D)
-	$(COARSE_GRAIN) $(2) --out $(B)/fields/$(1).h5
+	$(COARSE_GRAIN) $(2) --keep-unsteady --out $(B)/fields/$(1).h5
 endef
 $(foreach C,$(BIN_CASES),$(eval $(call fields_rule,$(C),$(call runs_of,$(C),$(BIN_SEEDS)))))
 $(foreach C,$(INCLINE_CASES),$(eval $(call fields_rule,$(C),$(call runs_of,$(C),$(INCLINE_SEEDS)))))
@@ -120,7 +151,7 @@ continuum: $(CONTINUUM)
 -include paper/paper.mk
 
 # ---------------------------------------------------------------- main targets
-all: $(ALL_OUTPUTS) fits continuum
+all: $(SPINUPS) $(ALL_OUTPUTS) fits continuum
 	@echo "== $(PROFILE) profile done: outputs in $(B)/"
 	@ls $(B)/figures 2>/dev/null | sed 's/^/   /' || true
 
@@ -135,17 +166,19 @@ test: $(BUILD_STAMP)
 	bash tools/check-outputs.sh build/smoke
 
 help:
-	@echo "targets: all runs fields rheology fits continuum figures fig1..fig16 table1 paper verify smoke test"
+	@echo "targets: all spinups runs fields rheology fits continuum figures fig1..fig16 table1 paper verify smoke test"
 	@echo "         build clean clean-runs help"
 	@echo "profiles: PROFILE=smoke|default|paper (now $(PROFILE); outputs in build/<profile>/)"
 	@echo "  smoke:   shrunk systems, short runs (CI, a few minutes)"
 	@echo "  default: the paper's systems and protocol, $(BIN_RUNS) bin and $(INCLINE_RUNS) incline runs per case"
 	@echo "  paper:   the paper's ensemble, 100 bin and 20 incline runs per case"
+	@echo "protocol: PROTOCOL=steady (spin-up per case, members branched from its steady state) or literal"
+	@echo "          (the paper's: every member from rest, sampled from t = 50; into build/<profile>-literal/)"
 	@echo "options: THREADS=N (per member, default 1), LAUNCH='srun -n1' (cluster prefix), make -j N"
 
 clean:
 	rm -rf $(B)/fields $(B)/rheology $(B)/fits $(B)/continuum $(B)/plots $(B)/figures $(B)/tables $(B)/paper
 clean-runs: clean
-	rm -rf $(B)/runs
+	rm -rf $(B)/runs $(B)/spinup
 
-.PHONY: all smoke test help clean clean-runs build runs fields rheology fits continuum
+.PHONY: all smoke test help clean clean-runs build spinups runs fields rheology fits continuum

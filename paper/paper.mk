@@ -139,17 +139,19 @@ $(TABLE1) &: $(FITS) $(PUBLISHED) $(BUILD_STAMP)
 	  --latex $(TABLES)/phi_fit_parameters.tex --text $(TABLES)/phi_fit_parameters.txt
 table1: $(TABLE1)
 
-# Steadiness per case (DESIGN Sec. 4): drift of kinetic energy and mean speed across the window.
+# Steadiness per case (issue 20): the spin-up's verdict, the members' verdicts and drifts,
+# and each case's approach from rest for the figure.
 STEADINESS := $(TABLES)/steadiness.tex $(TABLES)/steadiness.txt
-$(STEADINESS) &: $(BIN_FIELDS) $(INCLINE_FIELDS) $(BUILD_STAMP)
-	@mkdir -p $(TABLES)
-	$(PLOT_DATA) steadiness-table $(BIN_FIELDS) $(INCLINE_FIELDS) --latex $(TABLES)/steadiness.tex \
-	  --text $(TABLES)/steadiness.txt
+STEADINESS_PLOTS := $(PLOTS)/steadiness_windows.dat $(PLOTS)/steadiness_series.dat
+$(STEADINESS) $(STEADINESS_PLOTS) &: $(BIN_FIELDS) $(INCLINE_FIELDS) $(BUILD_STAMP)
+	@mkdir -p $(TABLES) $(PLOTS)
+	$(EXE)/steadiness-report $(BIN_FIELDS) $(INCLINE_FIELDS) --latex $(TABLES)/steadiness.tex \
+	  --text $(TABLES)/steadiness.txt --windows $(PLOTS)/steadiness_windows.dat --series $(PLOTS)/steadiness_series.dat
 
 # ---------------------------------------------------------------- figures
 # gnuplot -e "term='pdf'|'png'; out=...; P=plots; FITS=fits; BIN=case; INCLINE=case" SCRIPT
 GNUPLOT_VARS = P='$(PLOTS)'; FITS='$(patsubst %/,%,$(dir $(FITS_BIN)))'; BIN='$(BIN_SHOWN)'; INCLINE='$(INCLINE_SHOWN)'; \
-  BIN_CASES='$(BIN_CASES)'; OUTLETS='$(OUTLETS)'; ANGLES='$(ANGLES)'
+  BIN_CASES='$(BIN_CASES)'; OUTLETS='$(OUTLETS)'; ANGLES='$(ANGLES)'; PROTOCOL='$(PROTOCOL)'
 $(FIGURES)/%.pdf: paper/figures/%.gp $(GNUPLOT_STYLE)
 	@mkdir -p $(@D)
 	gnuplot -e "term='pdf'; out='$@.tmp'; $(GNUPLOT_VARS)" $< && mv $@.tmp $@
@@ -199,6 +201,10 @@ FIGURE_FILES :=
 # Not one of the paper's figures: the continuum model against the DEM (issue 9).
 CONTINUUM_FIGURE := $(FIGURES)/continuum_vs_dem.pdf $(FIGURES)/continuum_vs_dem.png
 $(CONTINUUM_FIGURE): $(CONTINUUM_PLOTS) $(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat
+# Not one of the paper's figures: each case's approach to steady flow (issue 20).
+STEADINESS_FIGURE := $(FIGURES)/steady_state_approach.pdf $(FIGURES)/steady_state_approach.png
+$(STEADINESS_FIGURE): $(STEADINESS_PLOTS)
+FIGURE_FILES += $(STEADINESS_FIGURE)
 fig-continuum: $(CONTINUUM_FIGURE)
 FIGURE_FILES += $(CONTINUUM_FIGURE)
 .PHONY: fig-continuum

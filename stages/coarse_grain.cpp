@@ -3,6 +3,7 @@
 // different configs (config minus "seed"), reads each run.h5's coarse-graining
 // sums into cg::RunSums, merges them with cg::EnsembleBuilder (equal weight per
 // run, jackknife errors) and writes the ensemble fields atomically.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -18,13 +19,14 @@
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
+#include "io/steadiness_json.hpp"
 
 namespace {
 
 using nlohmann::json;
 
 const char* kUsage =
-    "coarse-grain RUN.manifest.json... --out FIELDS.h5\n"
+    "coarse-grain RUN.manifest.json... --out FIELDS.h5 [--keep-unsteady]\n"
     "\n"
     "Merges the independent runs of one case into ensemble fields (DESIGN Sec. 4): each run's\n"
     "coarse-graining moment sums (cg/moments in its run.h5) are divided by its number of\n"
@@ -38,10 +40,17 @@ const char* kUsage =
     "one config apart from \"seed\", and at least 2 runs are needed. The run file is the\n"
     "manifest output ending in .h5.\n"
     "\n"
+    "Each member's manifest carries simulate's steadiness verdict (extra.steadiness: its own\n"
+    "sampling window and, for a branched member, its spin-up). A member that is not steady is\n"
+    "refused unless --keep-unsteady is given; then the case is labelled not steady (scalar\n"
+    "\"steady\" = 0 in FIELDS.h5, extra.steady = false in the manifest) and every later stage\n"
+    "says so.\n"
+    "\n"
     "Writes FIELDS.h5 (via FIELDS.h5.tmp, renamed when complete) and FIELDS.manifest.json.\n"
     "\n"
     "Options:\n"
     "  --out PATH   output fields file (.h5)\n"
+    "  --keep-unsteady  keep members that are not steady, and label the case so\n"
     "  --help       this text\n";
 
 std::string manifestPathFor(const std::string& h5_path) {
@@ -57,10 +66,11 @@ json caseConfig(json config) {
   return config;
 }
 
-std::string runFileOf(const io::Manifest& manifest, const std::string& manifest_path) {
-  for (const io::FileRecord& f : manifest.outputs)
-    if (f.path.size() > 3 && f.path.compare(f.path.size() - 3, 3, ".h5") == 0) return f.path;
-  throw std::runtime_error("manifest " + manifest_path + " lists no .h5 output (the run file)");
+// A series' drift across the member's window (NaN where it could not be measured).
+double driftOverWindow(const json& steadiness, const std::string& series) {
+  const json& s = steadiness.at("series");
+  if (!s.contains(series) || !s[series].contains("drift_over_window")) return std::nan("");
+  return s[series]["drift_over_window"].get<double>();
 }
 
 // An axis of box centres as stored in cg/grid/<a>: lo = x_0 - h/2, h = x_1 - x_0.
@@ -144,7 +154,8 @@ std::vector<double> centres(const cg::GridAxis& g) {
 
 int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
-  io::CommandLine cli(argc, argv, kUsage, {"--out"});
+  io::CommandLine cli(argc, argv, kUsage, {"--out"}, {"--keep-unsteady"});
+  const bool keep_unsteady = cli.has("--keep-unsteady");
   const std::string out_path = cli.get("--out");
   const std::vector<std::string>& manifests = cli.positional();
   if (manifests.size() < 2)
@@ -159,10 +170,22 @@ int run(int argc, char** argv) {
   std::unique_ptr<cg::EnsembleBuilder> builder;
   std::unique_ptr<cg::BoxGrid> grid;
   std::vector<double> kinetic_energy_drift, mean_speed_drift;  // per run, across its window
+  std::vector<double> steady_runs;                              // 1: the member is steady
+  json unsteady_members = json::array(), spin_ups = json::array();
   for (const std::string& manifest_path : manifests) {
     const io::Manifest m = io::readVerifiedManifest(manifest_path);
     const json config = caseConfig(m.config);
-    const std::string run_path = runFileOf(m, manifest_path);
+    const std::string run_path = io::outputEndingIn(m, ".h5", manifest_path);
+    const bool steady = io::isSteadyRun(m, manifest_path);
+    const json& verdict = m.extra.at("steadiness");
+    if (!steady && !keep_unsteady)
+      throw std::runtime_error("member " + manifest_path + " is not steady (" + verdict.dump() +
+                               "): rerun it longer, or give --keep-unsteady to keep it labelled not steady");
+    if (!steady) unsteady_members.push_back(manifest_path);
+    steady_runs.push_back(steady ? 1.0 : 0.0);
+    if (m.extra.contains("branched_from") && m.extra["branched_from"].is_string() &&
+        std::find(spin_ups.begin(), spin_ups.end(), m.extra["branched_from"]) == spin_ups.end())
+      spin_ups.push_back(m.extra["branched_from"]);
     io::H5Reader run(run_path);
     const std::string run_system = run.readString("system");
     const cg::BoxGrid run_grid = gridOf(run, run_path);
@@ -180,10 +203,8 @@ int run(int argc, char** argv) {
                                manifests.front() + "'s run");
     }
     builder->addRun(readRunSums(run, *grid, run_path));
-    const std::vector<double> time = run.readDoubles("flow/time");
-    const double t0 = run.readScalar("flow/window_start"), t1 = run.readScalar("flow/window_end");
-    kinetic_energy_drift.push_back(cg::relativeDrift(time, run.readDoubles("flow/kinetic_energy"), t0, t1));
-    mean_speed_drift.push_back(cg::relativeDrift(time, run.readDoubles("flow/mean_speed"), t0, t1));
+    kinetic_energy_drift.push_back(driftOverWindow(verdict, "kinetic_energy"));
+    mean_speed_drift.push_back(driftOverWindow(verdict, "mean_speed"));
     run_paths.push_back(run_path);
     result.inputs.push_back(io::recordFile(run_path));
     result.inputs.push_back(io::recordFile(manifest_path));
@@ -219,6 +240,8 @@ int run(int argc, char** argv) {
     out.writeScalar("flow/free_surface_mean", merged.free_surface_mean);
     out.writeDoubles("flow/kinetic_energy_drift_runs", kinetic_energy_drift, {merged.runs});
     out.writeDoubles("flow/mean_speed_drift_runs", mean_speed_drift, {merged.runs});
+    out.writeDoubles("flow/steady_runs", steady_runs, {merged.runs});
+    out.writeScalar("steady", unsteady_members.empty() ? 1.0 : 0.0);
     out.close();
   }
   io::commitFile(tmp, out_path);
@@ -230,12 +253,13 @@ int run(int argc, char** argv) {
                   {"mass_rate_mean", merged.mass_rate.mean[0]},
                   {"mass_rate_stderr", merged.mass_rate.standard_error[0]},
                   {"kinetic_energy_drift_runs", kinetic_energy_drift},
-                  {"mean_speed_drift_runs", mean_speed_drift}};
-  for (std::size_t r = 0; r < kinetic_energy_drift.size(); ++r)
-    if (std::fabs(kinetic_energy_drift[r]) > 0.05 || std::fabs(mean_speed_drift[r]) > 0.05)
-      std::cerr << "warning: " << run_paths[r].get<std::string>() << " is not steady over its window: kinetic "
-                << "energy drifts by " << 100 * kinetic_energy_drift[r] << " %, mean speed by "
-                << 100 * mean_speed_drift[r] << " %\n";
+                  {"mean_speed_drift_runs", mean_speed_drift},
+                  {"steady", unsteady_members.empty()},
+                  {"unsteady_members", unsteady_members},
+                  {"spin_ups", spin_ups}};
+  if (!unsteady_members.empty())
+    std::cerr << "warning: " << out_path << " keeps " << unsteady_members.size() << " of " << merged.runs
+              << " members that are not steady; the case is labelled not steady\n";
   io::writeManifest(manifestPathFor(out_path), result);
   std::cout << "coarse-grain: " << merged.runs << " runs -> " << out_path << "\n";
   return 0;

@@ -27,7 +27,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const char* kUsage =
     "fit --settings data/fit.json --family bin|incline RHEOLOGY.manifest.json... --out FITS.json\n"
-    "    [--strict]\n"
+    "    [--strict] [--include-unsteady]\n"
     "\n"
     "Fits the paper's correlations (DESIGN Sec. 6) with Ceres to the region-of-interest points\n"
     "of every case given (bin: all outlets pooled; incline: all angles pooled): Jop mu(I),\n"
@@ -51,8 +51,10 @@ const char* kUsage =
     "se null. A fit that converged with a parameter on one of its bounds has status\n"
     "\"ok_at_bound\": that parameter (at_bound \"lower\" or \"upper\", se null) is held\n"
     "there, out of the dof, and the others' se are conditional on it. The others \"ok\".\n"
-    "The incline profile fits fall back to profile.fixed_m when the eta_hat fit failed or\n"
-    "gave m <= 0 or n >= 2 (fixed_params_source says which m was used and why).\n"
+    "The incline profile fits take m from the incline's own eta_hat fit; when that fit failed\n"
+    "or gave m <= 0 or n >= 2 they are undetermined (status failed, \"undetermined: why\").\n"
+    "A rheology manifest labelled not steady (extra.steady = false) is left out of every fit\n"
+    "unless --include-unsteady is given, and listed under excluded_unsteady.\n"
     "Exit status 1: bad settings, bad or missing inputs, I/O errors, or (with --strict)\n"
     "any failed fit.\n"
     "\n"
@@ -61,6 +63,7 @@ const char* kUsage =
     "  --family NAME     bin or incline (the block of the settings used)\n"
     "  --out PATH        output FITS.json (its stem names the other files)\n"
     "  --strict          exit 1 when any fit failed (the outputs are still written)\n"
+    "  --include-unsteady  fit cases labelled not steady as well\n"
     "  --help            this text\n";
 
 // ---- settings: JSON -> fit::CorrelationSettings ------------------------------------
@@ -130,7 +133,7 @@ fit::ModelFitSettings parseModelFit(const json& j, const std::string& correlatio
 
 fit::ProfileFitSettings parseProfile(const json& j, const std::string& where) {
   requireKnownKeys(j, where, {"enabled", "angles_deg", "angle_tolerance_deg", "y_greater_than",
-                              "y_at_most", "max_relative_se", "use_fitted_m", "fixed_m",
+                              "y_at_most", "max_relative_se",
                               "initial_n", "n_bounds", "per_angle", "joint"});
   fit::ProfileFitSettings s;
   s.enabled = flag(j, "enabled", true, where);
@@ -139,8 +142,6 @@ fit::ProfileFitSettings parseProfile(const json& j, const std::string& where) {
   s.filter.x_greater_than = number(j, "y_greater_than", -kInf, where);
   s.filter.x_at_most = number(j, "y_at_most", kInf, where);
   s.filter.max_relative_se = number(j, "max_relative_se", kInf, where);
-  s.use_fitted_m = flag(j, "use_fitted_m", s.use_fitted_m, where);
-  s.fixed_m = number(j, "fixed_m", s.fixed_m, where);
   s.initial_n = number(j, "initial_n", s.initial_n, where);
   if (j.contains("n_bounds")) s.n_bounds = parseBound(j.at("n_bounds"), where + ".n_bounds");
   if (!(s.n_bounds.upper < 2.0)) {
@@ -369,7 +370,8 @@ std::string stemOf(const std::string& out) {
 int main(int argc, char** argv) {
   try {
     const auto start = std::chrono::steady_clock::now();
-    io::CommandLine cli(argc, argv, kUsage, {"--settings", "--family", "--out"}, {"--strict"});
+    io::CommandLine cli(argc, argv, kUsage, {"--settings", "--family", "--out"},
+                        {"--strict", "--include-unsteady"});
     const std::string out = cli.get("--out");
     const fit::FlowFamily family = fit::parseFlowFamily(cli.get("--family"));
     const std::string settings_path = cli.get("--settings");
@@ -382,13 +384,20 @@ int main(int argc, char** argv) {
     manifest.config = {{"family", fit::toString(family)}, {"settings", settings_json}};
     manifest.inputs.push_back(io::recordFile(settings_path));
     std::vector<fit::CaseData> cases;
-    json inputs = json::array();
+    json inputs = json::array(), excluded_unsteady = json::array();
     for (const std::string& manifest_path : cli.positional()) {
       const io::Manifest rheology_manifest = io::readVerifiedManifest(manifest_path);
       const std::string h5 = rheologyFileOf(rheology_manifest, manifest_path);
-      cases.push_back(readCase(h5, family));
       manifest.inputs.push_back(io::recordFile(manifest_path));
       manifest.inputs.push_back(io::recordFile(h5));
+      if (!rheology_manifest.extra.contains("steady") || !rheology_manifest.extra["steady"].is_boolean())
+        throw std::runtime_error(manifest_path + " has no extra.steady label (made by an older transform?)");
+      if (!rheology_manifest.extra["steady"].get<bool>() && !cli.has("--include-unsteady")) {
+        excluded_unsteady.push_back(manifest_path);
+        std::cerr << "warning: " << manifest_path << " is not steady: left out of the fits\n";
+        continue;
+      }
+      cases.push_back(readCase(h5, family));
       inputs.push_back({{"manifest", manifest_path}, {"rheology", h5},
                         {"label", cases.back().label}, {"control", cases.back().control},
                         {"layer_height", cases.back().layer_height},
@@ -452,6 +461,7 @@ int main(int argc, char** argv) {
       derived["mu_from_profile"] = {{"n", d.n_profile}, {"curve_file", file}};
     }
     const json result = {{"family", fit::toString(family)}, {"inputs", inputs},
+                         {"excluded_unsteady", excluded_unsteady},
                          {"settings", settings_json}, {"fit_status", status_lists},
                          {"fits", fits}, {"derived", derived}};
     writeText(out, result.dump(2) + "\n");
@@ -460,7 +470,8 @@ int main(int argc, char** argv) {
     manifest.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     manifest.extra = {{"fits", set.fits.size()}, {"fits_failed", n_failed},
-                      {"fits_without_covariance", n_no_covariance}, {"cases", cases.size()}};
+                      {"fits_without_covariance", n_no_covariance}, {"cases", cases.size()},
+                      {"excluded_unsteady", excluded_unsteady}};
     io::writeManifest(stem + ".manifest.json", manifest);
     if (n_failed > 0 && cli.has("--strict")) {
       std::cerr << "error: " << n_failed << " of " << set.fits.size()

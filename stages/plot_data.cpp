@@ -53,7 +53,7 @@ const char* const kUsage =
     "  verify            reproduced against published numbers: text + LaTeX table\n"
     "  verify-manifests  every *.manifest.json under a folder verifies (sha256)\n"
     "  continuum-compare the continuum solution beside the DEM: maps, profiles, mass rates\n"
-    "  steadiness-table  per case, the drift of kinetic energy and mean speed across the window\n";
+    "(the steadiness table is steadiness-report's)\n";
 
 // ---- small helpers ------------------------------------------------------------------
 
@@ -815,6 +815,9 @@ plot::CaseParameters caseParameters(const std::string& input) {
   p.sample_start_time = numberOrNaN(at(c, "run.sample_start_time"));
   p.sample_interval_steps = numberOrNaN(at(c, "run.sample_interval_steps"));
   p.coarse_grain_width = numberOrNaN(at(c, "coarse_grain.width"));
+  p.steady_window = numberOrNaN(at(c, "steady.window"));
+  p.max_drift_rate = numberOrNaN(at(c, "steady.max_drift_rate"));
+  p.steady_significance = numberOrNaN(at(c, "steady.significance"));
   p.bin_width = numberOrNaN(at(c, "bin.width"));
   p.bin_thickness = numberOrNaN(at(c, "bin.thickness"));
   p.outlet_width = numberOrNaN(at(c, "bin.outlet_width"));
@@ -992,47 +995,6 @@ int phiTable(int argc, char** argv) {
     }
     text << "\n";
     tex << " \\\\\n";
-  }
-  tex << "\\bottomrule\n\\end{tabular}\n";
-  io::writeTextAtomically(cli.get("--text"), text.str());
-  io::writeTextAtomically(cli.get("--latex"), tex.str());
-  return 0;
-}
-
-// Steadiness is measured, not assumed (DESIGN Sec. 4): per case, the drift of each run's
-// kinetic energy and mean speed across its sampling window (coarse-grain's
-// flow/*_drift_runs), the largest over the runs; a case drifting by more than
-// --limit is marked not steady.
-int steadinessTable(int argc, char** argv) {
-  const io::CommandLine cli = parseSub(argc, argv,
-      "plot-data steadiness-table FIELDS... --latex TABLE.tex --text TABLE.txt [--limit 0.05]\n"
-      "Per case (a fields manifest or .h5): the largest relative drift over its runs of the kinetic\n"
-      "energy and of the mean speed across the sampling window, and whether it is below --limit.",
-      {"--latex", "--text", "--limit"});
-  const double limit = std::stod(cli.get("--limit", "0.05"));
-  if (cli.positional().empty()) cli.fail("give at least one fields file");
-  std::ostringstream text, tex;
-  text << "# case  max |kinetic energy drift|  max |mean speed drift|  steady (limit " << limit << ")\n";
-  tex << "\\begin{tabular}{lccc}\n\\toprule\ncase & kinetic energy & mean speed & steady \\\\\n\\midrule\n";
-  for (const std::string& input : cli.positional()) {
-    const io::H5Reader fields(resolveH5(input));
-    auto largest = [&](const std::string& name) {
-      double worst = 0.0;
-      for (double d : fields.readDoubles(name)) worst = std::max(worst, std::fabs(d));
-      return worst;
-    };
-    const double ke = largest("flow/kinetic_energy_drift_runs"), speed = largest("flow/mean_speed_drift_runs");
-    const bool steady = ke <= limit && speed <= limit;
-    std::string name = std::filesystem::path(input).filename().string();
-    for (const std::string suffix : {".manifest.json", ".h5"})
-      if (endsWith(name, suffix)) name = name.substr(0, name.size() - suffix.size());
-    text << name << "  " << significant(100 * ke, 3) << " %  " << significant(100 * speed, 3) << " %  "
-         << (steady ? "yes" : "no") << "\n";
-    std::string latex_name = name;
-    for (std::size_t k = latex_name.find('_'); k != std::string::npos; k = latex_name.find('_', k + 2))
-      latex_name.replace(k, 1, "\\_");
-    tex << latex_name << " & " << significant(100 * ke, 3) << "\\,\\% & " << significant(100 * speed, 3)
-        << "\\,\\% & " << (steady ? "yes" : "no") << " \\\\\n";
   }
   tex << "\\bottomrule\n\\end{tabular}\n";
   io::writeTextAtomically(cli.get("--text"), text.str());
@@ -1295,7 +1257,7 @@ int main(int argc, char** argv) {
       {"roi-table", roiTable},        {"density-profile", densityProfile},
       {"phi-table", phiTable},        {"macros", macros},
       {"verify", verify},             {"verify-manifests", verifyManifests},
-      {"continuum-compare", continuumCompare}, {"steadiness-table", steadinessTable}};
+      {"continuum-compare", continuumCompare}};
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;
     return argc < 2 ? 2 : 0;

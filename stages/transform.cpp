@@ -191,6 +191,9 @@ int run(int argc, char** argv) {
   const io::Manifest fields_manifest = io::readVerifiedManifest(fields_manifest_path);
   const std::string fields_path = fieldsFileOf(fields_manifest, fields_manifest_path);
 
+  if (!fields_manifest.extra.contains("steady") || !fields_manifest.extra["steady"].is_boolean())
+    throw std::runtime_error(fields_manifest_path + " has no extra.steady label (made by an older coarse-grain?)");
+  const bool steady = fields_manifest.extra["steady"].get<bool>();
   const io::H5Reader in(fields_path);
   const std::string system_name = in.readString("system");
   const rheology::FlowSystem system = rheology::parseFlowSystem(system_name);
@@ -230,6 +233,7 @@ int run(int argc, char** argv) {
     out.writeString("free_surface_source", surface.source);
     out.writeScalar("base_height", base_height);
     out.writeScalar("num_runs", static_cast<double>(runs));
+    out.writeScalar("steady", steady ? 1.0 : 0.0);
     out.writeDoubles("grid/x", x, {x.size()});
     out.writeDoubles("grid/y", y, {y.size()});
     out.writeInts("roi", roi, {y.size(), x.size()});
@@ -253,6 +257,7 @@ int run(int argc, char** argv) {
   std::int64_t roi_points = 0;
   for (std::int64_t v : roi) roi_points += v;
   result.extra = {{"num_runs", runs},
+                  {"steady", steady},
                   {"free_surface", free_surface},
                   {"free_surface_source", surface.source},
                   {"roi_points", roi_points}};

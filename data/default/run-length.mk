@@ -1,5 +1,15 @@
-# Run length of the default profile, as overrides of the configs' run block (which
-# hold the paper's protocol: 1e6 steps, sampling from t = 50). Half the paper's run:
-# 5e5 steps (t = 50), sampling from t = 25; the bin's discharge is steady from t ~ 20
-# (measured on the default system, README). The member runs depend on this file.
-RUN_SET := --set run.steps=500000 --set run.sample_start_time=25
+# Run lengths of the default profile, as overrides of the configs' run block (which
+# holds the paper's protocol: 1e6 steps, sampling from t = 50, used as it is by
+# PROTOCOL=literal). The spin-ups and members depend on this file.
+#
+# Spin-up caps: run.steps bounds a spin-up that never becomes steady. From rest the
+# bin is steady from t ~ 20; the inclined layers take t ~ 200 (19.5 deg) to ~ 1300
+# (22.5 deg) (issue 20's measurements), so the cap is t = 2000.
+BIN_SPINUP_SET := --set run.steps=2000000
+INCLINE_SPINUP_SET := --set run.steps=20000000
+# Members, counted from the spin-up's state: a decorrelation time (run.sample_start_time),
+# then the sampling window: bin 5 + 15, incline 10 + 15 time units.
+BIN_MEMBER_SET := --set run.steps=200000 --set run.sample_start_time=5
+INCLINE_MEMBER_SET := --set run.steps=250000 --set run.sample_start_time=10
+# PROTOCOL=literal: the configs' own run block, the paper's protocol.
+LITERAL_SET :=

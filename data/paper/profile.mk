@@ -1,7 +1,9 @@
-# paper profile: the paper's full ensemble (100 runs x 3 outlets, 20 runs x 7 angles,
-# 1e6 steps each). Configs are those of the default profile.
+# paper profile: the paper's full ensemble (100 runs x 3 outlets, 20 runs x 7 angles).
+# Configs are those of the default profile; run lengths in data/paper/run-length.mk.
 OUTLETS := 6 7 8
 ANGLES := 19.5 20.0 20.5 21.0 21.5 22.0 22.5
 BIN_RUNS := 100
 INCLINE_RUNS := 20
 CONFIG_DIR := data/default
+RUN_LENGTH := data/paper/run-length.mk
+include $(RUN_LENGTH)

@@ -5,3 +5,5 @@ OUTLETS := 6 7 8
 ANGLES := 19.5 20.5 21.5 22.5
 BIN_RUNS := 2
 INCLINE_RUNS := 2
+RUN_LENGTH := data/smoke/run-length.mk
+include $(RUN_LENGTH)

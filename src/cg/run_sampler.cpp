@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cg {
 
@@ -18,11 +19,14 @@ BoxGrid gridForConfig(const dem::SimulationConfig& c, const dem::Domain& d) {
                  periodicAxis(d.z_lo, d.z_length));
 }
 
-RunSampler::RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain)
+RunSampler::RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain, long origin_step,
+                       bool sampling)
     : config_(config),
       moments_(gridForConfig(config, domain)),
       profile_(0.0, config.coarse_grain.y_max, config.coarse_grain.profile_bin),
-      first_sample_step_(static_cast<long>(std::ceil(config.run.sample_start_time / config.run.dt - 1e-9))) {}
+      first_sample_step_(sampling ? origin_step + static_cast<long>(std::ceil(config.run.sample_start_time /
+                                                                              config.run.dt - 1e-9))
+                                  : std::numeric_limits<long>::max()) {}
 
 void RunSampler::observe(const dem::Simulation& sim) {
   const long step = sim.stepCount();

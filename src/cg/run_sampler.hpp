@@ -43,7 +43,10 @@ struct SamplerProgress {
 
 class RunSampler {
  public:
-  RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain);
+  // origin_step: the step the run starts from (a member branched from a steady state
+  // counts run.sample_start_time from there); sampling false records the time series only.
+  RunSampler(const dem::SimulationConfig& config, const dem::Domain& domain, long origin_step = 0,
+             bool sampling = true);
 
   // Call after every step, or at least at every step nextObservation() names; samples
   // when the step number says so.

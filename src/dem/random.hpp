@@ -13,6 +13,7 @@ enum class Stream : std::uint64_t {
   InitialVelocity = 3,
   Reinsertion = 4,    // key: reinsertion event number
   BumpyBase = 5,      // key: base generation
+  Branch = 6,         // key: particle id (a member's perturbation of a steady state)
 };
 
 // splitmix64 finaliser: a strong 64-bit mixing function.

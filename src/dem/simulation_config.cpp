@@ -52,6 +52,16 @@ void validate(const SimulationConfig& c) {
   require(r.sample_interval_steps >= 1, "run.sample_interval_steps", r.sample_interval_steps, ">= 1");
   require(r.timeseries_interval_steps >= 1, "run.timeseries_interval_steps", r.timeseries_interval_steps, ">= 1");
   require(r.frame_interval_steps >= 0, "run.frame_interval_steps", r.frame_interval_steps, ">= 0 (0: none)");
+  require(r.branch_velocity_noise >= 0.0 && r.branch_velocity_noise <= 1.0, "run.branch_velocity_noise",
+          r.branch_velocity_noise, "[0, 1]");
+
+  const auto& s = c.steady;
+  require(s.window >= 20.0 * r.timeseries_interval_steps * r.dt, "steady.window", s.window,
+          ">= 20 records of run.timeseries_interval_steps");
+  require(s.max_drift_rate > 0.0 && s.max_drift_rate <= 1.0, "steady.max_drift_rate", s.max_drift_rate, "(0, 1]");
+  require(s.significance >= 0.0 && s.significance <= 10.0, "steady.significance", s.significance, "[0, 10]");
+  require(s.check_interval > 0.0 && s.check_interval <= s.window, "steady.check_interval", s.check_interval,
+          "(0, steady.window]");
 
   const auto& g = c.coarse_grain;
   require(g.width > 0.0 && g.width <= 5.0, "coarse_grain.width", g.width, "(0, 5]");

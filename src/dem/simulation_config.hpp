@@ -43,6 +43,18 @@ struct RunConfig {
   int sample_interval_steps = 100;   // t = 0.01
   int timeseries_interval_steps = 1000;
   int frame_interval_steps = 0;      // 0: no particle frames
+  // A member branched from a steady state adds this Gaussian noise (per velocity
+  // component, units sqrt(g d)) so that members of one state decorrelate.
+  double branch_velocity_noise = 1e-3;
+};
+
+// The steadiness criterion (cg/steadiness.hpp): a series is steady over a window
+// when |drift rate| <= max_drift_rate + significance * its standard error.
+struct SteadyConfig {
+  double window = 50.0;          // trailing window a spin-up is judged on, time units
+  double max_drift_rate = 2e-4;  // relative change per unit time (2e-4: 2 % per 100)
+  double significance = 3.0;     // standard errors allowed beyond the limit
+  double check_interval = 10.0;  // a spin-up is judged this often, time units
 };
 
 struct CoarseGrainConfig {
@@ -59,6 +71,7 @@ struct SimulationConfig {
   BinConfig bin;
   InclineConfig incline;
   RunConfig run;
+  SteadyConfig steady;
   CoarseGrainConfig coarse_grain;
 };
 

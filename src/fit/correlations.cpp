@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -188,6 +189,11 @@ FitOutcome fitProfile(const std::string& name, const std::vector<CaseData>& case
   for (std::size_t k = 0; k < out.points_used.size(); ++k) {
     out.points_used[k].group = static_cast<int>(selected[out.points_used[k].group]);
   }
+  if (!(m > 0.0)) {  // no admissible m: the profile is undetermined, nothing is substituted
+    out.result.status = FitStatus::kFailed;
+    out.result.status_reason = "undetermined: " + m_source;
+    return out;
+  }
 
   FitSpec spec;
   spec.name = name;
@@ -292,10 +298,6 @@ std::vector<FitOutcome> fitVelocityProfiles(const std::vector<CaseData>& cases, 
                                             const CorrelationSettings& settings,
                                             const std::string& m_source) {
   const ProfileFitSettings& s = settings.profile;
-  if (!(m > 0.0)) {
-    throw std::invalid_argument("profile: m " + std::to_string(m) + " (" + m_source +
-                                ") must be > 0");
-  }
   std::vector<std::size_t> selected;
   std::vector<std::string> missing;
   if (s.angles_deg.empty()) {
@@ -372,27 +374,22 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
                                        settings));
   }
   if (family == FlowFamily::kIncline && settings.profile.enabled) {
-    double m = settings.profile.fixed_m;
-    std::string m_source = "profile.fixed_m";
-    if (settings.profile.use_fitted_m) {
-      const FitOutcome* eta_hat = findFit(fits, settings.eta_hat.name);
-      if (eta_hat == nullptr) {
-        throw std::invalid_argument(
-            "profile.use_fitted_m is true but the eta_hat fit is disabled (enable it or give "
-            "profile.fixed_m)");
-      }
-      if (eta_hat->failed()) {
-        m_source = "profile.fixed_m (the eta_hat fit failed)";
-      } else if (!(eta_hat->result.parameters[0] > 0.0)) {
-        m_source = "profile.fixed_m (the eta_hat fit gave m <= 0)";
-      } else if (!(eta_hat->result.parameters[1] < 2.0)) {
-        // The profile rests on mu = I^(2-n)/m (appendix): with n >= 2 that m belongs to a
-        // law whose mu does not rise with I, which gives no steady layer to fit.
-        m_source = "profile.fixed_m (the eta_hat fit gave n >= 2)";
-      } else {
-        m = eta_hat->result.parameters[0];
-        m_source = "eta_hat fit";
-      }
+    // m comes from this family's own eta_hat fit, or the profile is undetermined.
+    const FitOutcome* eta_hat = findFit(fits, settings.eta_hat.name);
+    if (eta_hat == nullptr)
+      throw std::invalid_argument("the incline profile needs the eta_hat fit's m: enable incline.eta_hat");
+    double m = std::numeric_limits<double>::quiet_NaN();
+    std::string m_source = "eta_hat fit";
+    if (eta_hat->failed()) {
+      m_source = "the eta_hat fit failed (" + eta_hat->result.status_reason + ")";
+    } else if (!(eta_hat->result.parameters[0] > 0.0)) {
+      m_source = "the eta_hat fit gave m <= 0";
+    } else if (!(eta_hat->result.parameters[1] < 2.0)) {
+      // The profile rests on mu = I^(2-n)/m (appendix): with n >= 2 that law's mu does
+      // not rise with I, which gives no steady layer to fit.
+      m_source = "the eta_hat fit gave n >= 2, whose mu(I) admits no steady layer";
+    } else {
+      m = eta_hat->result.parameters[0];
     }
     std::vector<FitOutcome> profiles = fitVelocityProfiles(cases, m, settings, m_source);
     fits.insert(fits.end(), profiles.begin(), profiles.end());

@@ -12,8 +12,9 @@
 // A fit that cannot be done (too few points after its filter, no usable solution, a
 // singular covariance without convergence) is an outcome with result.status kFailed
 // and the reason, beside the others; only unusable settings or input data throw.
-// The profile fits take m from the eta_hat fit (use_fitted_m) unless that fit failed,
-// in which case they fall back to profile.fixed_m; fixed_parameter_sources says which.
+// The profile fits take m from the family's own eta_hat fit; where that fit failed or
+// gave no admissible m (m <= 0, n >= 2) they are undetermined (status failed, reason
+// "undetermined: ..."): no published value is substituted.
 // The reciprocals 1/eta_bar and 1/eta_hat carry the standard error se/mean^2 (first
 // order), so their relative standard error equals that of eta_bar and eta_hat.
 #pragma once
@@ -74,8 +75,6 @@ struct ProfileFitSettings {
   std::vector<double> angles_deg;  // empty: every case of the family
   double angle_tolerance_deg = 1e-6;
   PointFilter filter;          // x = height above the base, y = v_x; heights above H always go
-  bool use_fitted_m = true;    // m from the eta_hat fit of this family ...
-  double fixed_m = 0.0;        // ... or this value when use_fitted_m is false
   double initial_n = 1.9;
   ParameterBound n_bounds{1.0, 1.999};  // 1/(2-n) needs n < 2
   bool per_angle = true;

@@ -2,6 +2,7 @@
 // ("--out PATH"), flags ("--force"), positional arguments, and --help text.
 // Unknown options and missing values stop with a message and exit code 2.
 #pragma once
+#include <cerrno>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -50,6 +51,19 @@ class CommandLine {
   std::vector<std::string> getAll(const std::string& option) const {
     auto it = values_.find(option);
     return it == values_.end() ? std::vector<std::string>{} : it->second;
+  }
+  // The option's value as a whole integer or number ("2x", "1.5" for an integer and
+  // "abc" are refused with the option's name).
+  long long getInteger(const std::string& option) const { return wholeInteger(option, get(option)); }
+  long long getInteger(const std::string& option, long long fallback) const {
+    return has(option) ? getInteger(option) : fallback;
+  }
+  long long wholeInteger(const std::string& option, const std::string& text) const {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || errno != 0 || *end != '\0') fail(option + " = '" + text + "' is not a whole integer");
+    return v;
   }
   const std::vector<std::string>& positional() const { return positional_; }
   [[noreturn]] void fail(const std::string& message) const {

@@ -114,7 +114,16 @@ dem::SimulationConfig simulationConfigFromJson(const json& j) {
     c.run.sample_interval_steps = static_cast<int>(r.integer("sample_interval_steps"));
     c.run.timeseries_interval_steps = static_cast<int>(r.integer("timeseries_interval_steps"));
     c.run.frame_interval_steps = static_cast<int>(r.integer("frame_interval_steps"));
+    c.run.branch_velocity_noise = r.number("branch_velocity_noise");
     r.finish();
+  }
+  {
+    ObjectReader s = root.object("steady");
+    c.steady.window = s.number("window");
+    c.steady.max_drift_rate = s.number("max_drift_rate");
+    c.steady.significance = s.number("significance");
+    c.steady.check_interval = s.number("check_interval");
+    s.finish();
   }
   {
     ObjectReader g = root.object("coarse_grain");
@@ -163,7 +172,12 @@ json toJson(const dem::SimulationConfig& c) {
               {"sample_start_time", c.run.sample_start_time},
               {"sample_interval_steps", c.run.sample_interval_steps},
               {"timeseries_interval_steps", c.run.timeseries_interval_steps},
-              {"frame_interval_steps", c.run.frame_interval_steps}};
+              {"frame_interval_steps", c.run.frame_interval_steps},
+              {"branch_velocity_noise", c.run.branch_velocity_noise}};
+  j["steady"] = {{"window", c.steady.window},
+                 {"max_drift_rate", c.steady.max_drift_rate},
+                 {"significance", c.steady.significance},
+                 {"check_interval", c.steady.check_interval}};
   j["coarse_grain"] = {{"width", c.coarse_grain.width},
                        {"spacing", c.coarse_grain.spacing},
                        {"y_max", c.coarse_grain.y_max},

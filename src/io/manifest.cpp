@@ -108,4 +108,11 @@ Manifest readVerifiedManifest(const std::string& path) {
   return m;
 }
 
+std::string outputEndingIn(const Manifest& m, const std::string& suffix, const std::string& manifest_path) {
+  for (const FileRecord& f : m.outputs)
+    if (f.path.size() > suffix.size() && f.path.compare(f.path.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return f.path;
+  throw std::runtime_error("manifest " + manifest_path + " lists no output ending in " + suffix);
+}
+
 }  // namespace io

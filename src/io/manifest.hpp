@@ -40,5 +40,8 @@ void writeManifest(const std::string& path, Manifest manifest);
 // sha256; throws std::runtime_error naming the manifest, the file and the problem.
 Manifest readVerifiedManifest(const std::string& path);
 nlohmann::json toJson(const Manifest& manifest);
+// The one output of `manifest` whose path ends in `suffix` (".h5": a stage's data
+// file); throws naming the manifest when there is none.
+std::string outputEndingIn(const Manifest& manifest, const std::string& suffix, const std::string& manifest_path);
 
 }  // namespace io

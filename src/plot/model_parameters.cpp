@@ -125,6 +125,10 @@ std::vector<Macro> familyMacros(const std::string& prefix, const std::vector<Cas
   add(out, prefix + "SampleIntervalSteps", cases, [](const CaseParameters& c) { return c.sample_interval_steps; },
       latexCount);
   add(out, prefix + "SampleInterval", cases, [](const CaseParameters& c) { return c.sample_interval_steps * c.dt; });
+  add(out, prefix + "SampleWindow", cases, [](const CaseParameters& c) { return c.steps * c.dt - c.sample_start_time; });
+  add(out, prefix + "SteadyWindow", cases, [](const CaseParameters& c) { return c.steady_window; });
+  add(out, prefix + "MaxDriftRate", cases, [](const CaseParameters& c) { return c.max_drift_rate; });
+  add(out, prefix + "SteadySignificance", cases, [](const CaseParameters& c) { return c.steady_significance; });
   out.push_back({prefix + "RunsPerCase", latexCount(runs_per_case)});
   out.push_back({prefix + "NumCases", latexCount(static_cast<double>(cases.size()))});
   add(out, prefix + "Width", cases, [](const CaseParameters& c) { return c.bin_width; });

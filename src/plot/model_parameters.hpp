@@ -25,6 +25,8 @@ struct CaseParameters {
   // run protocol: Delta t, number of steps, sampling from t_0 every n_s steps
   double dt = kNone, steps = kNone, sample_start_time = kNone, sample_interval_steps = kNone;
   double coarse_grain_width = kNone;  // w of the Heaviside boxes
+  // steadiness criterion (cg/steadiness.hpp): trailing window, limit on the drift rate, k
+  double steady_window = kNone, max_drift_rate = kNone, steady_significance = kNone;
   // bin: W (x), L (z), D_o, re-insertion band above the free surface
   double bin_width = kNone, bin_thickness = kNone, outlet_width = kNone;
   double reinsert_min_height = kNone, reinsert_max_height = kNone;
@@ -51,7 +53,8 @@ std::vector<double> distinctValues(const std::vector<double>& values);
 std::vector<Macro> materialMacros(const std::string& prefix, const std::vector<CaseParameters>& cases);
 
 // materialMacros plus the protocol and the geometry of one flow family: Steps, TotalTime
-// (steps dt), SampleStartTime, SampleIntervalSteps, SampleInterval (n_s dt), RunsPerCase,
+// (steps dt), SampleStartTime, SampleIntervalSteps, SampleInterval (n_s dt), SampleWindow
+// (steps dt - SampleStartTime), SteadyWindow, MaxDriftRate, SteadySignificance, RunsPerCase,
 // NumCases; bin: Width, Thickness, OutletWidths,
 // ReinsertMinHeight, ReinsertMaxHeight; incline: Length, Width, Angles, BaseThickness.
 // A quantity that is NaN in every case is left out (the report shows n/a for it).

@@ -28,7 +28,7 @@ cg::BoxGrid tinyGrid() {
 
 // One run: `samples` samples of one particle (R = 1/2) at rest in every box, mass rate `rate`.
 void writeRun(const fs::path& dir, const std::string& stem, int seed, int samples, double rate,
-              const json& config) {
+              const json& config, bool steady = true) {
   const cg::BoxGrid grid = tinyGrid();
   cg::MomentAccumulator acc(grid);
   std::vector<double> x, y, z, zero, radius, mass;
@@ -77,6 +77,7 @@ void writeRun(const fs::path& dir, const std::string& stem, int seed, int sample
   m.config = config;
   m.config["seed"] = seed;
   m.seed = seed;
+  m.extra["steadiness"] = {{"steady", steady}, {"series", json::object()}};
   m.outputs.push_back(io::recordFile(h5));
   io::writeManifest((dir / (stem + ".manifest.json")).string(), m);
 }
@@ -167,4 +168,23 @@ TEST_F(CoarseGrainStage, RefusesOneRunAndRunsOfAnotherConfig) {
   EXPECT_NE(readAll(dir_ / "log").find("another config"), std::string::npos)
       << readAll(dir_ / "log");
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CoarseGrainStage, RefusesAnUnsteadyMemberUnlessToldToKeepItAndThenLabelsTheCase) {
+  writeRun(dir_, "run3", 3, 2, 30.0, config_, /*steady=*/false);
+  const std::string out = (dir_ / "fields.h5").string();
+  EXPECT_NE(runStage(manifest("run1") + " " + manifest("run3") + " --out " + out, dir_ / "log"), 0);
+  EXPECT_NE(readAll(dir_ / "log").find("is not steady"), std::string::npos) << readAll(dir_ / "log");
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(runStage(manifest("run1") + " " + manifest("run3") + " --keep-unsteady --out " + out, dir_ / "log"), 0)
+      << readAll(dir_ / "log");
+  io::H5Reader r(out);
+  EXPECT_EQ(r.readScalar("steady"), 0.0);
+  EXPECT_EQ(r.readDoubles("flow/steady_runs"), (std::vector<double>{1.0, 0.0}));
+  const io::Manifest m = io::readVerifiedManifest((dir_ / "fields.manifest.json").string());
+  EXPECT_FALSE(m.extra.at("steady").get<bool>());
+  EXPECT_EQ(m.extra.at("unsteady_members"), json::array({manifest("run3")}));
+  // two steady members: the case is steady
+  ASSERT_EQ(runStage(manifest("run1") + " " + manifest("run2") + " --out " + out, dir_ / "log"), 0);
+  EXPECT_TRUE(io::readVerifiedManifest((dir_ / "fields.manifest.json").string()).extra.at("steady").get<bool>());
 }

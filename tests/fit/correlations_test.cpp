@@ -247,44 +247,56 @@ fit::CaseData inclineCaseWithExactProfile(const Truth& t, unsigned seed, double 
 
 }  // namespace
 
-TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatFails) {
-  const double n_profile = 1.905;
-  // m = 2.5 is the fixed_m below: the fallback must reproduce n exactly
-  const fit::CaseData c = inclineCaseWithExactProfile(Truth{}, 25, 2.5, n_profile);
+TEST(Correlations, ProfileIsUndeterminedWhenEtaHatFails) {
+  const fit::CaseData c = inclineCaseWithExactProfile(Truth{}, 25, 2.5, 1.905);
   fit::CorrelationSettings s = baseSettings();
   s.eta_hat.filter.x_greater_than = 1.0;  // no I above 1: eta_hat fails
-  s.profile.fixed_m = 2.5;
   s.profile.angles_deg = {21.0};
   const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, {c}, s);
   EXPECT_TRUE(byName(set, "eta_hat").failed());
   const fit::FitOutcome& joint = byName(set, "profile_joint");
-  ASSERT_EQ(joint.result.status, fit::FitStatus::kOk) << joint.result.status_reason;
-  EXPECT_EQ(joint.fixed_parameter_values[0], 2.5);
-  EXPECT_EQ(joint.fixed_parameter_sources[0], "profile.fixed_m (the eta_hat fit failed)");
-  // Exact data made with m = 2.5 and n = 1.905: the fit returns n to solver precision.
-  EXPECT_NEAR(joint.result.parameters[0], n_profile, 1e-6);
-  EXPECT_FALSE(set.derived.has_mu_from_eta_hat);  // no (m, n) from a failed fit
+  // no m of its own, and none substituted: the profile is reported undetermined
+  ASSERT_TRUE(joint.failed());
+  EXPECT_EQ(joint.result.status_reason.rfind("undetermined: the eta_hat fit failed", 0), 0u)
+      << joint.result.status_reason;
+  EXPECT_TRUE(std::isnan(joint.fixed_parameter_values[0]));
+  EXPECT_TRUE(joint.curve.empty());
+  EXPECT_FALSE(joint.points_used.empty());  // the data are still shown
+  EXPECT_FALSE(set.derived.has_mu_from_eta_hat);
 }
 
-TEST(Correlations, ProfileFallsBackToFixedMWhenEtaHatGivesNAtLeastTwo) {
-  // 1/eta_hat = m I^2.1: a law whose mu = I^(2-n)/m falls with I, so its m cannot feed the
-  // profile; the profile takes profile.fixed_m and still recovers n from exact data.
+TEST(Correlations, ProfileIsUndeterminedWhenEtaHatGivesNAtLeastTwo) {
+  // 1/eta_hat = m I^2.1: a law whose mu = I^(2-n)/m falls with I admits no steady layer.
   Truth t;
   t.n = 2.1;
-  const double n_profile = 1.905;
-  const fit::CaseData c = inclineCaseWithExactProfile(t, 27, 2.5, n_profile);
+  const fit::CaseData c = inclineCaseWithExactProfile(t, 27, 2.5, 1.905);
   fit::CorrelationSettings s = baseSettings();
-  s.profile.fixed_m = 2.5;
   s.profile.angles_deg = {21.0};
   const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, {c}, s);
   const fit::FitOutcome& eta_hat = byName(set, "eta_hat");
   ASSERT_FALSE(eta_hat.failed()) << eta_hat.result.status_reason;
   EXPECT_GT(eta_hat.result.parameters[1], 2.0);
   const fit::FitOutcome& joint = byName(set, "profile_joint");
-  ASSERT_EQ(joint.result.status, fit::FitStatus::kOk) << joint.result.status_reason;
-  EXPECT_EQ(joint.fixed_parameter_values[0], 2.5);
-  EXPECT_EQ(joint.fixed_parameter_sources[0], "profile.fixed_m (the eta_hat fit gave n >= 2)");
-  EXPECT_NEAR(joint.result.parameters[0], n_profile, 1e-6);
+  ASSERT_TRUE(joint.failed());
+  EXPECT_NE(joint.result.status_reason.find("n >= 2"), std::string::npos) << joint.result.status_reason;
+}
+
+TEST(Correlations, ProfileTakesTheEtaHatFitsOwnM) {
+  // exact eta_hat data with m = 2.0 (Truth's) and an exact profile made with that m: the
+  // profile holds the fitted m and returns n to solver precision
+  const Truth t;
+  const double n_profile = 1.905;
+  const fit::CaseData c = inclineCaseWithExactProfile(t, 28, t.m, n_profile);
+  fit::CorrelationSettings s = baseSettings();
+  s.profile.angles_deg = {21.0};
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, {c}, s);
+  const fit::FitOutcome& eta_hat = byName(set, "eta_hat");
+  ASSERT_FALSE(eta_hat.failed()) << eta_hat.result.status_reason;
+  const fit::FitOutcome& joint = byName(set, "profile_joint");
+  ASSERT_FALSE(joint.failed()) << joint.result.status_reason;
+  EXPECT_EQ(joint.fixed_parameter_values[0], eta_hat.result.parameters[0]);
+  EXPECT_EQ(joint.fixed_parameter_sources[0], "eta_hat fit");
+  EXPECT_NEAR(eta_hat.result.parameters[0], t.m, 0.05 * t.m);
 }
 
 TEST(Correlations, NoRequestedAngleGivesOneFailedProfileFit) {

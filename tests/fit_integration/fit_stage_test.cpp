@@ -35,7 +35,7 @@ constexpr std::size_t kNy = 10, kNx = 8;
 // For the incline, control is the angle and v_x(y) = 0.01 (H^1.5 - (H - y)^1.5), the
 // appendix's shape, whose prefactor some n in (1, 2) reproduces.
 std::string writeCase(const fs::path& dir, const std::string& system, double control,
-                      std::uint64_t seed) {
+                      std::uint64_t seed, bool steady = true) {
   const Truth t;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -86,6 +86,7 @@ std::string writeCase(const fs::path& dir, const std::string& system, double con
   }
   io::Manifest manifest;
   manifest.stage = "transform";
+  manifest.extra["steady"] = steady;
   manifest.outputs.push_back(io::recordFile(h5.string()));
   const fs::path manifest_path = dir / (stem + ".manifest.json");
   io::writeManifest(manifest_path.string(), manifest);
@@ -249,7 +250,7 @@ TEST_F(FitStage, StrictPassesWhenEveryFitSucceeds) {
             0);
 }
 
-TEST_F(FitStage, InclineProfileUsesFixedMWhenEtaHatFails) {
+TEST_F(FitStage, InclineProfileIsUndeterminedWhenEtaHatFails) {
   const std::string incline = writeCase(dir_, "incline", 20.5, 33) + " " +
                               writeCase(dir_, "incline", 22.5, 34);
   const std::string settings = settingsWith(dir_, "no_eta_hat.json", [](json& s) {
@@ -260,9 +261,22 @@ TEST_F(FitStage, InclineProfileUsesFixedMWhenEtaHatFails) {
   const json fits = json::parse(io::readText(out.string())).at("fits");
   EXPECT_EQ(fits.at("eta_hat").at("status"), "failed");
   const json& joint = fits.at("profile_joint");
-  EXPECT_EQ(joint.at("status"), "ok");
-  EXPECT_EQ(joint.at("fixed_params").at("m").get<double>(), 2.024);  // profile.fixed_m
-  EXPECT_EQ(joint.at("fixed_params_source").at("m"), "profile.fixed_m (the eta_hat fit failed)");
+  EXPECT_EQ(joint.at("status"), "failed");  // no m substituted
+  EXPECT_EQ(joint.at("reason").get<std::string>().rfind("undetermined:", 0), 0u) << joint.dump();
+}
+
+TEST_F(FitStage, AnUnsteadyCaseIsLeftOutUnlessIncluded) {
+  const std::string steady = writeCase(dir_, "bin", 7.0, 35);
+  const std::string unsteady = writeCase(dir_, "bin", 9.0, 36, /*steady=*/false);
+  const fs::path out = dir_ / "f.json";
+  ASSERT_EQ(runFit("--family bin " + steady + " " + unsteady + " --out " + out.string()), 0);
+  json fits = json::parse(io::readText(out.string()));
+  EXPECT_EQ(fits.at("excluded_unsteady"), json::array({unsteady}));
+  EXPECT_EQ(fits.at("inputs").size(), 1u);
+  ASSERT_EQ(runFit("--include-unsteady --family bin " + steady + " " + unsteady + " --out " + out.string()), 0);
+  fits = json::parse(io::readText(out.string()));
+  EXPECT_TRUE(fits.at("excluded_unsteady").empty());
+  EXPECT_EQ(fits.at("inputs").size(), 2u);
 }
 
 TEST_F(FitStage, RejectsAnUnknownFamily) {

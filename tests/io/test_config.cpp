@@ -26,7 +26,8 @@ json validBin() {
             "reinsert_min_height": 1.0, "reinsert_max_height": 6.0, "exit_depth": 2.0},
     "run": {"dt": 1e-4, "steps": 1000000, "gravity": 1.0, "skin": 0.2, "fill_spacing": 1.25,
             "sample_start_time": 50.0, "sample_interval_steps": 100, "timeseries_interval_steps": 1000,
-            "frame_interval_steps": 0},
+            "frame_interval_steps": 0, "branch_velocity_noise": 1e-3},
+    "steady": {"window": 20.0, "max_drift_rate": 2e-4, "significance": 3.0, "check_interval": 5.0},
     "coarse_grain": {"width": 1.0, "spacing": 1.0, "y_max": 48.0, "profile_bin": 0.05}
   })");
 }
@@ -79,6 +80,10 @@ TEST(Config, EachBadValueIsRefusedWithItsKeyValueAndRange) {
       {"float where integer", "run.steps=1.5", "run.steps = 1.5 must be an integer"},
       {"unknown damping model", "contact.damping_model=\"viscous\"", "contact.damping_model = \"viscous\""},
       {"unknown system", "system=\"hopper\"", "system = \"hopper\" is not allowed"},
+      {"negative branch noise", "run.branch_velocity_noise=-1", "run.branch_velocity_noise = -1"},
+      {"window of a few records", "steady.window=1", "steady.window = 1 is out of range"},
+      {"no drift allowed", "steady.max_drift_rate=0", "steady.max_drift_rate = 0"},
+      {"checks rarer than the window", "steady.check_interval=50", "steady.check_interval = 50"},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);

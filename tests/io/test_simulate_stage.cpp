@@ -73,3 +73,70 @@ TEST(SimulateStage, ASmallRunWritesVerifiedOutputsIndependentOfThreads) {
   // sampled from t = 0.2 every 100 steps to t = 0.4: 2000/100 + 1 samples
   EXPECT_EQ(one.readScalar("cg/samples"), 21.0);
 }
+
+TEST(SimulateStage, MalformedNumbersAndAMissingOutputFolderAreRefusedBeforeTheRun) {
+  const std::string config = writeConfig(tinyBin(), "tiny_numbers.json");
+  const std::string out = scratch() + "/numbers.h5";
+  std::string err;
+  EXPECT_EQ(run(kSimulate + " --config " + config + " --seed 1.5 --out " + out, &err), 2);
+  EXPECT_NE(err.find("--seed = '1.5' is not a whole integer"), std::string::npos) << err;
+  EXPECT_EQ(run(kSimulate + " --config " + config + " --seed 1 --threads 2x --out " + out, &err), 2);
+  EXPECT_NE(err.find("--threads = '2x'"), std::string::npos) << err;
+  EXPECT_EQ(run(kSimulate + " --config " + config + " --seed 1 --out " + scratch() + "/no/such/dir/run.h5", &err), 2);
+  EXPECT_NE(err.find("does not exist"), std::string::npos) << err;
+}
+
+TEST(SimulateStage, ASpinUpStopsSteadyAndMembersBranchFromItsState) {
+  // smoke's loose criterion (steady.window 5 is too long for this bin: use 0.5 s windows)
+  json j = smallBin(300, 20000, 0.2);
+  j["steady"]["window"] = 0.5;
+  j["steady"]["check_interval"] = 0.1;
+  j["run"]["timeseries_interval_steps"] = 200;
+  j["steady"]["max_drift_rate"] = 1.0;  // 100 % per unit time: steady at the first check
+  j["bin"]["outlet_width"] = 0.0;        // closed: no discharge to judge in so short a run
+  const std::string config = writeConfig(j, "spin.json");
+  const std::string dir = scratch();
+  std::string err;
+  ASSERT_EQ(run(kSimulate + " --quiet --until-steady --config " + config + " --seed 0 --out " + dir + "/spin.h5", &err), 0)
+      << err;
+  const io::Manifest spin = io::readVerifiedManifest(dir + "/spin.manifest.json");
+  const json& verdict = spin.extra.at("steadiness");
+  ASSERT_TRUE(verdict.at("steady").get<bool>()) << verdict.dump();
+  const double t_steady = verdict.at("steady_time").get<double>();
+  EXPECT_GE(t_steady, 0.5 - 1e-9);  // a whole window after the start at the earliest
+  EXPECT_LE(t_steady, 2.0);
+  io::H5Reader spin_file(dir + "/spin.h5");
+  EXPECT_EQ(spin_file.readScalar("cg/samples"), 0.0);  // a spin-up only watches
+  const double t_state = spin_file.readDoubles("state/x").empty() ? -1.0 : spin_file.readDoubles("flow/time").back();
+  EXPECT_GE(t_state, t_steady);
+  EXPECT_LT(spin_file.readDoubles("flow/time").back(), t_steady + 0.1);  // stopped at the next rebuild
+
+  // two members of the same state: run.steps and the sampling start count from it
+  json member = j;
+  member["run"]["steps"] = 3000;
+  member["run"]["sample_start_time"] = 0.1;
+  const std::string member_config = writeConfig(member, "member.json");
+  for (const char* seed : {"1", "2"})
+    ASSERT_EQ(run(kSimulate + " --quiet --config " + member_config + " --from " + dir + "/spin.manifest.json --seed " +
+                      seed + " --out " + dir + "/member" + seed + ".h5", &err), 0) << err;
+  const io::Manifest m1 = io::readVerifiedManifest(dir + "/member1.manifest.json");
+  const double origin = m1.extra.at("origin_time").get<double>();
+  EXPECT_GE(origin, t_steady);
+  EXPECT_NEAR(m1.extra.at("window")[0].get<double>(), origin + 0.1, 1e-6);
+  EXPECT_NEAR(m1.extra.at("window")[1].get<double>(), origin + 0.3, 1e-6);
+  EXPECT_TRUE(m1.extra.at("steadiness").at("spin_up_steady").get<bool>());
+  bool lists_spin_up = false;
+  for (const io::FileRecord& f : m1.inputs) lists_spin_up = lists_spin_up || f.path == dir + "/spin.h5";
+  EXPECT_TRUE(lists_spin_up);
+  // their own seeds perturb the state differently
+  io::H5Reader a(dir + "/member1.h5"), b(dir + "/member2.h5");
+  EXPECT_NE(a.readDoubles("final/velocity"), b.readDoubles("final/velocity"));
+
+  // a state of another system is refused, naming the block that differs
+  json other = member;
+  other["contact"]["friction"] = 0.5;
+  const std::string other_config = writeConfig(other, "other.json");
+  EXPECT_EQ(run(kSimulate + " --quiet --config " + other_config + " --from " + dir + "/spin.manifest.json --seed 1 --out " +
+                    dir + "/other.h5", &err), 1);
+  EXPECT_NE(err.find("\"contact\" block differs"), std::string::npos) << err;
+}

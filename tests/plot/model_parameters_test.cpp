@@ -32,6 +32,9 @@ plot::CaseParameters binCase(double outlet) {
   c.sample_start_time = 7.0;
   c.sample_interval_steps = 100;
   c.coarse_grain_width = 1.0;
+  c.steady_window = 20.0;
+  c.max_drift_rate = 2e-4;
+  c.steady_significance = 3.0;
   c.bin_width = 20.0;
   c.bin_thickness = 5.0;
   c.outlet_width = outlet;
@@ -76,6 +79,10 @@ TEST(ModelParameters, BinFamilyGivesOneValuePerSharedQuantityAndTheOutletList) {
   EXPECT_EQ(m.at("binSampleStartTime"), "7");
   EXPECT_EQ(m.at("binSampleIntervalSteps"), "100");
   EXPECT_EQ(m.at("binSampleInterval"), "0.01");    // n_s dt = 100 * 1e-4
+  EXPECT_EQ(m.at("binSampleWindow"), "8");         // steps dt - sample start = 15 - 7
+  EXPECT_EQ(m.at("binSteadyWindow"), "20");
+  EXPECT_EQ(m.at("binMaxDriftRate"), "2\\times10^{-4}");
+  EXPECT_EQ(m.at("binSteadySignificance"), "3");
   EXPECT_EQ(m.at("binCgWidth"), "1");
   EXPECT_EQ(m.at("binWidth"), "20");
   EXPECT_EQ(m.at("binThickness"), "5");

@@ -82,6 +82,7 @@ std::string writeFieldsCase(const fs::path& dir, bool dense_to_top = false) {
   manifest.stage = "coarse-grain";
   manifest.config = {{"system", "bin"}, {"outlet_width", 8}};
   manifest.outputs = {io::recordFile(fields)};
+  manifest.extra["steady"] = true;
   const std::string manifest_path = (dir / "fields.manifest.json").string();
   io::writeManifest(manifest_path, manifest);
   return manifest_path;

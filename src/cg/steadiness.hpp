@@ -1,0 +1,85 @@
+// Steadiness, measured (DESIGN Sec. 4; issue 20): is a diagnostic's trend over a
+// window distinguishable from a drift below a stated limit?
+//
+// The trend is the least-squares slope through K batch means of the window (batch
+// means make the error honest for correlation times shorter than a batch), relative
+// to the window mean: rate = slope / mean, per unit time. Its standard error comes
+// from the scatter of the batch means about the line (K - 2 degrees of freedom).
+// A series is steady when |rate| <= max_rate + k se: its drift is no larger than the
+// limit beyond k standard errors. The limit, k and the window are stated in the
+// config (steady block) and recorded with every verdict.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "cg/run_sampler.hpp"
+#include "dem/simulation_config.hpp"
+
+namespace cg {
+
+struct DriftEstimate {
+  double rate = 0.0;            // relative change per unit time, slope / mean
+  double standard_error = 0.0;  // of rate
+  double mean = 0.0;            // over the window
+  std::size_t samples = 0;      // records in the window
+};
+
+// Throws std::invalid_argument when the window holds fewer than 2 records per batch
+// or `batches` < 3, or the mean is zero.
+DriftEstimate measureDrift(const std::vector<double>& time, const std::vector<double>& values, double t_start,
+                           double t_end, std::size_t batches = 10);
+
+// Integrated autocorrelation time of the series about its least-squares line over
+// the window: dt (1/2 + sum_k rho_k), summed until rho_k first drops below zero.
+double correlationTime(const std::vector<double>& time, const std::vector<double>& values, double t_start,
+                       double t_end);
+
+bool isSteady(const DriftEstimate& drift, const dem::SteadyConfig& criterion);
+
+struct SeriesVerdict {
+  std::string name;  // kinetic_energy, mean_speed, discharge_rate
+  DriftEstimate drift;
+  double correlation_time = 0.0;
+  bool steady = false;
+  std::string undetermined;  // why no drift could be measured (then not steady)
+};
+
+struct RunVerdict {
+  double t_start = 0.0, t_end = 0.0;
+  std::vector<SeriesVerdict> series;
+  bool steady = false;  // every series steady
+};
+
+// The kinetic energy and mean speed over [t_start, t_end] and, with
+// `with_discharge`, the discharge rate (the discharged mass differenced between
+// consecutive records). A window too short to measure a drift is not steady, and
+// the series' `undetermined` says why.
+RunVerdict assessSteadiness(const TimeSeries& series, double t_start, double t_end,
+                            const dem::SteadyConfig& criterion, bool with_discharge);
+
+// The stop rule of a spin-up: every steady.check_interval the trailing window is
+// judged, the first time two windows after `origin_time`: the start-up transient (a
+// fill falling and collapsing) is never inside a judged window, whose residual
+// scatter it would inflate into a lenient standard error.
+class SpinUpMonitor {
+ public:
+  SpinUpMonitor(const dem::SteadyConfig& criterion, bool with_discharge, double origin_time);
+  // Judges the trailing window when a check is due; true once it is steady.
+  bool check(const TimeSeries& series, double now);
+  bool steady() const { return steady_time_ >= 0.0; }
+  double steadyTime() const { return steady_time_; }  // -1 while not steady
+  // The last verdict (empty series before the first check).
+  const RunVerdict& lastVerdict() const { return last_; }
+  // The trailing-window verdict at `now`, whether a check is due or not.
+  RunVerdict judge(const TimeSeries& series, double now) const;
+
+ private:
+  dem::SteadyConfig criterion_;
+  bool with_discharge_;
+  double origin_time_, next_check_;
+  double steady_time_ = -1.0;
+  RunVerdict last_;
+};
+
+}  // namespace cg

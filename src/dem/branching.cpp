@@ -1,0 +1,17 @@
+#include "dem/branching.hpp"
+
+#include "dem/random.hpp"
+
+namespace dem {
+
+void perturbVelocities(Particles& p, const std::vector<std::uint8_t>& active, std::uint64_t seed, double noise) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i] || (i < active.size() && !active[i])) continue;
+    CounterRng rng(seed, Stream::Branch, static_cast<std::uint64_t>(p.id[i]));
+    p.vx[i] += noise * rng.normal();
+    p.vy[i] += noise * rng.normal();
+    p.vz[i] += noise * rng.normal();
+  }
+}
+
+}  // namespace dem

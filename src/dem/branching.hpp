@@ -1,0 +1,17 @@
+// Members branched from one steady state (issue 20): each adds its own small
+// Gaussian noise to the velocities, keyed by (seed, particle id), so that the chaos
+// of the collisions makes the members' microstates independent within a few
+// collision times while their mean flow starts steady.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace dem {
+
+// v += noise * N(0, 1) per component, for every active mobile particle.
+void perturbVelocities(Particles& particles, const std::vector<std::uint8_t>& active, std::uint64_t seed,
+                       double noise);
+
+}  // namespace dem

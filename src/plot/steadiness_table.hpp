@@ -1,0 +1,29 @@
+// The report's steadiness table (issue 20): per case, when its spin-up became steady
+// (or that it never did within its cap), how many members are steady over their own
+// sampling windows, and their largest drifts; a case is steady when its spin-up and
+// every member are.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace plot {
+
+struct CaseSteadiness {
+  std::string name;                 // bin_D8, incline_A22.5
+  bool branched = false;            // members branched from a spin-up (PROTOCOL=steady)
+  bool spin_up_steady = false;
+  double spin_up_steady_time = -1;  // when the spin-up became steady
+  double spin_up_end_time = -1;     // where its state was taken (the cap if never steady)
+  std::size_t members = 0, steady_members = 0;
+  double max_kinetic_energy_drift = 0, max_mean_speed_drift = 0;  // |drift| over a member's window
+  double window_start = 0, window_end = 0;                        // of the first member
+  bool steady() const { return (!branched || spin_up_steady) && members > 0 && steady_members == members; }
+};
+
+std::string steadinessText(const std::vector<CaseSteadiness>& cases);
+std::string steadinessLatex(const std::vector<CaseSteadiness>& cases);
+// One line per case for the figure of the approach to steady flow:
+// index name steady spin_up_steady_time spin_up_end_time window_start window_end.
+std::string steadinessWindows(const std::vector<CaseSteadiness>& cases);
+
+}  // namespace plot

@@ -1,0 +1,125 @@
+// steadiness-report: fields manifests -> the steadiness table (text and LaTeX), the
+// windows of each case and the time series of its approach from rest (issue 20).
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/cli.hpp"
+#include "io/h5_file.hpp"
+#include "io/manifest.hpp"
+#include "io/run_file.hpp"
+#include "plot/steadiness_table.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+const char* kUsage = R"(steadiness-report: how steady each case is, from its manifests.
+
+usage: steadiness-report FIELDS.manifest.json... --text T.txt --latex T.tex --windows W.dat --series S.dat
+
+Per case (a coarse-grain manifest): when its spin-up became steady, or that it did not
+within its cap (the spin-up's manifest, extra.steadiness); how many of its members are
+steady over their own sampling windows and their largest kinetic-energy and mean-speed
+drifts (simulate's verdicts, carried by coarse-grain). A case is steady when its spin-up
+and every member are. --series writes, per case (one gnuplot index each, in the order
+given), t, kinetic energy per particle and mean speed from rest: the spin-up's series,
+or the first member's when the members started from rest (PROTOCOL=literal);
+--windows writes each case's spin-up time and sampling window.)";
+
+std::string caseName(const std::string& path) {
+  std::string name = std::filesystem::path(path).filename().string();
+  const std::string suffix = ".manifest.json";
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    name.resize(name.size() - suffix.size());
+  return name;
+}
+
+std::string manifestBeside(const std::string& h5) {
+  return (std::filesystem::path(h5).parent_path() / std::filesystem::path(h5).stem()).string() + ".manifest.json";
+}
+
+double largestMagnitude(const std::vector<double>& v) {
+  double worst = 0.0;
+  for (double d : v) worst = std::isnan(d) || std::isnan(worst) ? std::nan("") : std::max(worst, std::fabs(d));
+  return worst;
+}
+
+struct Case {
+  plot::CaseSteadiness steadiness;
+  std::string series_run;  // the run file whose series starts from rest
+};
+
+Case readCase(const std::string& fields_manifest_path) {
+  const io::Manifest fields = io::readVerifiedManifest(fields_manifest_path);
+  const io::H5Reader file(io::outputEndingIn(fields, ".h5", fields_manifest_path));
+  Case c;
+  plot::CaseSteadiness& s = c.steadiness;
+  s.name = caseName(fields_manifest_path);
+  const std::vector<double> steady_runs = file.readDoubles("flow/steady_runs");
+  s.members = steady_runs.size();
+  for (double v : steady_runs) s.steady_members += v > 0.5 ? 1 : 0;
+  s.max_kinetic_energy_drift = largestMagnitude(file.readDoubles("flow/kinetic_energy_drift_runs"));
+  s.max_mean_speed_drift = largestMagnitude(file.readDoubles("flow/mean_speed_drift_runs"));
+  const json runs = json::parse(file.readString("runs"));
+  const io::Manifest first = io::readVerifiedManifest(manifestBeside(runs.at(0).get<std::string>()));
+  s.window_start = first.extra.at("window")[0].get<double>();
+  s.window_end = first.extra.at("window")[1].get<double>();
+  c.series_run = runs.at(0).get<std::string>();
+  const json& spin_ups = fields.extra.at("spin_ups");
+  if (spin_ups.size() > 1)
+    throw std::runtime_error(fields_manifest_path + ": members of " + std::to_string(spin_ups.size()) +
+                             " spin-ups in one case");
+  if (spin_ups.size() == 1) {
+    const std::string run = spin_ups[0].get<std::string>();
+    const io::Manifest spin = io::readVerifiedManifest(manifestBeside(run));
+    const json& v = spin.extra.at("steadiness");
+    s.branched = true;
+    s.spin_up_steady = v.at("steady").get<bool>();
+    s.spin_up_steady_time = v.at("steady_time").is_number() ? v["steady_time"].get<double>() : -1.0;
+    s.spin_up_end_time = first.extra.at("origin_time").get<double>();
+    c.series_run = run;
+  }
+  return c;
+}
+
+std::string seriesBlocks(const std::vector<Case>& cases) {
+  std::ostringstream s;
+  s << std::setprecision(8);
+  for (const Case& c : cases) {
+    const io::H5Reader run(c.series_run);
+    const cg::TimeSeries t = io::readTimeSeries(run);
+    const double mobile = json::parse(run.readString("config")).at("particles").at("count").get<double>();
+    s << "# " << c.steadiness.name << " (" << c.series_run << "): t kinetic_energy_per_particle mean_speed\n";
+    for (std::size_t k = 0; k < t.time.size(); ++k)
+      s << t.time[k] << " " << t.kinetic_energy[k] / mobile << " " << t.mean_speed[k] << "\n";
+    s << "\n\n";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  io::CommandLine cli(argc, argv, kUsage, {"--text", "--latex", "--windows", "--series"});
+  try {
+    if (cli.positional().empty()) cli.fail("give at least one fields manifest");
+    std::vector<Case> cases;
+    std::vector<plot::CaseSteadiness> rows;
+    for (const std::string& path : cli.positional()) {
+      cases.push_back(readCase(path));
+      rows.push_back(cases.back().steadiness);
+    }
+    io::writeTextAtomically(cli.get("--text"), plot::steadinessText(rows));
+    io::writeTextAtomically(cli.get("--latex"), plot::steadinessLatex(rows));
+    io::writeTextAtomically(cli.get("--windows"), plot::steadinessWindows(rows));
+    io::writeTextAtomically(cli.get("--series"), seriesBlocks(cases));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

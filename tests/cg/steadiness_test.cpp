@@ -1,0 +1,144 @@
+// The steadiness criterion (cg/steadiness.hpp) on series whose drift is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "cg/steadiness.hpp"
+
+namespace {
+
+// Records every dt over [0, t_end] of f(t) + AR(1) noise of standard deviation sigma
+// and correlation time tau (tau = 0: white).
+struct Series {
+  std::vector<double> t, y;
+};
+template <typename F>
+Series sampled(F f, double t_end, double dt, double sigma, double tau, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  const double rho = tau > 0.0 ? std::exp(-dt / tau) : 0.0;
+  Series s;
+  double e = sigma * normal(rng);
+  for (double t = 0.0; t <= t_end + 1e-9; t += dt) {
+    s.t.push_back(t);
+    s.y.push_back(f(t) + e);
+    e = rho * e + sigma * std::sqrt(1.0 - rho * rho) * normal(rng);
+  }
+  return s;
+}
+
+dem::SteadyConfig criterion(double max_rate) {
+  dem::SteadyConfig c;
+  c.window = 50.0;
+  c.max_drift_rate = max_rate;
+  c.significance = 3.0;
+  c.check_interval = 5.0;
+  return c;
+}
+
+}  // namespace
+
+TEST(Steadiness, AConstantWithNoiseIsSteadyAndItsRateIsNearZero) {
+  std::mt19937_64 rng(1);
+  const Series s = sampled([](double) { return 10.0; }, 100.0, 0.1, 0.5, 0.0, rng);
+  const cg::DriftEstimate d = cg::measureDrift(s.t, s.y, 0.0, 100.0);
+  EXPECT_NEAR(d.mean, 10.0, 0.05);
+  // white noise 0.5 on 1001 records: the slope's error is ~ 0.5 / sqrt(1001 * 100^2 / 12) / 10
+  EXPECT_LT(std::fabs(d.rate), 4.0 * d.standard_error);
+  EXPECT_LT(d.standard_error, 2e-4);
+  EXPECT_TRUE(cg::isSteady(d, criterion(2e-4)));
+}
+
+TEST(Steadiness, ARampIsNotSteadyAndItsRateIsRecovered) {
+  std::mt19937_64 rng(2);
+  // y = 10 + 0.1 t: rate = 0.1 / mean, mean over [0, 100] = 15
+  const Series s = sampled([](double t) { return 10.0 + 0.1 * t; }, 100.0, 0.1, 0.5, 0.0, rng);
+  const cg::DriftEstimate d = cg::measureDrift(s.t, s.y, 0.0, 100.0);
+  EXPECT_NEAR(d.rate, 0.1 / 15.0, 0.03 * 0.1 / 15.0);
+  EXPECT_FALSE(cg::isSteady(d, criterion(2e-4)));
+  // a limit above the drift accepts it
+  EXPECT_TRUE(cg::isSteady(d, criterion(1e-2)));
+}
+
+TEST(Steadiness, TheStandardErrorCoversTheTruthForCorrelatedNoise) {
+  // AR(1) noise with a correlation time of 1 (10 records) and no drift: with 10 batch
+  // means and 8 dof, |rate| < se about 65 % of the time (Student t, 8 dof).
+  std::mt19937_64 rng(3);
+  int covered = 0;
+  const int draws = 400;
+  for (int k = 0; k < draws; ++k) {
+    const Series s = sampled([](double) { return 5.0; }, 100.0, 0.1, 0.5, 1.0, rng);
+    const cg::DriftEstimate d = cg::measureDrift(s.t, s.y, 0.0, 100.0);
+    if (std::fabs(d.rate) < d.standard_error) ++covered;
+  }
+  const double fraction = static_cast<double>(covered) / draws;
+  EXPECT_GT(fraction, 0.57);
+  EXPECT_LT(fraction, 0.73);
+}
+
+TEST(Steadiness, TheCorrelationTimeOfAnAR1SeriesIsRecovered) {
+  std::mt19937_64 rng(4);
+  const Series s = sampled([](double) { return 1.0; }, 2000.0, 0.1, 0.1, 2.0, rng);
+  EXPECT_NEAR(cg::correlationTime(s.t, s.y, 0.0, 2000.0), 2.0, 0.4);
+}
+
+TEST(Steadiness, ADischargeAtAConstantRateIsSteadyWithThatMean) {
+  cg::TimeSeries s;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  double mass = 0.0;
+  for (int k = 0; k <= 500; ++k) {
+    s.time.push_back(0.1 * k);
+    s.kinetic_energy.push_back(100.0 + normal(rng));
+    s.mean_speed.push_back(1.0 + 0.01 * normal(rng));
+    s.discharged_mass.push_back(mass);
+    mass += 0.1 * 50.0 + 0.5 * normal(rng);  // 50 per unit time
+  }
+  const cg::RunVerdict v = cg::assessSteadiness(s, 10.0, 50.0, criterion(2e-4), true);
+  ASSERT_EQ(v.series.size(), 3u);
+  EXPECT_EQ(v.series[2].name, "discharge_rate");
+  EXPECT_NEAR(v.series[2].drift.mean, 50.0, 0.5);
+  EXPECT_TRUE(v.steady);
+  // a window with too few records cannot be judged: not steady, and it says why
+  const cg::RunVerdict short_window = cg::assessSteadiness(s, 10.0, 10.5, criterion(2e-4), true);
+  EXPECT_FALSE(short_window.steady);
+  EXPECT_FALSE(short_window.series[0].undetermined.empty());
+}
+
+TEST(Steadiness, AStartUpTransientIsNeverJudged) {
+  // a fill that falls and collapses (a smooth rise and fall over t < 20), then a plateau:
+  // the windows judged start two windows (2 x 50) after the start at the earliest
+  cg::TimeSeries s;
+  cg::SpinUpMonitor monitor(criterion(2e-4), false, 0.0);
+  double stopped = -1.0;
+  for (int k = 0; k <= 3000 && stopped < 0.0; ++k) {
+    const double t = 0.1 * k;
+    const double v = 1.0 + (t < 20.0 ? 5.0 * std::sin(M_PI * t / 20.0) : 0.0);
+    s.time.push_back(t);
+    s.kinetic_energy.push_back(v);
+    s.mean_speed.push_back(v);
+    if (monitor.check(s, t)) stopped = t;
+  }
+  EXPECT_GE(stopped, 100.0 - 1e-9);
+  EXPECT_GE(monitor.lastVerdict().t_start, 20.0);
+}
+
+TEST(Steadiness, ASpinUpStopsWhenTheApproachIsBelowTheLimit) {
+  // y = 1 - exp(-t/20): over a trailing window of 50 the relative rate is about
+  // exp(-(t - 25)/20)/20, which falls below 1e-3 near t = 103; checks every 5.
+  cg::TimeSeries s;
+  cg::SpinUpMonitor monitor(criterion(1e-3), false, 0.0);
+  double stopped = -1.0;
+  for (int k = 0; k <= 3000 && stopped < 0.0; ++k) {
+    const double t = 0.1 * k;
+    s.time.push_back(t);
+    s.kinetic_energy.push_back(1.0 - std::exp(-t / 20.0));
+    s.mean_speed.push_back(1.0 - std::exp(-t / 20.0));
+    if (monitor.check(s, t)) stopped = t;
+  }
+  ASSERT_TRUE(monitor.steady());
+  EXPECT_EQ(monitor.steadyTime(), stopped);
+  EXPECT_GT(stopped, 95.0);
+  EXPECT_LT(stopped, 130.0);
+  EXPECT_TRUE(monitor.lastVerdict().steady);
+}
