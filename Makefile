@@ -16,6 +16,10 @@ LAUNCH ?=
 THREADS ?= 1
 NPROC := $(shell nproc 2>/dev/null || echo 2)
 MAKEFLAGS += --no-builtin-rules
+# Every core by itself (one ensemble member per core); an explicit -j N wins.
+ifeq ($(filter -j%,$(MAKEFLAGS)),)
+MAKEFLAGS += -j$(NPROC)
+endif
 .SUFFIXES:
 .DELETE_ON_ERROR:
 .SECONDARY:

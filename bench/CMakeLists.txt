@@ -8,3 +8,8 @@ add_executable(lammps-input lammps_input.cpp steady_state_cache.cpp)
 target_link_libraries(lammps-input PRIVATE gr_io gr_dem gr_cg)
 target_compile_definitions(lammps-input PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(lammps-input PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The fits' error models on synthetic data (issue 21): prints bias and coverage per scheme.
+add_executable(weighting-study weighting_study.cpp)
+target_link_libraries(weighting-study PRIVATE gr_fit)
+set_target_properties(weighting-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -128,8 +128,10 @@ VERIFY_TABLE := $(TABLES)/verify.tex
 $(VERIFY) $(VERIFY_TABLE) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(TABLES)
 	$(PLOT_DATA) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
+# the gate for completeness: every claim has a reproduced number (deviations stay listed)
 verify: $(VERIFY)
 	@cat $(VERIFY)
+	@if grep -q "MISSING" $(VERIFY); then echo "verify: claims without a reproduced number (MISSING above)" >&2; exit 1; fi
 
 # ---------------------------------------------------------------- Table 1
 TABLE1 := $(TABLES)/phi_fit_parameters.tex $(TABLES)/phi_fit_parameters.txt
@@ -205,6 +207,10 @@ $(CONTINUUM_FIGURE): $(CONTINUUM_PLOTS) $(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat
 STEADINESS_FIGURE := $(FIGURES)/steady_state_approach.pdf $(FIGURES)/steady_state_approach.png
 $(STEADINESS_FIGURE): $(STEADINESS_PLOTS)
 FIGURE_FILES += $(STEADINESS_FIGURE)
+# Not one of the paper's figures: the residuals of every fit (issue 21).
+RESIDUALS_FIGURE := $(FIGURES)/fit_residuals.pdf $(FIGURES)/fit_residuals.png
+$(RESIDUALS_FIGURE): $(FITS) $(FIT_VALUES)
+FIGURE_FILES += $(RESIDUALS_FIGURE)
 fig-continuum: $(CONTINUUM_FIGURE)
 FIGURE_FILES += $(CONTINUUM_FIGURE)
 .PHONY: fig-continuum

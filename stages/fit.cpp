@@ -278,6 +278,29 @@ std::string formatTable(const std::string& header, const std::vector<std::vector
   return text.str();
 }
 
+// chi2/dof against its limit, the runs test and the residuals by case (issue 21).
+json goodnessToJson(const fit::FitOutcome& f) {
+  if (!f.goodness) return nullptr;
+  const fit::GoodnessOfFit& g = *f.goodness;
+  json cases = json::array();
+  for (const fit::CaseResiduals& c : g.by_case) {
+    double control = std::nan("");
+    for (std::size_t k = 0; k < f.points_used.size(); ++k)
+      if (f.points_used[k].group == c.group) control = f.points_control[k];
+    cases.push_back({{"case", finiteOrNull(control)}, {"n", c.n}, {"mean_z", c.mean_z}, {"rms_z", c.rms_z}});
+  }
+  return {{"verdict", g.verdict},
+          {"good", g.good()},
+          {"reduced_chi2", g.reduced_chi2},
+          {"reduced_chi2_limit", g.reduced_chi2_limit},
+          {"runs", g.runs},
+          {"runs_expected_z", g.runs_z},
+          {"positive", g.positive},
+          {"negative", g.negative},
+          {"by_case", cases},
+          {"rule", "good when chi2/dof <= 1 + 3 sqrt(2/dof) and the runs test z >= -3 (residual signs ordered by x)"}};
+}
+
 json fitToJson(const fit::FitOutcome& f) {
   const fit::FitResult& r = f.result;
   const bool has_parameters = r.status != fit::FitStatus::kFailed;
@@ -287,9 +310,12 @@ json fitToJson(const fit::FitOutcome& f) {
     for (std::size_t k = 0; k < r.parameters.size(); ++k) {
       const fit::BoundState bound =
           k < r.bound_state.size() ? r.bound_state[k] : fit::BoundState::kFree;
+      const double jackknife = k < f.case_jackknife_se.size() ? f.case_jackknife_se[k] : std::nan("");
       params[r.parameter_names[k]] = {
           {"value", r.parameters[k]},
-          {"se", has_covariance ? finiteOrNull(r.standard_errors[k]) : json(nullptr)},
+          {"se", has_covariance ? finiteOrNull(f.reportedError(k)) : json(nullptr)},
+          {"se_within", has_covariance ? finiteOrNull(r.standard_errors[k]) : json(nullptr)},
+          {"se_case_jackknife", finiteOrNull(jackknife)},
           {"se_unscaled", has_covariance ? finiteOrNull(r.standard_errors_unscaled[k]) : json(nullptr)},
           {"at_bound", bound == fit::BoundState::kAtLower   ? json("lower")
                        : bound == fit::BoundState::kAtUpper ? json("upper")
@@ -332,6 +358,9 @@ json fitToJson(const fit::FitOutcome& f) {
           {"fixed_params_source", fixed_source},
           {"covariance", covariance},
           {"se_scaled_by_reduced_chi2", r.errors_scaled},
+          {"se_rule", "se: the larger of se_within (1/se^2 weights, scaled by chi2/dof when "
+                      "se_scaled_by_reduced_chi2) and se_case_jackknife (delete one case, >= 3 cases); "
+                      "the covariance is the within-fit one (bench/weighting-study)"},
           {"n_used", f.filter_report.n_kept},
           {"n_input", f.filter_report.n_input},
           {"n_excluded",
@@ -347,6 +376,7 @@ json fitToJson(const fit::FitOutcome& f) {
           {"chi2", has_parameters ? json(r.chi2) : json(nullptr)},
           {"dof", r.dof},
           {"reduced_chi2", has_parameters ? finiteOrNull(r.reduced_chi2) : json(nullptr)},
+          {"goodness", goodnessToJson(f)},
           {"solver", solver}};
 }
 
@@ -416,6 +446,7 @@ int main(int argc, char** argv) {
     std::size_t n_failed = 0, n_no_covariance = 0;
     json status_lists = {{"ok", json::array()}, {"ok_at_bound", json::array()},
                          {"ok_no_covariance", json::array()}, {"failed", json::array()}};
+    json goodness_lists = {{"good", json::array()}, {"poor", json::array()}};
     for (const fit::FitOutcome& f : set.fits) {
       status_lists[fit::toString(f.result.status)].push_back(f.name);
       if (f.failed()) {
@@ -428,6 +459,10 @@ int main(int argc, char** argv) {
       } else if (f.result.status == fit::FitStatus::kOkAtBound) {
         std::cerr << "warning: fit '" << f.name << "': " << f.result.status_reason << "\n";
       }
+      if (f.goodness) {
+        goodness_lists[f.goodness->good() ? "good" : "poor"].push_back(f.name);
+        if (!f.goodness->good()) std::cerr << "warning: fit '" << f.name << "' is " << f.goodness->verdict << "\n";
+      }
       json entry = fitToJson(f);
       std::vector<std::vector<double>> points;
       for (std::size_t k = 0; k < f.points_used.size(); ++k) {
@@ -439,6 +474,14 @@ int main(int argc, char** argv) {
       writeText(points_file, formatTable("# " + f.x_quantity + " " + f.y_quantity + " se case", points));
       writeText(curve_file, formatTable("# " + f.x_quantity + " " + f.y_quantity + " case  (" +
                                             f.formula + ")", curveRows(f.curve)));
+      if (!f.residuals_z.empty()) {
+        std::vector<std::vector<double>> residuals;
+        for (std::size_t k = 0; k < f.points_used.size(); ++k)
+          residuals.push_back({f.points_used[k].x, f.residuals_z[k], f.points_control[k]});
+        const std::string residuals_file = stem + "_" + f.name + "_residuals.dat";
+        writeText(residuals_file, formatTable("# " + f.x_quantity + " (y - f)/se case", residuals));
+        entry["residuals_file"] = residuals_file;
+      }
       entry["points_file"] = points_file;
       entry["curve_file"] = curve_file;
       fits[f.name] = entry;
@@ -463,6 +506,7 @@ int main(int argc, char** argv) {
     const json result = {{"family", fit::toString(family)}, {"inputs", inputs},
                          {"excluded_unsteady", excluded_unsteady},
                          {"settings", settings_json}, {"fit_status", status_lists},
+                         {"fit_goodness", goodness_lists},
                          {"fits", fits}, {"derived", derived}};
     writeText(out, result.dump(2) + "\n");
 
@@ -471,7 +515,8 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     manifest.extra = {{"fits", set.fits.size()}, {"fits_failed", n_failed},
                       {"fits_without_covariance", n_no_covariance}, {"cases", cases.size()},
-                      {"excluded_unsteady", excluded_unsteady}};
+                      {"excluded_unsteady", excluded_unsteady},
+                      {"fits_poor", goodness_lists["poor"].size()}};
     io::writeManifest(stem + ".manifest.json", manifest);
     if (n_failed > 0 && cli.has("--strict")) {
       std::cerr << "error: " << n_failed << " of " << set.fits.size()

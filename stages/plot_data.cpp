@@ -546,8 +546,12 @@ plot::ReproducedNumber fitParameter(const json& fits, const std::string& fit, co
   };
   const json entry = child(child(child(child(fits, "fits"), fit), "params"), param);
   const json bound = child(entry, "at_bound");
+  const json goodness = child(child(child(fits, "fits"), fit), "goodness");
+  const json good = child(goodness, "good");
+  const std::string quality =
+      good.is_boolean() && !good.get<bool>() ? child(goodness, "verdict").get<std::string>() : std::string();
   return {numberOrNaN(child(entry, "value")), numberOrNaN(child(entry, "se")), kNaN, kNaN,
-          bound.is_string() ? bound.get<std::string>() : std::string()};
+          bound.is_string() ? bound.get<std::string>() : std::string(), quality};
 }
 
 // Every reproduced number that data/published.json can name ("source" of a claim).
@@ -696,9 +700,11 @@ std::string toleranceText(const plot::PublishedClaim& c) {
   return t.empty() ? "0" : t;
 }
 
+// A number from a poor fit (issue 21) says so beside pass or deviation.
 std::string statusText(const Comparison& c) {
   if (!c.verdict.available) return "MISSING";
-  return c.verdict.passed ? "pass" : "DEVIATION";
+  const std::string poor = c.reproduced.fit_quality.empty() ? "" : " (poor fit)";
+  return (c.verdict.passed ? "pass" : "DEVIATION") + poor;
 }
 
 std::string latexEscape(const std::string& s) {
@@ -759,28 +765,32 @@ int verify(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       std::string("plot-data verify --out VERIFY.txt --latex TABLE.tex [options]\n"
                   "Compares every claim of published.json with the reproduced number it names and\n"
-                  "writes a pass/deviation table (printed too). A deviation is listed, never hidden:\n"
-                  "the exit status is 0 unless an input is missing or unreadable (then 1).\n") + kNumbersOptions,
+                  "writes a pass/deviation table (printed too). A deviation is listed, never hidden; a\n"
+                  "number from a fit whose goodness verdict is poor is marked (poor fit); a claim without a\n"
+                  "reproduced number is MISSING (`make verify` fails on one). The exit status is 1 when\n"
+                  "an input is missing or unreadable.\n") + kNumbersOptions,
       [] { auto s = kNumbersValued; s.insert("--out"); s.insert("--latex"); return s; }());
   const Inputs in = readInputs(cli);
   const std::vector<Comparison> rows = compareAll(in);
   std::ostringstream text, tex;
-  std::size_t passed = 0;
+  std::size_t passed = 0, missing = 0, poor = 0;
   text << "# verify (" << in.profile << " profile): reproduced vs published (Bhateja & Khakhar)\n";
   text << std::left << std::setw(34) << "# claim" << std::setw(16) << "published" << std::setw(28) << "reproduced"
        << std::setw(14) << "tolerance" << "status\n";
   tex << "\\begin{tabular}{llllll}\n\\toprule\nClaim & Published & Reproduced & Tolerance & Status & Source \\\\\n\\midrule\n";
   for (const Comparison& c : rows) {
     passed += c.verdict.passed ? 1 : 0;
+    missing += c.verdict.available ? 0 : 1;
+    poor += c.reproduced.fit_quality.empty() ? 0 : 1;
     text << std::left << std::setw(34) << c.claim.name << std::setw(16) << publishedText(c.claim.claim) << std::setw(28)
          << reproducedText(c) << std::setw(14) << toleranceText(c.claim.claim) << statusText(c) << "\n";
     tex << latexEscape(c.claim.description) << " & " << latexEscape(publishedText(c.claim.claim)) << " & "
         << replaceAll(latexEscape(reproducedText(c)), "+-", "$\\pm$") << " & " << latexEscape(toleranceText(c.claim.claim))
-        << " & " << (c.verdict.passed ? "pass" : "\\textbf{" + statusText(c) + "}") << " & "
+        << " & " << (c.verdict.passed && c.reproduced.fit_quality.empty() ? "pass" : "\\textbf{" + statusText(c) + "}") << " & "
         << latexEscape(c.claim.cite) << " \\\\\n";
   }
   text << "# " << passed << " of " << rows.size() << " claims within tolerance; " << rows.size() - passed
-       << " deviations listed above\n";
+       << " deviations listed above (" << missing << " missing); " << poor << " from fits that fit poorly\n";
   tex << "\\bottomrule\n\\end{tabular}\n";
   io::writeTextAtomically(cli.get("--out"), text.str());
   io::writeTextAtomically(cli.get("--latex"), tex.str());
@@ -861,6 +871,16 @@ int macros(int argc, char** argv) {
     const json all = at(fits, "fits");
     if (!all.is_object()) continue;
     for (const auto& [name, fit] : all.items()) {
+      // how well it fits (issue 21), for the figure keys and the captions
+      const json reduced = at(fit, "goodness.reduced_chi2"), good = at(fit, "goodness.good");
+      const std::string fit_var = gnuplotVariable(family + "." + name);
+      gp << fit_var << "_chi2dof = " << (reduced.is_number() ? fmt(reduced.get<double>()) : "NaN") << "\n"
+         << fit_var << "_poor = " << (good.is_boolean() && !good.get<bool>() ? 1 : 0) << "\n";
+      command(macroName("rep", family + "." + name + ".chiTwoDof"),
+              reduced.is_number() ? significant(reduced.get<double>(), 3) : "n/a");
+      command(macroName("rep", family + "." + name + ".verdict"),
+              at(fit, "goodness.verdict").is_string() ? latexEscape(at(fit, "goodness.verdict").get<std::string>())
+                                                      : "not assessed");
       const json used = at(fit, "n_used");
       command(macroName("rep", family + "." + name + ".nUsed"), used.is_number() ? used.dump() : "n/a");
       // the fit's range and filter as the fit stage applied them, for the captions

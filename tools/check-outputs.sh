@@ -17,7 +17,7 @@ fail() { echo "FAILED  $*"; problems=$((problems + 1)); }
 figures="snapshots bin_flow_maps eps_map_and_distribution alpha_distribution_and_map
   shear_stress_symmetry flow_type_streamlines mu_of_I incline_number_density inverse_eta_bar_of_I
   u_bar2_of_I inverse_eta_hat_of_I incline_velocity_profiles phi_of_I normal_stress_differences
-  scaled_pressure_and_fluctuation inverse_Phat_of_I steady_state_approach"
+  scaled_pressure_and_fluctuation inverse_Phat_of_I steady_state_approach fit_residuals"
 expected=""
 for f in $figures; do expected="$expected figures/$f.pdf figures/$f.png"; done
 expected="$expected tables/phi_fit_parameters.tex tables/phi_fit_parameters.txt tables/verify.tex

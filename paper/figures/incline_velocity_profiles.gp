@@ -16,4 +16,4 @@ plot for [i=1:words(ANGLES)] points using ($4 == word(ANGLES,i)+0 ? $2 : NaN):1:
      for [i=1:words(ANGLES)] curve using ($3 == word(ANGLES,i)+0 ? $2 : NaN):1 with lines lc rgb case_colour(i) \
        title (i == 1 ? sprintf("fit: m = %.3f (held), n = %.3f", fv("incline_profile_joint_m"), fv("incline_profile_joint_n")) \
               .(fv("incline_profile_joint_n_at_bound") == 1 ? on_bound("incline_profile_joint_n") \
-                : sprintf(" {/Symbol \261} %.3f", fv("incline_profile_joint_n_se"))) : "")
+                : sprintf(" {/Symbol \261} %.3f", fv("incline_profile_joint_n_se"))).fit_quality("incline_profile_joint") : "")

@@ -5,7 +5,7 @@ load 'paper/figures/style.gp'
 set multiplot layout 1,2
 set xlabel "I"; set ylabel "1/{/Symbol h}bar"
 set key top left font ",8"
-law_key(f) = sprintf("%s: a = %.3f, b = %.3f", f, fv(f."_eta_bar_a"), fv(f."_eta_bar_b"))
+law_key(f) = sprintf("%s: a = %.3f, b = %.3f", f, fv(f."_eta_bar_a"), fv(f."_eta_bar_b")).fit_quality(f."_eta_bar")
 do for [panel=1:2] {
   if (panel == 2) { set logscale xy; set title "(b)" } else { set title "(a)" }
   plot for [i=1:words(OUTLETS)] P."/roi_eta_bar_bin.dat" using 1:($5 == word(OUTLETS,i)+0 ? 1/$3 : NaN):($4/$3**2) \

@@ -5,7 +5,7 @@ load 'paper/figures/style.gp'
 set multiplot layout 1,2
 set xlabel "I"; set ylabel "1/{/Symbol h}hat"
 set key top left font ",8"
-law_key(f) = sprintf("%s: m = %.3f, n = %.3f", f, fv(f."_eta_hat_m"), fv(f."_eta_hat_n"))
+law_key(f) = sprintf("%s: m = %.3f, n = %.3f", f, fv(f."_eta_hat_m"), fv(f."_eta_hat_n")).fit_quality(f."_eta_hat")
 do for [panel=1:2] {
   if (panel == 2) { set logscale xy; set title "(b)" } else { set title "(a)" }
   plot for [i=1:words(OUTLETS)] P."/roi_eta_hat_bin.dat" using 1:($5 == word(OUTLETS,i)+0 ? 1/$3 : NaN):($4/$3**2) \

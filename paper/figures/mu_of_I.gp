@@ -8,7 +8,7 @@ set key bottom right font ",8"
 set xrange [0:*]
 set samples 300
 jop_key(f) = sprintf("Jop %s: {/Symbol m}_s = %.3f, {/Symbol m}_m = %.3f, I_0 = %.3f%s", f, \
-  fv(f."_jop_mu_s"), fv(f."_jop_mu_m"), fv(f."_jop_I0"), on_bound(f."_jop_I0"))
+  fv(f."_jop_mu_s"), fv(f."_jop_mu_m"), fv(f."_jop_I0"), on_bound(f."_jop_I0")).fit_quality(f."_jop")
 plot for [i=1:words(OUTLETS)] P."/roi_mu_bin.dat" using 1:($5 == word(OUTLETS,i)+0 ? $3 : NaN):4 \
        with yerrorbars lc rgb case_colour(i) pt case_point(i) ps 0.4 title "bin D_o = ".word(OUTLETS,i), \
      P."/roi_mu_incline.dat" using 1:3:4 with yerrorbars lc rgb "#555555" pt 6 ps 0.4 title "incline, all {/Symbol q}", \

@@ -7,7 +7,7 @@ set key bottom left font ",8"
 set samples 400
 law(I, f) = fv(f."_phi_m") - fv(f."_r")*I**fv(f."_s")
 law_key(label, f) = sprintf("%s: {/Symbol f}_m = %.3f, r = %.3f, s = %.3f%s", label, fv(f."_phi_m"), fv(f."_r"), \
-  fv(f."_s"), on_bound(f."_s"))
+  fv(f."_s"), on_bound(f."_s")).fit_quality(f)
 plot for [i=1:words(OUTLETS)] P."/roi_phi_bin.dat" using 1:($5 == word(OUTLETS,i)+0 ? $3 : NaN):4 \
        with yerrorbars lc rgb case_colour(i) pt case_point(i) ps 0.4 title "bin D_o = ".word(OUTLETS,i), \
      P."/roi_phi_incline.dat" using 1:3:4 with yerrorbars lc rgb "#555555" pt 6 ps 0.4 title "incline", \

@@ -74,6 +74,28 @@ FitResult fitOrRecordFailure(const Model& model, const std::vector<DataPoint>& p
   }
 }
 
+// The goodness of a fit that did not fail (fit/goodness_of_fit.hpp): model values at the
+// points as the model saw them (`fitted`, its groups), cases as out.points_used has them.
+template <class Model>
+void addGoodness(FitOutcome& out, const Model& model, const std::vector<DataPoint>& fitted) {
+  if (out.failed() || out.result.dof < 1) return;
+  std::vector<double> values;
+  for (const DataPoint& p : fitted) values.push_back(model(out.result.parameters.data(), p.x, p.group));
+  out.goodness = assessGoodness(out.points_used, values, out.result.dof);
+  out.residuals_z.clear();
+  for (std::size_t k = 0; k < fitted.size(); ++k)
+    out.residuals_z.push_back((out.points_used[k].y - values[k]) / out.points_used[k].se);
+}
+
+// The case jackknife of a fit with covariance (fit/error_models.hpp), on the points as
+// the model saw them.
+template <class Model>
+void addCaseJackknife(FitOutcome& out, const Model& model, const std::vector<DataPoint>& fitted,
+                      const FitSpec& spec) {
+  if (out.result.status != FitStatus::kOk) return;  // held or singular: no refits to compare
+  out.case_jackknife_se = caseJackknifeErrors(model, fitted, spec, out.result.parameters);
+}
+
 // Filter, fit, sample: the common path of every correlation in x = I.
 template <class Model>
 FitOutcome fitPointCorrelation(const Model& model, const ModelFitSettings& s,
@@ -101,6 +123,8 @@ FitOutcome fitPointCorrelation(const Model& model, const ModelFitSettings& s,
   spec.options = settings.solver;
   out.result = fitOrRecordFailure(model, out.points_used, spec);
   if (out.failed()) return out;
+  addGoodness(out, model, out.points_used);
+  addCaseJackknife(out, model, out.points_used, spec);
 
   const auto [lo, hi] = std::minmax_element(
       out.points_used.begin(), out.points_used.end(),
@@ -203,6 +227,8 @@ FitOutcome fitProfile(const std::string& name, const std::vector<CaseData>& case
   spec.options = settings.solver;
   out.result = fitOrRecordFailure(model, pooled, spec);
   if (out.failed()) return out;
+  addGoodness(out, model, pooled);
+  addCaseJackknife(out, model, pooled, spec);
 
   for (std::size_t k = 0; k < selected.size(); ++k) {
     const CaseData& c = cases[selected[k]];
@@ -396,6 +422,13 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
   }
   set.derived = derivePredictions(family, cases, fits, settings);
   return set;
+}
+
+double FitOutcome::reportedError(std::size_t k) const {
+  const double within = k < result.standard_errors.size() ? result.standard_errors[k]
+                                                          : std::numeric_limits<double>::quiet_NaN();
+  const double cases = k < case_jackknife_se.size() ? case_jackknife_se[k] : std::numeric_limits<double>::quiet_NaN();
+  return std::isfinite(cases) ? std::max(within, cases) : within;
 }
 
 }  // namespace fit

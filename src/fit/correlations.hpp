@@ -19,10 +19,13 @@
 // order), so their relative standard error equals that of eta_bar and eta_hat.
 #pragma once
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fit/data_filter.hpp"
+#include "fit/error_models.hpp"
+#include "fit/goodness_of_fit.hpp"
 #include "fit/least_squares.hpp"
 
 namespace fit {
@@ -116,6 +119,13 @@ struct FitOutcome {
   std::vector<std::string> fixed_parameter_sources;  // where each fixed value came from
   std::vector<std::string> cases_missing;  // requested profile angles without data
   FitResult result;                        // result.status: ok, ok_no_covariance or failed
+  std::optional<GoodnessOfFit> goodness;   // of a fit that did not fail and has dof >= 1
+  std::vector<double> residuals_z;         // (y - f)/se per used point, in points_used order
+  // Delete-one-case jackknife SE per parameter (fit/error_models.hpp), NaN with < 3 cases.
+  // The reported SE is the larger of it and result.standard_errors (reportedError):
+  // bench/weighting-study shows that only this keeps ~68 % coverage with case offsets.
+  std::vector<double> case_jackknife_se;
+  double reportedError(std::size_t k) const;
   std::vector<CurvePoint> curve;           // empty when the fit failed
   bool failed() const { return result.status == FitStatus::kFailed; }
 };

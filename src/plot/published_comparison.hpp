@@ -28,6 +28,7 @@ struct ReproducedNumber {
   double standard_error = 0.0;
   double min = 0.0, max = 0.0;  // range kind
   std::string bound{};          // "lower" or "upper": a fit held this parameter on that bound
+  std::string fit_quality{};    // the fit's goodness verdict when it is poor ("poor: ..."), else empty
 };
 
 struct Verdict {

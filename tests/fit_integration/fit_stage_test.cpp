@@ -151,6 +151,13 @@ TEST_F(FitStage, RecoversJopParametersFromTwoCases) {
   EXPECT_EQ(jop.at("n_excluded").at("below_range").get<int>(), 2);  // k = 8 in each case
   EXPECT_EQ(jop.at("n_used").get<int>(), 126);
   EXPECT_EQ(jop.at("dof").get<int>(), 123);  // 126 - 3
+  // how well it fits: synthetic data of the right law with right errors
+  EXPECT_EQ(jop.at("goodness").at("verdict"), "good") << jop.at("goodness").dump();
+  EXPECT_EQ(jop.at("goodness").at("by_case").size(), 2u);
+  // two cases: no case jackknife, so the reported se is the within-fit one
+  EXPECT_TRUE(jop.at("params").at("mu_s").at("se_case_jackknife").is_null());
+  EXPECT_EQ(jop.at("params").at("mu_s").at("se"), jop.at("params").at("mu_s").at("se_within"));
+  EXPECT_TRUE(fs::exists(dir_ / "bin_fits_jop_residuals.dat"));
   EXPECT_TRUE(fits.at("fits").contains("phi_low_I"));
   EXPECT_TRUE(fs::exists(dir_ / "bin_fits_jop_points.dat"));
   EXPECT_TRUE(fs::exists(dir_ / "bin_fits_jop_curve.dat"));

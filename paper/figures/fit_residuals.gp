@@ -1,0 +1,18 @@
+# The normalised residuals (y - f)/se of every fitted correlation against its x (issue 21),
+# coloured by case in order of appearance; the key gives chi2/dof and the verdict of the
+# fit (good: chi2/dof <= 1 + 3 sqrt(2/dof) and no runs of one sign beyond 3 sigma).
+W = 10.0; H = 10.0
+load 'paper/figures/style.gp'
+fits = "bin_jop bin_eta_bar bin_u_bar bin_eta_hat bin_phi_low_I bin_phi_high_I incline_jop incline_eta_bar incline_u_bar incline_eta_hat incline_phi incline_profile_joint"
+set multiplot layout 4,3 title "Normalised residuals of the fits"
+set key top right font ",6" samplen 1
+set ylabel "(y - f)/se" offset 1
+set grid
+do for [k=1:words(fits)] {
+  f = word(fits, k)
+  file = file_or_empty(FITS."/".f."_residuals.dat")
+  set title sprintf("%s%s", f, fv(f."_chi2dof") == fv(f."_chi2dof") ? fit_quality(f) : " (no fit)") font ",7" noenhanced
+  set xlabel (f eq "incline_profile_joint" ? "y/d" : "I")
+  plot file using 1:2:(column(3)) with points pt 7 ps 0.25 lc variable notitle, 0 with lines lc rgb "black" notitle
+}
+unset multiplot
