@@ -5,13 +5,15 @@ W = 10.0; H = 10.0
 load 'paper/figures/style.gp'
 fits = "bin_jop bin_eta_bar bin_u_bar bin_eta_hat bin_phi_low_I bin_phi_high_I incline_jop incline_eta_bar incline_u_bar incline_eta_hat incline_phi incline_profile_joint"
 set multiplot layout 4,3 title "Normalised residuals of the fits"
-set key top right font ",6" samplen 1
+unset key
+# plain text: the titles are fit names with underscores, set noenhanced
+plain_quality(f) = sprintf(", chi2/dof = %.3g%s", fv(f."_chi2dof"), fv(f."_poor") == 1 ? " (poor fit)" : " (good)")
 set ylabel "(y - f)/se" offset 1
 set grid
 do for [k=1:words(fits)] {
   f = word(fits, k)
   file = file_or_empty(FITS."/".f."_residuals.dat")
-  set title sprintf("%s%s", f, fv(f."_chi2dof") == fv(f."_chi2dof") ? fit_quality(f) : " (no fit)") font ",7" noenhanced
+  set title sprintf("%s%s", f, fv(f."_chi2dof") == fv(f."_chi2dof") ? plain_quality(f) : " (no fit)") font ",7" noenhanced
   set xlabel (f eq "incline_profile_joint" ? "y/d" : "I")
   plot file using 1:2:(column(3)) with points pt 7 ps 0.25 lc variable notitle, 0 with lines lc rgb "black" notitle
 }

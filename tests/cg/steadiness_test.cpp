@@ -36,6 +36,21 @@ dem::SteadyConfig criterion(double max_rate) {
   return c;
 }
 
+// Feeds kinetic energy = mean speed = f(t), recorded every 0.1 up to t = 300, to the
+// monitor; returns the time it first said steady (-1: never).
+template <typename F>
+double spinUp(F f, cg::SpinUpMonitor& monitor) {
+  cg::TimeSeries s;
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = 0.1 * k;
+    s.time.push_back(t);
+    s.kinetic_energy.push_back(f(t));
+    s.mean_speed.push_back(f(t));
+    if (monitor.check(s, t)) return t;
+  }
+  return -1.0;
+}
+
 }  // namespace
 
 TEST(Steadiness, AConstantWithNoiseIsSteadyAndItsRateIsNearZero) {
@@ -108,17 +123,9 @@ TEST(Steadiness, ADischargeAtAConstantRateIsSteadyWithThatMean) {
 TEST(Steadiness, AStartUpTransientIsNeverJudged) {
   // a fill that falls and collapses (a smooth rise and fall over t < 20), then a plateau:
   // the windows judged start two windows (2 x 50) after the start at the earliest
-  cg::TimeSeries s;
   cg::SpinUpMonitor monitor(criterion(2e-4), false, 0.0);
-  double stopped = -1.0;
-  for (int k = 0; k <= 3000 && stopped < 0.0; ++k) {
-    const double t = 0.1 * k;
-    const double v = 1.0 + (t < 20.0 ? 5.0 * std::sin(M_PI * t / 20.0) : 0.0);
-    s.time.push_back(t);
-    s.kinetic_energy.push_back(v);
-    s.mean_speed.push_back(v);
-    if (monitor.check(s, t)) stopped = t;
-  }
+  const double stopped =
+      spinUp([](double t) { return 1.0 + (t < 20.0 ? 5.0 * std::sin(M_PI * t / 20.0) : 0.0); }, monitor);
   EXPECT_GE(stopped, 100.0 - 1e-9);
   EXPECT_GE(monitor.lastVerdict().t_start, 20.0);
 }
@@ -126,16 +133,8 @@ TEST(Steadiness, AStartUpTransientIsNeverJudged) {
 TEST(Steadiness, ASpinUpStopsWhenTheApproachIsBelowTheLimit) {
   // y = 1 - exp(-t/20): over a trailing window of 50 the relative rate is about
   // exp(-(t - 25)/20)/20, which falls below 1e-3 near t = 103; checks every 5.
-  cg::TimeSeries s;
   cg::SpinUpMonitor monitor(criterion(1e-3), false, 0.0);
-  double stopped = -1.0;
-  for (int k = 0; k <= 3000 && stopped < 0.0; ++k) {
-    const double t = 0.1 * k;
-    s.time.push_back(t);
-    s.kinetic_energy.push_back(1.0 - std::exp(-t / 20.0));
-    s.mean_speed.push_back(1.0 - std::exp(-t / 20.0));
-    if (monitor.check(s, t)) stopped = t;
-  }
+  const double stopped = spinUp([](double t) { return 1.0 - std::exp(-t / 20.0); }, monitor);
   ASSERT_TRUE(monitor.steady());
   EXPECT_EQ(monitor.steadyTime(), stopped);
   EXPECT_GT(stopped, 95.0);
