@@ -17,7 +17,7 @@ THREADS ?= 1
 NPROC := $(shell nproc 2>/dev/null || echo 2)
 MAKEFLAGS += --no-builtin-rules
 # Every core by itself (one ensemble member per core); an explicit -j N wins.
-ifeq ($(filter -j%,$(MAKEFLAGS)),)
+ifeq ($(MAKELEVEL)$(filter -j%,$(MAKEFLAGS)),0)
 MAKEFLAGS += -j$(NPROC)
 endif
 .SUFFIXES:

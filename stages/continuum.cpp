@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -32,10 +33,11 @@ const char* kUsage =
     "  - the steady fully developed inclined flow at every angle of incline.angles_deg,\n"
     "  - the steady 2D bin flow at every outlet width of bin.outlets (MAC finite volumes,\n"
     "    Picard on eta, Eigen SparseLU), with a grid-refinement and a regularisation check.\n"
-    "The law's parameters come from the fits of the pipeline when given (--fits, one file per\n"
-    "family: its \"family\" says bin or incline; fits eta_hat.params.m/n.value, phi or\n"
-    "phi_low_I/phi_high_I), else from the settings' published values (a failed fit falls back\n"
-    "to them too; law_sources in the output says which was used).\n"
+    "Each system's law comes from its own fits (--fits, one file per family: its \"family\"\n"
+    "says bin or incline; fits eta_hat.params.m/n.value, phi or phi_low_I/phi_high_I). A\n"
+    "system whose fits are missing, failed or give an inadmissible law is not solved: its\n"
+    "files hold one line saying why, and \"law\" in the output records it. No published\n"
+    "value stands in.\n"
     "\n"
     "Writes CONTINUUM.h5 (incline/..., bin/D<D>/..., bin/mass_flow_rate, checks/...; see the\n"
     "report of issue 9 or the code), CONTINUUM.manifest.json and beside them\n"
@@ -60,42 +62,22 @@ double number(const json& j, const std::string& key, const std::string& where) {
   return j.at(key).get<double>();
 }
 
-continuum::SolidFractionBranch branch(const json& j, const std::string& where) {
-  return {number(j, "phi_m", where), number(j, "r", where), number(j, "s", where)};
-}
-
-struct Laws {
-  continuum::ContinuumLaw incline;
-  continuum::ContinuumLaw bin;
+// The law of each system comes from that system's own fits, or the system is not
+// solved: no published value stands in (issue 20). `why` says what is missing.
+struct SystemLaw {
+  std::optional<continuum::ContinuumLaw> law;
   json sources = json::object();
+  std::string why = "no fits given";
+};
+struct Laws {
+  SystemLaw incline, bin;
 };
 
-Laws publishedLaws(const json& settings) {
-  const json& c = settings.at("constants");
-  const json& p = settings.at("published_law");
-  Laws laws;
-  continuum::MaterialConstants constants{number(c, "density", "constants"),
-                                         number(c, "diameter", "constants"),
-                                         number(c, "gravity", "constants")};
-  const continuum::ViscosityLaw eta{number(p.at("eta_hat"), "m", "published_law.eta_hat"),
-                                    number(p.at("eta_hat"), "n", "published_law.eta_hat")};
-  laws.incline.constants = laws.bin.constants = constants;
-  laws.incline.viscosity = laws.bin.viscosity = eta;
-  laws.incline.solid_fraction.low = branch(p.at("phi_incline"), "published_law.phi_incline");
-  laws.incline.solid_fraction.high = laws.incline.solid_fraction.low;
-  laws.bin.solid_fraction.low = branch(p.at("phi_bin_low_I"), "published_law.phi_bin_low_I");
-  laws.bin.solid_fraction.high = branch(p.at("phi_bin_high_I"), "published_law.phi_bin_high_I");
-  laws.bin.solid_fraction.split = number(p, "phi_bin_split_I", "published_law");
-  laws.sources = {{"incline", {{"eta_hat", "published"}, {"phi", "published"}}},
-                  {"bin", {{"eta_hat", "published"}, {"phi", "published"}}}};
-  return laws;
-}
-
-// Parameters of a usable fit, or null.
+// Parameters of a fit that did not fail, or null.
 const json* usableParams(const json& fits, const std::string& name) {
   if (!fits.contains(name)) return nullptr;
   const json& f = fits.at(name);
-  if (!f.contains("params") || !f.at("params").is_object()) return nullptr;
+  if (f.value("status", "") == "failed" || !f.contains("params") || !f.at("params").is_object()) return nullptr;
   return &f.at("params");
 }
 
@@ -110,55 +92,46 @@ continuum::SolidFractionBranch fittedBranch(const json& params, const std::strin
   return {paramValue(params, "phi_m", where), paramValue(params, "r", where), paramValue(params, "s", where)};
 }
 
-// A fitted part of the law replaces the published one only when the law stays
-// admissible (continuum::validate): an unphysical fit (say s < 0 in phi = phi_m - r I^s,
-// from a noisy low-I branch) is reported in the sources and the published part kept,
-// so one bad fit does not stop the pipeline.
-void adoptIfAdmissible(continuum::ContinuumLaw* law, const continuum::ContinuumLaw& candidate, json* source,
-                       const std::string& part, const std::string& path) {
-  try {
-    continuum::validate(candidate);
-  } catch (const std::exception& e) {
-    (*source)[part] = "published (the fit in " + path + " was refused: " + e.what() + ")";
-    std::cerr << "continuum: warning: keeping the published " << part << " law; the fit in " << path
-              << " is not admissible: " << e.what() << "\n";
-    return;
-  }
-  *law = candidate;
-  (*source)[part] = path;
-}
-
-void applyFits(const std::string& path, Laws* laws) {
+// One family's fits (its "family" says bin or incline) -> that system's law, when its
+// eta_hat and phi fits exist and the law they make is admissible (continuum::validate).
+void applyFits(const std::string& path, const json& settings, Laws* laws) {
   const json j = json::parse(io::readText(path));
   const std::string family = j.value("family", "");
   if (family != "bin" && family != "incline") {
     throw std::runtime_error("fits " + path + ": family = '" + family + "' must be bin or incline");
   }
   const json& fits = j.at("fits");
-  continuum::ContinuumLaw& law = family == "bin" ? laws->bin : laws->incline;
-  json& source = laws->sources[family];
-  if (const json* p = usableParams(fits, "eta_hat")) {
-    continuum::ContinuumLaw candidate = law;
-    candidate.viscosity = {paramValue(*p, "m", path + " eta_hat"), paramValue(*p, "n", path + " eta_hat")};
-    adoptIfAdmissible(&law, candidate, &source, "eta_hat", path);
+  SystemLaw& target = family == "bin" ? laws->bin : laws->incline;
+  const json& c = settings.at("constants");
+  continuum::ContinuumLaw law;
+  law.constants = {number(c, "density", "constants"), number(c, "diameter", "constants"),
+                   number(c, "gravity", "constants")};
+  const json* eta = usableParams(fits, "eta_hat");
+  const json* phi = family == "incline" ? usableParams(fits, "phi") : usableParams(fits, "phi_low_I");
+  const json* phi_high = family == "incline" ? phi : usableParams(fits, "phi_high_I");
+  if (!eta || !phi || !phi_high) {
+    target.why = "undetermined: " + path + " has no usable " +
+                 (!eta ? std::string("eta_hat") : family == "incline" ? std::string("phi") : std::string("phi_low_I/phi_high_I")) +
+                 " fit";
+    target.sources = {{"eta_hat", eta ? path : "none"}, {"phi", phi && phi_high ? path : "none"}};
+    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
+    return;
   }
-  continuum::ContinuumLaw candidate = law;
-  bool fitted_phi = false;
-  if (family == "incline") {
-    if (const json* p = usableParams(fits, "phi")) {
-      candidate.solid_fraction.low = candidate.solid_fraction.high = fittedBranch(*p, path + " phi");
-      fitted_phi = true;
-    }
-  } else {
-    const json* low = usableParams(fits, "phi_low_I");
-    const json* high = usableParams(fits, "phi_high_I");
-    if (low && high) {
-      candidate.solid_fraction.low = fittedBranch(*low, path + " phi_low_I");
-      candidate.solid_fraction.high = fittedBranch(*high, path + " phi_high_I");
-      fitted_phi = true;
-    }
+  law.viscosity = {paramValue(*eta, "m", path + " eta_hat"), paramValue(*eta, "n", path + " eta_hat")};
+  law.solid_fraction.low = fittedBranch(*phi, path + " phi");
+  law.solid_fraction.high = fittedBranch(*phi_high, path + " phi");
+  if (family == "bin") law.solid_fraction.split = number(settings.at("bin"), "phi_split_I", "bin");
+  try {
+    continuum::validate(law);
+  } catch (const std::exception& e) {
+    target.why = std::string("undetermined: the law of ") + path + " is not admissible (" + e.what() + ")";
+    target.sources = {{"eta_hat", path}, {"phi", path}};
+    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
+    return;
   }
-  if (fitted_phi) adoptIfAdmissible(&law, candidate, &source, "phi", path);
+  target.law = law;
+  target.why.clear();
+  target.sources = {{"eta_hat", path}, {"phi", path}};
 }
 
 continuum::BinFlowSettings binSettings(const json& b, double outlet) {
@@ -223,20 +196,20 @@ int main(int argc, char** argv) {
     io::Manifest manifest;
     manifest.stage = "continuum";
     manifest.inputs.push_back(io::recordFile(settings_path));
-    Laws laws = publishedLaws(settings);
+    Laws laws;
     for (const std::string& f : cli.getAll("--fits")) {
-      applyFits(f, &laws);
+      applyFits(f, settings, &laws);
       manifest.inputs.push_back(io::recordFile(f));
     }
-    continuum::validate(laws.incline);
-    continuum::validate(laws.bin);
-    const auto lawJson = [](const continuum::ContinuumLaw& l) {
-      return json{{"m", l.viscosity.m}, {"n", l.viscosity.n},
+    const auto lawJson = [](const SystemLaw& s) {
+      if (!s.law) return json{{"solved", false}, {"why", s.why}, {"sources", s.sources}};
+      const continuum::ContinuumLaw& l = *s.law;
+      return json{{"solved", true}, {"m", l.viscosity.m}, {"n", l.viscosity.n},
                   {"phi_low", {l.solid_fraction.low.phi_m, l.solid_fraction.low.r, l.solid_fraction.low.s}},
                   {"phi_high", {l.solid_fraction.high.phi_m, l.solid_fraction.high.r, l.solid_fraction.high.s}},
-                  {"phi_split_I", l.solid_fraction.split}};
+                  {"phi_split_I", l.solid_fraction.split}, {"sources", s.sources}};
     };
-    const json law_record = {{"incline", lawJson(laws.incline)}, {"bin", lawJson(laws.bin)}, {"sources", laws.sources}};
+    const json law_record = {{"incline", lawJson(laws.incline)}, {"bin", lawJson(laws.bin)}};
     manifest.config = {{"settings", settings}, {"law", law_record}};
 
     std::vector<std::string> written;
@@ -253,11 +226,19 @@ int main(int argc, char** argv) {
     is.layer_height = number(inc, "layer_height", "incline");
     is.samples = static_cast<int>(number(inc, "samples", "incline"));
     std::vector<continuum::InclinedFlowProfile> profiles;
-    for (double a : angles) {
-      is.angle_deg = a;
-      profiles.push_back(continuum::solveInclinedFlow(laws.incline, is));
+    if (!laws.incline.law) {  // not solved: the file says why, the data stay empty
+      h5.writeString("incline/undetermined", laws.incline.why);
+      const std::string file = stem + "_incline_profiles.dat";
+      io::writeTextAtomically(file, "# incline not solved: " + laws.incline.why + "\n");
+      written.push_back(file);
+      summary["incline"] = {{"solved", false}, {"why", laws.incline.why}};
     }
-    {
+    for (double a : angles) {
+      if (!laws.incline.law) break;
+      is.angle_deg = a;
+      profiles.push_back(continuum::solveInclinedFlow(*laws.incline.law, is));
+    }
+    if (laws.incline.law) {
       std::vector<double> vx, inertial, phi, surface, rate;
       std::ostringstream text;
       text << "# y v_x(y) for theta =";
@@ -288,16 +269,28 @@ int main(int argc, char** argv) {
       summary["incline"] = {{"angles_deg", angles}, {"inertial_number", inertial}, {"surface_velocity", surface}};
     }
 
-    // Bin flow per outlet.
+    // Bin flow per outlet (not solved without the bin's own law: the files say why).
     const json& b = settings.at("bin");
     const std::vector<double> outlets = b.at("outlets").get<std::vector<double>>();
+    if (!laws.bin.law) {
+      h5.writeString("bin/undetermined", laws.bin.why);
+      std::vector<std::string> files = {stem + "_mass_flow_rate.dat", stem + "_grid_convergence.dat"};
+      for (double outlet : outlets)
+        for (const char* suffix : {"_field.dat", "_outlet.dat", "_centreline.dat"})
+          files.push_back(stem + "_bin_" + outletName(outlet) + suffix);
+      for (const std::string& file : files) {
+        io::writeTextAtomically(file, "# bin not solved: " + laws.bin.why + "\n");
+        written.push_back(file);
+      }
+      summary["bin"] = {{"solved", false}, {"why", laws.bin.why}};
+    } else {
     std::vector<double> rates, rates_per_l, volume_rates;
     std::ostringstream rate_text;
     rate_text << "# D_o mass_flow_rate_per_thickness mass_flow_rate(x L) volume_rate iterations converged\n";
     json bins = json::array();
     std::vector<continuum::BinFlowResult> solved;  // kept: the checks reuse the check outlet's solve
     for (double outlet : outlets) {
-      solved.push_back(continuum::solveBinFlow(laws.bin, binSettings(b, outlet)));
+      solved.push_back(continuum::solveBinFlow(*laws.bin.law, binSettings(b, outlet)));
       const continuum::BinFlowResult& r = solved.back();
       const continuum::MacGrid& g = r.grid;
       const std::string name = "bin/" + outletName(outlet) + "/";
@@ -379,7 +372,7 @@ int main(int argc, char** argv) {
           s.regularisation_shear_rate == main_settings.regularisation_shear_rate) {
         return *check_solved;
       }
-      return continuum::solveBinFlow(laws.bin, s);
+      return continuum::solveBinFlow(*laws.bin.law, s);
     };
     const std::vector<double> spacings = checks.at("grid_spacings").get<std::vector<double>>();
     std::vector<double> grid_rates;
@@ -421,6 +414,7 @@ int main(int argc, char** argv) {
                                              {"altered_gdot_0", altered.regularisation_shear_rate},
                                              {"mass_flow_rate_change", rate_change},
                                              {"max_speed_change_where_gdot_above_10_gdot_0", max_speed_change}}}};
+    }
     h5.close();
     io::commitFile(tmp, out);
 

@@ -1110,6 +1110,14 @@ int continuumCompare(int argc, char** argv) {
     if (caseControl(rheology) != d)
       throw std::runtime_error(bin_fields[c] + " and " + bin_rheology[c] + " are different outlets");
     const std::string group = "bin/D" + fmt(d), name = caseName(bin_fields[c]);
+    if (continuum.hasString("bin/undetermined")) {  // not solved: each file says why
+      const std::string why = "# continuum bin not solved: " + continuum.readString("bin/undetermined") + "\n";
+      for (const std::string& file : {"speed_map_continuum_", "speed_map_dem_", "continuum_vs_dem_outlet_",
+                                      "continuum_vs_dem_centreline_", "streamlines_continuum_"})
+        io::writeTextAtomically(out(file + name + ".dat"), why);
+      summary << fmt(d) << "  not solved\n";
+      continue;
+    }
     if (!continuum.has(group + "/velocity")) throw std::runtime_error(continuum_path + " has no " + group);
     const plot::GriddedVelocity model = continuumBinVelocity(continuum, group);
     const double rate = continuum.readScalar(group + "/mass_flow_rate"),
@@ -1202,8 +1210,10 @@ int continuumCompare(int argc, char** argv) {
   io::writeTextAtomically(out("continuum_vs_dem_mass_rate.dat"), rates.str());
 
   // Inclined flow: the DEM's x-averaged v_x(y - y_base) beside the continuum profile.
-  const std::vector<double> angles = continuum.readDoubles("incline/angles_deg"), ys = continuum.readDoubles("incline/y");
-  const std::vector<double> profiles = continuum.readDoubles("incline/v_x");
+  const bool incline_solved = !continuum.hasString("incline/undetermined");
+  const std::vector<double> angles = incline_solved ? continuum.readDoubles("incline/angles_deg") : std::vector<double>{};
+  const std::vector<double> ys = incline_solved ? continuum.readDoubles("incline/y") : std::vector<double>{};
+  const std::vector<double> profiles = incline_solved ? continuum.readDoubles("incline/v_x") : std::vector<double>{};
   if (profiles.size() != angles.size() * ys.size())
     throw std::runtime_error(continuum_path + ": incline/v_x is not [angles, y]");
   summary << "# theta  surface v_x continuum  DEM (top row with data)\n";
@@ -1213,7 +1223,8 @@ int continuumCompare(int argc, char** argv) {
     std::size_t a = angles.size();
     for (std::size_t k = 0; k < angles.size(); ++k)
       if (std::fabs(angles[k] - theta) < 1e-9) a = k;
-    if (a == angles.size()) throw std::runtime_error(continuum_path + " has no incline profile at " + fmt(theta) + " deg");
+    if (incline_solved && a == angles.size())
+      throw std::runtime_error(continuum_path + " has no incline profile at " + fmt(theta) + " deg");
     const Grid2 g = readGrid(rheology);
     const double base = rheology.readScalar("base_height"), surface = rheology.readScalar("free_surface");
     const plot::RowProfile p =
@@ -1227,10 +1238,11 @@ int continuumCompare(int argc, char** argv) {
       text << fmt(g.y[j] - base) << " " << fmt(p.mean[j]) << " " << fmt(p.se[j]) << "\n";
       dem_top = p.mean[j];
     }
-    text << "\n\n# continuum: y v_x\n";
+    text << "\n\n# continuum: y v_x" << (incline_solved ? "" : " (not solved: " + continuum.readString("incline/undetermined") + ")")
+         << "\n";
     for (std::size_t k = 0; k < ys.size(); ++k) text << fmt(ys[k]) << " " << fmt(profiles[a * ys.size() + k]) << "\n";
     io::writeTextAtomically(out("continuum_vs_dem_profile_" + caseName(input) + ".dat"), text.str());
-    const double model_top = profiles[a * ys.size() + ys.size() - 1];
+    const double model_top = incline_solved ? profiles[a * ys.size() + ys.size() - 1] : kNaN;
     summary << fmt(theta) << "  " << fmt(model_top, 4) << "  " << fmt(dem_top, 4) << "\n";
     command("SurfaceVelocityA" + fmt(theta), model_top, 3);
     command("DemSurfaceVelocityA" + fmt(theta), dem_top, 3);

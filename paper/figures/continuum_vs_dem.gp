@@ -6,6 +6,14 @@
 W = 10.0; H = 10.5
 load 'paper/figures/style.gp'
 D = word(OUTLETS, words(OUTLETS))
+# A bin the continuum stage did not solve (no admissible fitted law of its own): say so.
+not_solved = system("head -1 ".P."/speed_map_continuum_".BIN.".dat")
+if (strstrt(not_solved, "not solved") > 0) {
+  set label 1 not_solved[3:*] at screen 0.5, 0.5 center noenhanced
+  unset border; unset tics; unset key; set xrange [0:1]; set yrange [0:1]
+  plot -1 notitle
+  exit
+}
 # One colour range for both maps: the larger of the two maxima.
 stats P."/speed_map_dem_".BIN.".dat" using 3 nooutput
 v_max = STATS_max
