@@ -160,13 +160,13 @@ all: $(SPINUPS) $(ALL_OUTPUTS) fits continuum
 	@ls $(B)/figures 2>/dev/null | sed 's/^/   /' || true
 
 smoke:
-	$(MAKE) -j$(NPROC) PROFILE=smoke all
+	$(MAKE) PROFILE=smoke all
 
 # The README's test command: unit and integration tests, then the smoke pipeline end
 # to end, then every figure/table present and every manifest's hashes verified.
 test: $(BUILD_STAMP)
 	cd build && ctest --output-on-failure -j$(NPROC)
-	$(MAKE) -j$(NPROC) PROFILE=smoke all
+	$(MAKE) PROFILE=smoke all
 	bash tools/check-outputs.sh build/smoke
 
 help:
