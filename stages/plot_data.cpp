@@ -1112,9 +1112,9 @@ int continuumCompare(int argc, char** argv) {
     const std::string group = "bin/D" + fmt(d), name = caseName(bin_fields[c]);
     if (continuum.hasString("bin/undetermined")) {  // not solved: each file says why
       const std::string why = "# continuum bin not solved: " + continuum.readString("bin/undetermined") + "\n";
-      for (const std::string& file : {"speed_map_continuum_", "speed_map_dem_", "continuum_vs_dem_outlet_",
-                                      "continuum_vs_dem_centreline_", "streamlines_continuum_"})
-        io::writeTextAtomically(out(file + name + ".dat"), why);
+      for (const char* file : {"speed_map_continuum_", "speed_map_dem_", "continuum_vs_dem_outlet_",
+                               "continuum_vs_dem_centreline_", "streamlines_continuum_"})
+        io::writeTextAtomically(out(std::string(file) + name + ".dat"), why);
       summary << fmt(d) << "  not solved\n";
       continue;
     }
