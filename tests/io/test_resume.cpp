@@ -30,7 +30,48 @@ std::string tinyConfig() {
   return path;
 }
 
+// Runs `simulate ARGS KILLED`, kills it with SIGKILL after its second checkpoint, then
+// runs the same command again; returns what the second run wrote to stderr.
+std::string killAndResume(const std::string& args, const std::string& killed) {
+  const std::string dir = scratch();
+  for (const std::string& stale : {killed, killed + ".checkpoint.h5", killed.substr(0, killed.size() - 3) + ".manifest.json"})
+    std::filesystem::remove(stale);  // from an earlier run of this test
+  const std::string script = "bash -c '" + kSimulate + args + killed + " & pid=$!; n=0; " +
+                             "while [ $n -lt 2 ]; do if [ -f " + killed + ".checkpoint.h5 ]; then n=$((n+1)); " +
+                             "mv " + killed + ".checkpoint.h5 " + killed + ".seen.h5; fi; sleep 0.01; done; " +
+                             "mv " + killed + ".seen.h5 " + killed + ".checkpoint.h5; kill -9 $pid; wait $pid; true'";
+  EXPECT_EQ(std::system(script.c_str()), 0);
+  EXPECT_FALSE(std::filesystem::exists(killed)) << "the killed run must not leave a finished-looking file";
+  EXPECT_TRUE(std::filesystem::exists(killed + ".checkpoint.h5"));
+  EXPECT_EQ(std::system((kSimulate + args + killed + " 2> " + dir + "/resume.log").c_str()), 0);
+  std::ifstream log(dir + "/resume.log");
+  return std::string((std::istreambuf_iterator<char>(log)), {});
+}
+
 }  // namespace
+
+TEST(Resume, AKilledSpinUpResumesAndStopsWhereAnUninterruptedOneDoes) {
+  json j = smallBin(400, 30000, 1.0);
+  j["run"]["timeseries_interval_steps"] = 100;
+  j["steady"]["window"] = 0.25;
+  j["steady"]["check_interval"] = 0.05;
+  j["steady"]["max_drift_rate"] = 1.0;
+  const std::string config = scratch() + "/spin_resume.json";
+  std::ofstream(config) << j.dump(2);
+  const std::string dir = scratch();
+  const std::string args = " --quiet --until-steady --config " + config + " --seed 0 --checkpoint-interval 4000 --out ";
+  ASSERT_EQ(std::system((kSimulate + args + dir + "/spin_whole.h5").c_str()), 0);
+  const std::string text = killAndResume(args, dir + "/spin_killed.h5");
+  EXPECT_NE(text.find("resuming from"), std::string::npos) << text;
+  io::H5Reader a(dir + "/spin_whole.h5"), b(dir + "/spin_killed.h5");
+  for (const char* name : {"state/x", "state/vx", "flow/kinetic_energy"})
+    EXPECT_EQ(a.readDoubles(name), b.readDoubles(name)) << name;
+  const json va = io::readVerifiedManifest(dir + "/spin_whole.manifest.json").extra.at("steadiness");
+  const json vb = io::readVerifiedManifest(dir + "/spin_killed.manifest.json").extra.at("steadiness");
+  EXPECT_EQ(va.at("steady"), vb.at("steady"));
+  EXPECT_EQ(va.at("steady_time"), vb.at("steady_time"));
+  EXPECT_EQ(va.at("window"), vb.at("window"));
+}
 
 TEST(Resume, AKilledRunResumesAndEqualsAnUninterruptedOne) {
   const std::string config = tinyConfig();
@@ -39,18 +80,7 @@ TEST(Resume, AKilledRunResumesAndEqualsAnUninterruptedOne) {
   ASSERT_EQ(std::system((kSimulate + args + dir + "/whole.h5").c_str()), 0);
   // Start, wait for the second checkpoint, kill -9, start again with the same command.
   const std::string killed = dir + "/killed.h5";
-  for (const std::string& stale : {killed, killed + ".checkpoint.h5", dir + "/killed.manifest.json"})
-    std::filesystem::remove(stale);  // from an earlier run of this test
-  const std::string script = "bash -c '" + kSimulate + args + killed + " & pid=$!; n=0; " +
-                             "while [ $n -lt 2 ]; do if [ -f " + killed + ".checkpoint.h5 ]; then n=$((n+1)); " +
-                             "mv " + killed + ".checkpoint.h5 " + killed + ".seen.h5; fi; sleep 0.01; done; " +
-                             "mv " + killed + ".seen.h5 " + killed + ".checkpoint.h5; kill -9 $pid; wait $pid; true'";
-  ASSERT_EQ(std::system(script.c_str()), 0);
-  ASSERT_FALSE(std::filesystem::exists(killed)) << "the killed run must not leave a finished-looking file";
-  ASSERT_TRUE(std::filesystem::exists(killed + ".checkpoint.h5"));
-  ASSERT_EQ(std::system((kSimulate + args + killed + " 2> " + dir + "/resume.log").c_str()), 0);
-  std::ifstream log(dir + "/resume.log");
-  const std::string text((std::istreambuf_iterator<char>(log)), {});
+  const std::string text = killAndResume(args, killed);
   EXPECT_NE(text.find("resuming from"), std::string::npos) << text;
   EXPECT_FALSE(std::filesystem::exists(killed + ".checkpoint.h5"));  // removed when complete
 
