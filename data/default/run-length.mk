@@ -3,8 +3,9 @@
 # PROTOCOL=literal). The spin-ups and members depend on this file.
 #
 # Spin-up caps: run.steps bounds a spin-up that never becomes steady. From rest the
-# bin is steady from t ~ 20; the inclined layers take t ~ 200 (19.5 deg) to ~ 1300
-# (22.5 deg) (issue 20's measurements), so the cap is t = 2000.
+# bins became steady at t = 40 (the first window judged), the inclined layers at
+# t = 200 (19.5 deg) and 1040 (22.5 deg) by the criterion of the configs' steady block;
+# the cap, t = 2000, leaves room for a stricter limit.
 BIN_SPINUP_SET := --set run.steps=2000000
 INCLINE_SPINUP_SET := --set run.steps=20000000
 # Members, counted from the spin-up's state: a decorrelation time (run.sample_start_time),
