@@ -53,14 +53,6 @@ const char* kUsage =
     "  --keep-unsteady  keep members that are not steady, and label the case so\n"
     "  --help       this text\n";
 
-std::string manifestPathFor(const std::string& h5_path) {
-  const std::string suffix = ".h5";
-  if (h5_path.size() > suffix.size() &&
-      h5_path.compare(h5_path.size() - suffix.size(), suffix.size(), suffix) == 0)
-    return h5_path.substr(0, h5_path.size() - suffix.size()) + ".manifest.json";
-  return h5_path + ".manifest.json";
-}
-
 json caseConfig(json config) {
   if (config.is_object()) config.erase("seed");
   return config;
@@ -260,7 +252,7 @@ int run(int argc, char** argv) {
   if (!unsteady_members.empty())
     std::cerr << "warning: " << out_path << " keeps " << unsteady_members.size() << " of " << merged.runs
               << " members that are not steady; the case is labelled not steady\n";
-  io::writeManifest(manifestPathFor(out_path), result);
+  io::writeManifest(io::manifestPathBeside(out_path), result);
   std::cout << "coarse-grain: " << merged.runs << " runs -> " << out_path << "\n";
   return 0;
 }

@@ -294,7 +294,7 @@ json goodnessToJson(const fit::FitOutcome& f) {
           {"reduced_chi2", g.reduced_chi2},
           {"reduced_chi2_limit", g.reduced_chi2_limit},
           {"runs", g.runs},
-          {"runs_expected_z", g.runs_z},
+          {"runs_z", g.runs_z},
           {"positive", g.positive},
           {"negative", g.negative},
           {"by_case", cases},

@@ -38,10 +38,6 @@ std::string caseName(const std::string& path) {
   return name;
 }
 
-std::string manifestBeside(const std::string& h5) {
-  return (std::filesystem::path(h5).parent_path() / std::filesystem::path(h5).stem()).string() + ".manifest.json";
-}
-
 double largestMagnitude(const std::vector<double>& v) {
   double worst = 0.0;
   for (double d : v) worst = std::isnan(d) || std::isnan(worst) ? std::nan("") : std::max(worst, std::fabs(d));
@@ -65,7 +61,7 @@ Case readCase(const std::string& fields_manifest_path) {
   s.max_kinetic_energy_drift = largestMagnitude(file.readDoubles("flow/kinetic_energy_drift_runs"));
   s.max_mean_speed_drift = largestMagnitude(file.readDoubles("flow/mean_speed_drift_runs"));
   const json runs = json::parse(file.readString("runs"));
-  const io::Manifest first = io::readVerifiedManifest(manifestBeside(runs.at(0).get<std::string>()));
+  const io::Manifest first = io::readVerifiedManifest(io::manifestPathBeside(runs.at(0).get<std::string>()));
   s.window_start = first.extra.at("window")[0].get<double>();
   s.window_end = first.extra.at("window")[1].get<double>();
   c.series_run = runs.at(0).get<std::string>();
@@ -75,7 +71,7 @@ Case readCase(const std::string& fields_manifest_path) {
                              " spin-ups in one case");
   if (spin_ups.size() == 1) {
     const std::string run = spin_ups[0].get<std::string>();
-    const io::Manifest spin = io::readVerifiedManifest(manifestBeside(run));
+    const io::Manifest spin = io::readVerifiedManifest(io::manifestPathBeside(run));
     const json& v = spin.extra.at("steadiness");
     s.branched = true;
     s.spin_up_steady = v.at("steady").get<bool>();

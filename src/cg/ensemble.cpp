@@ -177,22 +177,4 @@ CaseFields EnsembleBuilder::finish() const {
   return out;
 }
 
-double relativeDrift(const std::vector<double>& time, const std::vector<double>& values, double t_start,
-                     double t_end) {
-  double n = 0.0, st = 0.0, sv = 0.0, stt = 0.0, stv = 0.0;
-  for (std::size_t k = 0; k < time.size() && k < values.size(); ++k) {
-    if (time[k] < t_start || time[k] > t_end) continue;
-    n += 1.0;
-    st += time[k];
-    sv += values[k];
-    stt += time[k] * time[k];
-    stv += time[k] * values[k];
-  }
-  if (n < 2.0)
-    throw std::invalid_argument("relativeDrift: fewer than 2 samples in the window [" + std::to_string(t_start) +
-                                ", " + std::to_string(t_end) + "]");
-  const double slope = (n * stv - st * sv) / (n * stt - st * st);
-  return slope * (t_end - t_start) / (sv / n);
-}
-
 }  // namespace cg

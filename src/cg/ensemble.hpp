@@ -66,13 +66,6 @@ std::vector<double> jackknifeStandardError(const std::vector<double>& replicas, 
 double windowAverage(const std::vector<double>& time, const std::vector<double>& values,
                      double t_start, double t_end);
 
-// Steadiness, measured (DESIGN Sec. 4): the change of `values` across the window
-// [t_start, t_end] from a least-squares line, relative to the window mean:
-// slope (t_end - t_start) / mean. Zero for a steady flow; throws std::invalid_argument
-// when fewer than 2 samples lie in the window.
-double relativeDrift(const std::vector<double>& time, const std::vector<double>& values, double t_start,
-                     double t_end);
-
 // Accumulates runs one at a time (so a 100-run case keeps only the z-summed
 // per-run moments in memory) and merges them.
 class EnsembleBuilder {

@@ -108,6 +108,13 @@ Manifest readVerifiedManifest(const std::string& path) {
   return m;
 }
 
+std::string manifestPathBeside(const std::string& data_path) {
+  const std::string suffix = ".h5";
+  if (data_path.size() > suffix.size() && data_path.compare(data_path.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return data_path.substr(0, data_path.size() - suffix.size()) + ".manifest.json";
+  return data_path + ".manifest.json";
+}
+
 std::string outputEndingIn(const Manifest& m, const std::string& suffix, const std::string& manifest_path) {
   for (const FileRecord& f : m.outputs)
     if (f.path.size() > suffix.size() && f.path.compare(f.path.size() - suffix.size(), suffix.size(), suffix) == 0)

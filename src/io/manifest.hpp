@@ -40,6 +40,9 @@ void writeManifest(const std::string& path, Manifest manifest);
 // sha256; throws std::runtime_error naming the manifest, the file and the problem.
 Manifest readVerifiedManifest(const std::string& path);
 nlohmann::json toJson(const Manifest& manifest);
+// The manifest beside a data file: X.h5 -> X.manifest.json (any other name gets
+// .manifest.json appended).
+std::string manifestPathBeside(const std::string& data_path);
 // The one output of `manifest` whose path ends in `suffix` (".h5": a stage's data
 // file); throws naming the manifest when there is none.
 std::string outputEndingIn(const Manifest& manifest, const std::string& suffix, const std::string& manifest_path);

@@ -125,16 +125,3 @@ TEST(HeightHistogram, BinsHeightsAndGivesNumberDensity) {
   EXPECT_DOUBLE_EQ(n[0], 4.0);
   EXPECT_THROW(cg::HeightHistogram(1.0, 0.0, 0.1), std::invalid_argument);  // y_hi below y_lo
 }
-
-TEST(Steadiness, RelativeDriftOfALinearTrendAndOfAConstant) {
-  std::vector<double> t, rising, flat;
-  for (int k = 0; k <= 100; ++k) {
-    t.push_back(50.0 + 0.5 * k);           // window [50, 100]
-    rising.push_back(2.0 + 0.01 * t.back());  // mean over the window 2 + 0.01 * 75 = 2.75
-    flat.push_back(3.0);
-  }
-  // slope 0.01 over 50 time units: 0.5 change, relative to the mean 2.75
-  EXPECT_NEAR(cg::relativeDrift(t, rising, 50.0, 100.0), 0.5 / 2.75, 1e-12);
-  EXPECT_NEAR(cg::relativeDrift(t, flat, 50.0, 100.0), 0.0, 1e-12);
-  EXPECT_THROW(cg::relativeDrift(t, flat, 200.0, 300.0), std::invalid_argument);
-}

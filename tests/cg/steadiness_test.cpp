@@ -53,6 +53,22 @@ double spinUp(F f, cg::SpinUpMonitor& monitor) {
 
 }  // namespace
 
+TEST(Steadiness, TheDriftOfAnExactLineAndOfAConstant) {
+  std::vector<double> t, rising, flat;
+  for (int k = 0; k <= 100; ++k) {
+    t.push_back(50.0 + 0.5 * k);              // window [50, 100]
+    rising.push_back(2.0 + 0.01 * t.back());  // mean over the window 2 + 0.01 * 75 = 2.75
+    flat.push_back(3.0);
+  }
+  // slope 0.01 over 50 time units: 0.5 change, relative to the mean 2.75; batch means of
+  // an exact line lie on it, so the rate is exact and its standard error zero
+  const cg::DriftEstimate d = cg::measureDrift(t, rising, 50.0, 100.0);
+  EXPECT_NEAR(d.rate * 50.0, 0.5 / 2.75, 1e-12);
+  EXPECT_NEAR(d.standard_error, 0.0, 1e-12);
+  EXPECT_NEAR(cg::measureDrift(t, flat, 50.0, 100.0).rate, 0.0, 1e-12);
+  EXPECT_THROW(cg::measureDrift(t, flat, 200.0, 300.0), std::invalid_argument);
+}
+
 TEST(Steadiness, AConstantWithNoiseIsSteadyAndItsRateIsNearZero) {
   std::mt19937_64 rng(1);
   const Series s = sampled([](double) { return 10.0; }, 100.0, 0.1, 0.5, 0.0, rng);
