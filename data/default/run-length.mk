@@ -9,8 +9,9 @@
 BIN_SPINUP_SET := --set run.steps=2000000
 INCLINE_SPINUP_SET := --set run.steps=20000000
 # Members, counted from the spin-up's state: a decorrelation time (run.sample_start_time),
-# then the sampling window: bin 5 + 15, incline 10 + 15 time units.
-BIN_MEMBER_SET := --set run.steps=200000 --set run.sample_start_time=5
+# then the sampling window: bin 2 + 8 (the bins' correlation times are ~0.5; a bin
+# time unit costs ~3x an incline one), incline 10 + 15 time units.
+BIN_MEMBER_SET := --set run.steps=100000 --set run.sample_start_time=2
 INCLINE_MEMBER_SET := --set run.steps=250000 --set run.sample_start_time=10
 # PROTOCOL=literal: the configs' own run block, the paper's protocol.
 LITERAL_SET :=
