@@ -22,7 +22,6 @@ MAKEFLAGS += -j$(NPROC)
 endif
 .SUFFIXES:
 .DELETE_ON_ERROR:
-.SECONDARY:
 
 PROFILES := smoke default paper
 ifeq ($(filter $(PROFILE),$(PROFILES)),)
@@ -33,7 +32,9 @@ ifeq ($(filter $(PROTOCOL),steady literal),)
 $(error PROTOCOL=$(PROTOCOL) is not one of: steady literal)
 endif
 CONFIG_DIR := data/$(PROFILE)
+# the profile: its cases and ensemble size, then its run lengths (RUN_LENGTH)
 include data/$(PROFILE)/profile.mk
+include $(RUN_LENGTH)
 B := build/$(PROFILE)$(if $(filter literal,$(PROTOCOL)),-literal)
 reverse = $(if $(1),$(call reverse,$(wordlist 2,$(words $(1)),$(1))) $(firstword $(1)))
 EXE := build/bin
@@ -47,19 +48,25 @@ $(DEPS_STAMP): tools/install-deps.sh
 	@if tools/check-deps.sh; then :; else bash tools/install-deps.sh; fi
 	@touch $@
 
-SOURCES := $(shell find src stages bench tests -name '*.cpp' -o -name '*.hpp' -o -name CMakeLists.txt 2>/dev/null) CMakeLists.txt
-BUILD_STAMP := build/.built
-$(BUILD_STAMP): $(SOURCES) | $(DEPS_STAMP)
-	@mkdir -p build
-	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build/cmake-configure.log
-	cmake --build build -j$(NPROC)
-	@touch $@
-build: $(BUILD_STAMP)
+# One build of the tree per make run (cmake decides what is stale). An executable the
+# build leaves untouched keeps its time, so editing a test or a bench reruns no stage;
+# each stage's outputs depend on that stage's executable. `+`: make -n builds too, so
+# that it lists only what an edit really reruns.
+STAGES := simulate coarse-grain transform fit continuum plot-data report-numbers continuum-compare steadiness-report
+STAGE_EXES := $(addprefix $(EXE)/,$(STAGES))
+$(STAGE_EXES) &: FORCE | $(DEPS_STAMP)
+	+@mkdir -p build
+	+@test -f build/CMakeCache.txt || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build/cmake-configure.log
+	+@env -u MAKEFLAGS -u MAKELEVEL cmake --build build -j$(NPROC) | grep -v '^\[.*\] Built target' || true
+	+@test -x $(EXE)/simulate
+build: $(STAGE_EXES)
+FORCE:
 
 SIMULATE := $(EXE)/simulate
 COARSE_GRAIN := $(EXE)/coarse-grain
 TRANSFORM := $(EXE)/transform
 FIT := $(EXE)/fit
+CONTINUUM_SOLVER := $(EXE)/continuum
 
 # ---------------------------------------------------------------- 1. simulate
 # PROTOCOL=steady (the default): one spin-up per case from rest until its time series
@@ -80,7 +87,7 @@ spinup_of = $(B)/spinup/$(1).manifest.json
 
 # spin-up: case, config, the case's overrides (seed 0: no member uses it)
 define spinup_rule
-$(call spinup_of,$(1)): $(2) $(RUN_LENGTH) | $(BUILD_STAMP)
+$(call spinup_of,$(1)): $(2) $(RUN_LENGTH) | $(SIMULATE)
 	@mkdir -p $$(@D)
 	$(LAUNCH) $(SIMULATE) --config $(2) $(3) --until-steady --seed 0 --threads $(THREADS) --out $(B)/spinup/$(1).h5
 endef
@@ -89,14 +96,14 @@ ifeq ($(PROTOCOL),literal)
 BIN_MEMBER_SET := $(LITERAL_SET)
 INCLINE_MEMBER_SET := $(LITERAL_SET)
 define member_rule
-$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) | $(BUILD_STAMP)
+$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) | $(SIMULATE)
 	@mkdir -p $$(@D)
 	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
 endef
 SPINUPS :=
 else
 define member_rule
-$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) $(call spinup_of,$(1)) | $(BUILD_STAMP)
+$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) $(call spinup_of,$(1)) | $(SIMULATE)
 	@mkdir -p $$(@D)
 	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --from $(call spinup_of,$(1)) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
 endef
@@ -115,7 +122,7 @@ runs: $(SPINUPS) $(foreach C,$(INCLINE_CASES),$(call runs_of,$(C),$(INCLINE_SEED
 
 # ---------------------------------------------------------------- 2. coarse-grain
 define fields_rule
-$(B)/fields/$(1).manifest.json: $(2) $(BUILD_STAMP)
+$(B)/fields/$(1).manifest.json: $(2) $(COARSE_GRAIN)
 	@mkdir -p $$(@D)
 	$(COARSE_GRAIN) $(2) --keep-unsteady --out $(B)/fields/$(1).h5
 endef
@@ -124,7 +131,7 @@ $(foreach C,$(INCLINE_CASES),$(eval $(call fields_rule,$(C),$(call runs_of,$(C),
 fields: $(foreach C,$(CASES),$(B)/fields/$(C).manifest.json)
 
 # ---------------------------------------------------------------- 3. transform
-$(B)/rheology/%.manifest.json: $(B)/fields/%.manifest.json $(BUILD_STAMP)
+$(B)/rheology/%.manifest.json: $(B)/fields/%.manifest.json $(TRANSFORM)
 	@mkdir -p $(@D)
 	$(TRANSFORM) $< --out $(B)/rheology/$*.h5
 BIN_RHEOLOGY := $(foreach C,$(BIN_CASES),$(B)/rheology/$(C).manifest.json)
@@ -132,10 +139,10 @@ INCLINE_RHEOLOGY := $(foreach C,$(INCLINE_CASES),$(B)/rheology/$(C).manifest.jso
 rheology: $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY)
 
 # ---------------------------------------------------------------- 4. fit
-$(B)/fits/bin.manifest.json: $(CONFIG_DIR)/fit.json $(BIN_RHEOLOGY) $(BUILD_STAMP)
+$(B)/fits/bin.manifest.json: $(CONFIG_DIR)/fit.json $(BIN_RHEOLOGY) $(FIT)
 	@mkdir -p $(@D)
 	$(FIT) --settings $(CONFIG_DIR)/fit.json --family bin $(BIN_RHEOLOGY) --out $(B)/fits/bin.json
-$(B)/fits/incline.manifest.json: $(CONFIG_DIR)/fit.json $(INCLINE_RHEOLOGY) $(BUILD_STAMP)
+$(B)/fits/incline.manifest.json: $(CONFIG_DIR)/fit.json $(INCLINE_RHEOLOGY) $(FIT)
 	@mkdir -p $(@D)
 	$(FIT) --settings $(CONFIG_DIR)/fit.json --family incline $(INCLINE_RHEOLOGY) --out $(B)/fits/incline.json
 FITS := $(B)/fits/bin.manifest.json $(B)/fits/incline.manifest.json
@@ -144,15 +151,15 @@ fits: $(FITS)
 # ---------------------------------------------------------------- 4b. continuum
 # The fitted law solved as a continuum for the same bin and inclined flows (issue 9).
 CONTINUUM := $(B)/continuum/continuum.manifest.json
-$(CONTINUUM): $(CONFIG_DIR)/continuum.json $(FITS) $(BUILD_STAMP)
+$(CONTINUUM): $(CONFIG_DIR)/continuum.json $(FITS) $(CONTINUUM_SOLVER)
 	@mkdir -p $(@D)
-	$(EXE)/continuum --settings $(CONFIG_DIR)/continuum.json --fits $(B)/fits/bin.json \
+	$(CONTINUUM_SOLVER) --settings $(CONFIG_DIR)/continuum.json --fits $(B)/fits/bin.json \
 	  --fits $(B)/fits/incline.json --out $(B)/continuum/continuum.h5
 continuum: $(CONTINUUM)
 
 # ---------------------------------------------------------------- 5. plot, verify, paper
 # paper/paper.mk: the figures, table 1, the generated numbers, `make verify` and the report.
--include paper/paper.mk
+include paper/paper.mk
 
 # ---------------------------------------------------------------- main targets
 all: $(SPINUPS) $(ALL_OUTPUTS) fits continuum
@@ -164,7 +171,7 @@ smoke:
 
 # The README's test command: unit and integration tests, then the smoke pipeline end
 # to end, then every figure/table present and every manifest's hashes verified.
-test: $(BUILD_STAMP)
+test: build
 	cd build && ctest --output-on-failure -j$(NPROC)
 	$(MAKE) PROFILE=smoke all
 	bash tools/check-outputs.sh build/smoke
@@ -185,4 +192,4 @@ clean:
 clean-runs: clean
 	rm -rf $(B)/runs $(B)/spinup
 
-.PHONY: all smoke test help clean clean-runs build spinups runs fields rheology fits continuum
+.PHONY: all smoke test help clean clean-runs build spinups runs fields rheology fits continuum FORCE

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # check-outputs.sh BUILD_DIR: every figure (pdf and png), table and report of a profile
-# exists and is non-empty, and every manifest under BUILD_DIR verifies (each output's
+# (build/<profile>[-literal]) exists and is non-empty, and every manifest under BUILD_DIR verifies (each output's
 # sha256 matches; `plot-data verify-manifests`, which uses io::readVerifiedManifest).
 # Exits non-zero on any problem, naming it.
 set -u
@@ -14,17 +14,20 @@ plot_data=${PLOT_DATA:-$here/build/bin/plot-data}
 problems=0
 fail() { echo "FAILED  $*"; problems=$((problems + 1)); }
 
-figures="snapshots bin_flow_maps eps_map_and_distribution alpha_distribution_and_map
-  shear_stress_symmetry flow_type_streamlines mu_of_I incline_number_density inverse_eta_bar_of_I
-  u_bar2_of_I inverse_eta_hat_of_I incline_velocity_profiles phi_of_I normal_stress_differences
-  scaled_pressure_and_fluctuation inverse_Phat_of_I steady_state_approach fit_residuals"
-expected=""
-for f in $figures; do expected="$expected figures/$f.pdf figures/$f.png"; done
-expected="$expected tables/phi_fit_parameters.tex tables/phi_fit_parameters.txt tables/verify.tex
-  tables/steadiness.tex tables/steadiness.txt
-  verify.txt paper/numbers.tex paper/report.pdf"
+# The expected outputs are the Makefile's own list (paper/paper.mk, print-outputs) for
+# the profile and protocol the folder's name gives: build/<profile>[-literal].
+name=$(basename "$dir")
+profile=${name%-literal}
+protocol=steady
+[ "$profile" = "$name" ] || protocol=literal
+expected=$(cd "$here" && env -u MAKEFLAGS -u MAKELEVEL make -s --no-print-directory \
+  PROFILE="$profile" PROTOCOL="$protocol" print-outputs) || {
+  echo "check-outputs: cannot read the output list for profile '$profile' from the Makefile" >&2
+  exit 2
+}
+[ -n "$expected" ] || fail "the Makefile lists no outputs for profile '$profile'"
 for f in $expected; do
-  if [ ! -s "$dir/$f" ]; then fail "$dir/$f is missing or empty"; fi
+  if [ ! -s "$here/$f" ]; then fail "$f is missing or empty"; fi
 done
 for f in "$dir"/figures/*.pdf "$dir"/paper/report.pdf; do
   [ -s "$f" ] || continue

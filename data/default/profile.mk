@@ -8,4 +8,3 @@ ANGLES := 19.5 20.5 21.5 22.5
 BIN_RUNS := 10
 INCLINE_RUNS := 10
 RUN_LENGTH := data/default/run-length.mk
-include $(RUN_LENGTH)

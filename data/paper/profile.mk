@@ -6,4 +6,3 @@ BIN_RUNS := 100
 INCLINE_RUNS := 20
 CONFIG_DIR := data/default
 RUN_LENGTH := data/paper/run-length.mk
-include $(RUN_LENGTH)

@@ -6,4 +6,3 @@ ANGLES := 19.5 20.5 21.5 22.5
 BIN_RUNS := 2
 INCLINE_RUNS := 2
 RUN_LENGTH := data/smoke/run-length.mk
-include $(RUN_LENGTH)
