@@ -1,6 +1,7 @@
-// SHA-256 (FIPS 180-4) of a byte stream, for the manifests' file hashes.
+// SHA-256 of a byte stream, for the manifests' file hashes (OpenSSL's libcrypto).
 #pragma once
-#include <cstdint>
+#include <cstddef>
+#include <memory>
 #include <string>
 
 namespace io {
@@ -8,15 +9,15 @@ namespace io {
 class Sha256 {
  public:
   Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
   void update(const unsigned char* data, std::size_t length);
   std::string hexDigest();  // finalises; call once
 
  private:
-  void compress(const unsigned char* block);
-  std::uint32_t state_[8];
-  unsigned char buffer_[64];
-  std::size_t buffered_ = 0;
-  std::uint64_t total_bits_ = 0;
+  struct Context;
+  std::unique_ptr<Context> context_;
 };
 
 }  // namespace io
