@@ -2,7 +2,7 @@
 #
 #   fits + rheology + fields --plot-data--> $(B)/plots/*.dat (gnuplot-ready text)
 #   plots --gnuplot paper/figures/*.gp-->    $(B)/figures/<what it shows>.pdf|png
-#   fits --plot-data phi-table-->            $(B)/tables/phi_fit_parameters.tex|txt  (Table 1)
+#   fits --report-numbers phi-table-->       $(B)/tables/phi_fit_parameters.tex|txt  (Table 1)
 #   everything + data/published.json -->     $(B)/verify.txt, $(B)/tables/verify.tex (make verify)
 #                                            $(B)/paper/numbers.tex (every number of the report)
 #   report.tex + numbers + tables + figures --pdflatex x2--> $(B)/paper/report.pdf
@@ -12,6 +12,8 @@
 
 , := ,
 PLOT_DATA := $(EXE)/plot-data
+REPORT_NUMBERS := $(EXE)/report-numbers
+CONTINUUM_COMPARE := $(EXE)/continuum-compare
 PLOTS := $(B)/plots
 FIGURES := $(B)/figures
 TABLES := $(B)/tables
@@ -28,50 +30,50 @@ FITS_BIN := $(B)/fits/bin.manifest.json
 FITS_INCLINE := $(B)/fits/incline.manifest.json
 
 # ---------------------------------------------------------------- plot data
-$(PLOTS)/snapshot_bin.dat: $(B)/runs/$(BIN_SHOWN)/seed1.manifest.json $(BUILD_STAMP)
+$(PLOTS)/snapshot_bin.dat: $(B)/runs/$(BIN_SHOWN)/seed1.manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) snapshot $< --out $@
-$(PLOTS)/snapshot_incline.dat: $(B)/runs/$(INCLINE_SHOWN)/seed1.manifest.json $(BUILD_STAMP)
+$(PLOTS)/snapshot_incline.dat: $(B)/runs/$(INCLINE_SHOWN)/seed1.manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) snapshot $< --out $@
 
 # x-y maps of one rheology quantity per case: $(PLOTS)/map_<quantity>_<case>.dat
 define map_rule
-$(PLOTS)/map_$(1)_$(2).dat: $(B)/rheology/$(2).manifest.json $(BUILD_STAMP)
+$(PLOTS)/map_$(1)_$(2).dat: $(B)/rheology/$(2).manifest.json $(PLOT_DATA)
 	@mkdir -p $$(@D)
 	$(PLOT_DATA) map $$< --quantity $(1) --out $$@
 endef
 MAPPED := speed u phi eps alpha
 $(foreach Q,$(MAPPED),$(foreach C,$(BIN_CASES),$(eval $(call map_rule,$(Q),$(C)))))
-$(PLOTS)/roi_$(BIN_SHOWN).gp: $(B)/rheology/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+$(PLOTS)/roi_$(BIN_SHOWN).gp: $(B)/rheology/$(BIN_SHOWN).manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) map $< --quantity phi --out $(PLOTS)/roi_map_$(BIN_SHOWN).dat --roi-vars $@
 
-$(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+$(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) streamlines $< --plane xy --seeds 15 --out $@
-$(PLOTS)/streamlines_yz_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+$(PLOTS)/streamlines_yz_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) streamlines $< --plane yz --seeds 6 --out $@
-$(PLOTS)/speed_yz_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(BUILD_STAMP)
+$(PLOTS)/speed_yz_$(BIN_SHOWN).dat: $(B)/fields/$(BIN_SHOWN).manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) yz-map $< --out $@
 
 # Distributions over the region of interest: f(eps) on [0, 1], f(alpha) in degrees.
 define histogram_rule
-$(PLOTS)/hist_$(1)_$(2).dat: $(B)/rheology/$(2).manifest.json $(BUILD_STAMP)
+$(PLOTS)/hist_$(1)_$(2).dat: $(B)/rheology/$(2).manifest.json $(PLOT_DATA)
 	@mkdir -p $$(@D)
 	$(PLOT_DATA) histogram $$< --quantity $(1) $(3) --out $$@
 endef
 $(foreach C,$(BIN_CASES),$(eval $(call histogram_rule,eps,$(C),--lower 0 --upper 1 --bins 25)))
 $(foreach C,$(BIN_CASES),$(eval $(call histogram_rule,alpha,$(C),--lower 0 --upper 45 --bins 30)))
 
-$(PLOTS)/flow_type_psi_done: $(BUILD_STAMP)
+$(PLOTS)/flow_type_psi_done: $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) flow-types --out-prefix $(PLOTS)/flow_type_psi --psi -1,-0.5,0,0.5,1
 	@touch $@
 
-$(PLOTS)/density_profile_$(INCLINE_SHOWN).dat: $(B)/fields/$(INCLINE_SHOWN).manifest.json $(BUILD_STAMP)
+$(PLOTS)/density_profile_$(INCLINE_SHOWN).dat: $(B)/fields/$(INCLINE_SHOWN).manifest.json $(PLOT_DATA)
 	@mkdir -p $(@D)
 	$(PLOT_DATA) density-profile $< --out $@
 
@@ -79,7 +81,7 @@ $(PLOTS)/density_profile_$(INCLINE_SHOWN).dat: $(B)/fields/$(INCLINE_SHOWN).mani
 # The filters are the paper's: 2 % relative standard error on the plotted quantity (5 % for
 # eta_hat); N1, N2 and the stress symmetry are shown without a bound, as in the paper.
 define roi_rule
-$(PLOTS)/roi_$(1).dat: $(2) $(BUILD_STAMP)
+$(PLOTS)/roi_$(1).dat: $(2) $(PLOT_DATA)
 	@mkdir -p $$(@D)
 	$(PLOT_DATA) roi-table $(2) --quantities $(3) $(4) --out $$@
 endef
@@ -102,12 +104,12 @@ $(eval $(call roi_rule,phat_bin,$(BIN_RHEOLOGY),I$(,)Phat_x$(,)Phat_y$(,)Phat_z,
 NUMBERS_INPUTS := $(foreach F,$(BIN_FIELDS),--bin-fields $(F)) $(foreach F,$(INCLINE_FIELDS),--incline-fields $(F)) \
   $(foreach R,$(BIN_RHEOLOGY),--bin-rheology $(R)) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
   --fits-bin $(FITS_BIN) --fits-incline $(FITS_INCLINE) --published $(PUBLISHED) --profile $(PROFILE)
-NUMBERS_PREREQUISITES := $(BIN_FIELDS) $(INCLINE_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(FITS) $(PUBLISHED) $(BUILD_STAMP)
+NUMBERS_PREREQUISITES := $(BIN_FIELDS) $(INCLINE_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(FITS) $(PUBLISHED) $(REPORT_NUMBERS)
 NUMBERS := $(REPORT_DIR)/numbers.tex
 FIT_VALUES := $(PLOTS)/fit_values.gp
 $(NUMBERS) $(FIT_VALUES) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(REPORT_DIR) $(PLOTS)
-	$(PLOT_DATA) macros $(NUMBERS_INPUTS) --out $(NUMBERS) --gnuplot $(FIT_VALUES)
+	$(REPORT_NUMBERS) macros $(NUMBERS_INPUTS) --out $(NUMBERS) --gnuplot $(FIT_VALUES)
 
 # The continuum solution beside the DEM (issue 9): mass rates, outlet and centreline v_y,
 # |v| maps on the DEM grid, continuum streamlines, incline profiles, and its macro file.
@@ -116,9 +118,9 @@ CONTINUUM_PLOTS := $(PLOTS)/continuum_vs_dem_mass_rate.dat $(PLOTS)/continuum_vs
   $(foreach C,$(BIN_CASES),$(PLOTS)/continuum_vs_dem_outlet_$(C).dat $(PLOTS)/continuum_vs_dem_centreline_$(C).dat \
     $(PLOTS)/speed_map_continuum_$(C).dat $(PLOTS)/speed_map_dem_$(C).dat $(PLOTS)/streamlines_continuum_$(C).dat) \
   $(foreach C,$(INCLINE_CASES),$(PLOTS)/continuum_vs_dem_profile_$(C).dat)
-$(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(PUBLISHED) $(BUILD_STAMP)
+$(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(PUBLISHED) $(CONTINUUM_COMPARE)
 	@mkdir -p $(PLOTS) $(REPORT_DIR)
-	$(PLOT_DATA) continuum-compare --continuum $(CONTINUUM) $(foreach C,$(BIN_CASES),--bin-fields $(B)/fields/$(C).manifest.json \
+	$(CONTINUUM_COMPARE) --continuum $(CONTINUUM) $(foreach C,$(BIN_CASES),--bin-fields $(B)/fields/$(C).manifest.json \
 	  --bin-rheology $(B)/rheology/$(C).manifest.json) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
 	  --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS)
 
@@ -127,7 +129,7 @@ VERIFY := $(B)/verify.txt
 VERIFY_TABLE := $(TABLES)/verify.tex
 $(VERIFY) $(VERIFY_TABLE) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(TABLES)
-	$(PLOT_DATA) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
+	$(REPORT_NUMBERS) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
 # the gate for completeness: every claim has a reproduced number (deviations stay listed)
 verify: $(VERIFY)
 	@cat $(VERIFY)
@@ -135,9 +137,9 @@ verify: $(VERIFY)
 
 # ---------------------------------------------------------------- Table 1
 TABLE1 := $(TABLES)/phi_fit_parameters.tex $(TABLES)/phi_fit_parameters.txt
-$(TABLE1) &: $(FITS) $(PUBLISHED) $(BUILD_STAMP)
+$(TABLE1) &: $(FITS) $(PUBLISHED) $(REPORT_NUMBERS)
 	@mkdir -p $(TABLES)
-	$(PLOT_DATA) phi-table --fits-bin $(FITS_BIN) --fits-incline $(FITS_INCLINE) --published $(PUBLISHED) \
+	$(REPORT_NUMBERS) phi-table --fits-bin $(FITS_BIN) --fits-incline $(FITS_INCLINE) --published $(PUBLISHED) \
 	  --latex $(TABLES)/phi_fit_parameters.tex --text $(TABLES)/phi_fit_parameters.txt
 table1: $(TABLE1)
 
@@ -145,7 +147,7 @@ table1: $(TABLE1)
 # and each case's approach from rest for the figure.
 STEADINESS := $(TABLES)/steadiness.tex $(TABLES)/steadiness.txt
 STEADINESS_PLOTS := $(PLOTS)/steadiness_windows.dat $(PLOTS)/steadiness_series.dat
-$(STEADINESS) $(STEADINESS_PLOTS) &: $(BIN_FIELDS) $(INCLINE_FIELDS) $(BUILD_STAMP)
+$(STEADINESS) $(STEADINESS_PLOTS) &: $(BIN_FIELDS) $(INCLINE_FIELDS) $(EXE)/steadiness-report
 	@mkdir -p $(TABLES) $(PLOTS)
 	$(EXE)/steadiness-report $(BIN_FIELDS) $(INCLINE_FIELDS) --latex $(TABLES)/steadiness.tex \
 	  --text $(TABLES)/steadiness.txt --windows $(PLOTS)/steadiness_windows.dat --series $(PLOTS)/steadiness_series.dat
@@ -238,3 +240,8 @@ paper: $(REPORT)
 ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
 
 .PHONY: figures table1 paper verify
+
+# The one list of what a profile must produce; tools/check-outputs.sh reads it from here.
+print-outputs:
+	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(REPORT))
+.PHONY: print-outputs

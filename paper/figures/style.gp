@@ -11,7 +11,7 @@ set output out
 set key box opaque samplen 2 spacing 1.1
 set grid lc rgb "#dddddd"
 set palette defined (0 "#000080", 1 "#0060ff", 2 "#00c0c0", 3 "#a0e000", 4 "#ffc000", 5 "#d00000")
-# The fitted parameters written by `plot-data macros` (NaN where a fit is missing).
+# The fitted parameters written by `report-numbers macros` (NaN where a fit is missing).
 if (exists("P")) { fit_values = P."/fit_values.gp"; if (system("test -s ".fit_values." && echo 1") eq "1") { load fit_values } }
 fv(name) = exists(name) ? value(name) : NaN
 # a parameter the fit held on one of its bounds is marked as such in a key, not read as a result

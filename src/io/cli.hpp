@@ -4,6 +4,8 @@
 #pragma once
 #include <cerrno>
 #include <cstdlib>
+#include <exception>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -77,5 +79,38 @@ class CommandLine {
   std::set<std::string> flags_;
   std::vector<std::string> positional_;
 };
+
+// A stage's main: runs `body`, reporting an exception as "error: what" (exit 1).
+inline int runReportingErrors(int argc, char** argv, const std::function<int(int, char**)>& body) {
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+// `PROGRAM COMMAND [options]`: runs commands[COMMAND] with argv from COMMAND on; no
+// command or --help prints the usage, an unknown one is refused (exit 2), and an
+// exception is reported as "error: PROGRAM COMMAND: what" (exit 1).
+inline int runSubCommand(const std::string& program, const std::string& usage,
+                         const std::map<std::string, std::function<int(int, char**)>>& commands, int argc,
+                         char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << usage;
+    return argc < 2 ? 2 : 0;
+  }
+  const auto it = commands.find(argv[1]);
+  if (it == commands.end()) {
+    std::cerr << "error: unknown command \"" << argv[1] << "\"\n" << usage;
+    return 2;
+  }
+  try {
+    return it->second(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << program << " " << argv[1] << ": " << e.what() << "\n";
+    return 1;
+  }
+}
 
 }  // namespace io

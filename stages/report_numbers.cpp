@@ -1,0 +1,152 @@
+// report-numbers: fields, rheology and fits of both families + data/published.json ->
+// the report's macro file, the verify table and Table 1 (DESIGN Sec. 7). The numbers
+// are made in src/plot (report_numbers, published_claims, report_tables,
+// report_macros); this file wires.
+#include <functional>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.hpp"
+#include "io/cli.hpp"
+#include "io/h5_file.hpp"
+#include "io/manifest.hpp"
+#include "io/number_text.hpp"
+#include "io/stage_inputs.hpp"
+#include "plot/published_claims.hpp"
+#include "plot/report_inputs.hpp"
+#include "plot/report_macros.hpp"
+#include "plot/report_numbers.hpp"
+#include "plot/report_tables.hpp"
+
+namespace {
+
+const char* const kUsage =
+    "report-numbers COMMAND [options]   (report-numbers COMMAND --help for each)\n"
+    "\n"
+    "The report's numbers from the pipeline's outputs (manifests, verified by sha256, or\n"
+    "the .h5/.json themselves). Commands:\n"
+    "  macros     the report's \\newcommand file and a gnuplot variable file\n"
+    "  verify     reproduced against published numbers: text + LaTeX table\n"
+    "  phi-table  Table 1: phi = phi_m - r I^s fit parameters (LaTeX + text)\n";
+
+const char* const kNumbersOptions =
+    "  --bin-fields F...        fields of the bin cases (manifests or .h5; repeat the option)\n"
+    "  --incline-fields F...    fields of the incline cases\n"
+    "  --bin-rheology R...      rheology of the bin cases\n"
+    "  --incline-rheology R...  rheology of the incline cases\n"
+    "  --fits-bin FITS          bin fits (.json or its manifest)\n"
+    "  --fits-incline FITS      incline fits\n"
+    "  --published PATH         data/published.json\n"
+    "  --profile NAME           the make profile (for the provenance)\n";
+
+std::set<std::string> numbersOptions(std::set<std::string> more) {
+  more.insert({"--bin-fields", "--incline-fields", "--bin-rheology", "--incline-rheology", "--fits-bin",
+               "--fits-incline", "--published", "--profile"});
+  return more;
+}
+
+io::CommandLine parseSub(int argc, char** argv, const std::string& usage, std::set<std::string> valued) {
+  return io::CommandLine(argc - 1, argv + 1, usage, std::move(valued));
+}
+
+plot::ReportInputs reportInputs(const io::CommandLine& cli) {
+  plot::ReportInputs in;
+  in.bin_fields = cli.getAll("--bin-fields");
+  in.incline_fields = cli.getAll("--incline-fields");
+  in.bin_rheology = cli.getAll("--bin-rheology");
+  in.incline_rheology = cli.getAll("--incline-rheology");
+  in.fits_bin = cli.get("--fits-bin");
+  in.fits_incline = cli.get("--fits-incline");
+  in.published = cli.get("--published");
+  in.profile = cli.get("--profile", "unknown");
+  return in;
+}
+
+int verify(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      std::string("report-numbers verify --out VERIFY.txt --latex TABLE.tex [options]\n"
+                  "Compares every claim of published.json with the reproduced number it names and\n"
+                  "writes a pass/deviation table (printed too). A deviation is listed, never hidden; a\n"
+                  "number from a fit whose goodness verdict is poor is marked (poor fit); a claim without a\n"
+                  "reproduced number is MISSING (`make verify` fails on one). The exit status is 1 when\n"
+                  "an input is missing or unreadable.\n") + kNumbersOptions,
+      numbersOptions({"--out", "--latex"}));
+  const plot::ReportInputs in = reportInputs(cli);
+  const plot::ReportData data = plot::readReportData(in);
+  const std::vector<plot::Comparison> rows =
+      plot::compareAll(plot::reproducedNumbers(data), plot::publishedClaims(io::readJsonFile(in.published)));
+  const plot::TextAndLatex table = plot::verifyTable(rows, in.profile);
+  io::writeTextAtomically(cli.get("--out"), table.text);
+  io::writeTextAtomically(cli.get("--latex"), table.latex);
+  std::cout << table.text;
+  return 0;
+}
+
+// members per case of a family: num_runs of its first file ("0" when it has none)
+std::string runsText(const std::vector<std::string>& files) {
+  if (files.empty()) return "0";
+  return io::formatNumber(io::H5Reader(io::resolveH5(files.front())).readScalar("num_runs"));
+}
+
+int macros(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      std::string("report-numbers macros --out NUMBERS.tex --gnuplot VARS.gp [options]\n"
+                  "Writes \\newcommand{\\rep...}{value} for every reproduced number (mass rates, every\n"
+                  "fit parameter and its se, ROI statistics), \\pub... for every published value,\n"
+                  "verify counts, the provenance (profile, runs, program version), the model and\n"
+                  "protocol of each family from the resolved config its fields record (\\bin...,\n"
+                  "\\incline..., and \\model... for what both share); and the fit\n"
+                  "parameters as gnuplot variables (family_fit_param, ..._se).\n") + kNumbersOptions,
+      numbersOptions({"--out", "--gnuplot"}));
+  const plot::ReportInputs in = reportInputs(cli);
+  plot::MacroInputs m;
+  m.data = plot::readReportData(in);
+  m.claims = plot::publishedClaims(io::readJsonFile(in.published));
+  m.profile = in.profile;
+  std::set<std::string> versions;
+  for (const std::string& path : plot::inputManifests(in)) versions.insert(io::readVerifiedManifest(path).version);
+  m.program_versions.assign(versions.begin(), versions.end());
+  m.num_bin_runs = runsText(in.bin_fields);
+  m.num_incline_runs = runsText(in.incline_fields);
+  // an incline without fields gives its model and protocol from its rheology
+  const std::vector<std::string>& incline_files = in.incline_fields.empty() ? in.incline_rheology : in.incline_fields;
+  for (const std::string& f : in.bin_fields) m.bin_cases.push_back(plot::readCaseParameters(f));
+  for (const std::string& f : incline_files) m.incline_cases.push_back(plot::readCaseParameters(f));
+  m.bin_runs = io::H5Reader(io::resolveH5(in.bin_fields.front())).readScalar("num_runs");
+  m.incline_runs = io::H5Reader(io::resolveH5(incline_files.front())).readScalar("num_runs");
+  const io::H5Reader bin_rheology(io::resolveH5(in.bin_rheology.front()));
+  if (bin_rheology.hasString("transform_config"))
+    m.bin_transform_config = nlohmann::json::parse(bin_rheology.readString("transform_config"));
+  m.num_bin_cases = in.bin_fields.size();
+  m.num_incline_cases = in.incline_rheology.size();
+  const plot::MacroFiles files = plot::reportMacros(m);
+  io::writeTextAtomically(cli.get("--out"), files.latex);
+  io::writeTextAtomically(cli.get("--gnuplot"), files.gnuplot);
+  return 0;
+}
+
+int phiTable(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      "report-numbers phi-table --fits-bin FITS --fits-incline FITS --published data/published.json\n"
+      "                         --latex TABLE.tex --text TABLE.txt\n"
+      "Table 1 of the paper: phi = phi_m - r I^s fitted (value +- se) beside the published values.",
+      {"--fits-bin", "--fits-incline", "--published", "--latex", "--text"});
+  const plot::TextAndLatex table =
+      plot::phiTable(io::readJsonFile(io::resolveJson(cli.get("--fits-bin"))),
+                     io::readJsonFile(io::resolveJson(cli.get("--fits-incline"))),
+                     plot::publishedClaims(io::readJsonFile(cli.get("--published"))));
+  io::writeTextAtomically(cli.get("--text"), table.text);
+  io::writeTextAtomically(cli.get("--latex"), table.latex);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::map<std::string, std::function<int(int, char**)>> commands = {
+      {"macros", macros}, {"verify", verify}, {"phi-table", phiTable}};
+  return io::runSubCommand("report-numbers", kUsage, commands, argc, argv);
+}
