@@ -19,7 +19,11 @@
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
+#include "io/continuum_laws.hpp"
+#include "io/continuum_output.hpp"
 #include "io/manifest.hpp"
+#include "io/settings_reader.hpp"
+#include "io/stage_inputs.hpp"
 
 namespace {
 
@@ -51,126 +55,9 @@ const char* kUsage =
     "  --out PATH        output HDF5 file\n"
     "  --help            this text\n";
 
-// ---- settings -----------------------------------------------------------------------
-
-double number(const json& j, const std::string& key, const std::string& where) {
-  if (!j.contains(key) || !j.at(key).is_number()) {
-    throw std::runtime_error("settings " + where + "." + key + " = " +
-                             (j.contains(key) ? j.at(key).dump() : std::string("(missing)")) +
-                             " must be a number");
-  }
-  return j.at(key).get<double>();
-}
-
-// The law of each system comes from that system's own fits, or the system is not
-// solved: no published value stands in (issue 20). `why` says what is missing.
-struct SystemLaw {
-  std::optional<continuum::ContinuumLaw> law;
-  json sources = json::object();
-  std::string why = "no fits given";
-};
-struct Laws {
-  SystemLaw incline, bin;
-};
-
-// Parameters of a fit that did not fail, or null.
-const json* usableParams(const json& fits, const std::string& name) {
-  if (!fits.contains(name)) return nullptr;
-  const json& f = fits.at(name);
-  if (f.value("status", "") == "failed" || !f.contains("params") || !f.at("params").is_object()) return nullptr;
-  return &f.at("params");
-}
-
-double paramValue(const json& params, const std::string& name, const std::string& where) {
-  if (!params.contains(name) || !params.at(name).contains("value") || !params.at(name).at("value").is_number()) {
-    throw std::runtime_error(where + ": parameter " + name + " has no numeric value");
-  }
-  return params.at(name).at("value").get<double>();
-}
-
-continuum::SolidFractionBranch fittedBranch(const json& params, const std::string& where) {
-  return {paramValue(params, "phi_m", where), paramValue(params, "r", where), paramValue(params, "s", where)};
-}
-
-// One family's fits (its "family" says bin or incline) -> that system's law, when its
-// eta_hat and phi fits exist and the law they make is admissible (continuum::validate).
-void applyFits(const std::string& path, const json& settings, Laws* laws) {
-  const json j = json::parse(io::readText(path));
-  const std::string family = j.value("family", "");
-  if (family != "bin" && family != "incline") {
-    throw std::runtime_error("fits " + path + ": family = '" + family + "' must be bin or incline");
-  }
-  const json& fits = j.at("fits");
-  SystemLaw& target = family == "bin" ? laws->bin : laws->incline;
-  const json& c = settings.at("constants");
-  continuum::ContinuumLaw law;
-  law.constants = {number(c, "density", "constants"), number(c, "diameter", "constants"),
-                   number(c, "gravity", "constants")};
-  const json* eta = usableParams(fits, "eta_hat");
-  const json* phi = family == "incline" ? usableParams(fits, "phi") : usableParams(fits, "phi_low_I");
-  const json* phi_high = family == "incline" ? phi : usableParams(fits, "phi_high_I");
-  if (!eta || !phi || !phi_high) {
-    target.why = "undetermined: " + path + " has no usable " +
-                 (!eta ? std::string("eta_hat") : family == "incline" ? std::string("phi") : std::string("phi_low_I/phi_high_I")) +
-                 " fit";
-    target.sources = {{"eta_hat", eta ? path : "none"}, {"phi", phi && phi_high ? path : "none"}};
-    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
-    return;
-  }
-  law.viscosity = {paramValue(*eta, "m", path + " eta_hat"), paramValue(*eta, "n", path + " eta_hat")};
-  law.solid_fraction.low = fittedBranch(*phi, path + " phi");
-  law.solid_fraction.high = fittedBranch(*phi_high, path + " phi");
-  if (family == "bin") law.solid_fraction.split = number(settings.at("bin"), "phi_split_I", "bin");
-  try {
-    continuum::validate(law);
-  } catch (const std::exception& e) {
-    target.why = std::string("undetermined: the law of ") + path + " is not admissible (" + e.what() + ")";
-    target.sources = {{"eta_hat", path}, {"phi", path}};
-    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
-    return;
-  }
-  target.law = law;
-  target.why.clear();
-  target.sources = {{"eta_hat", path}, {"phi", path}};
-}
-
-continuum::BinFlowSettings binSettings(const json& b, double outlet) {
-  continuum::BinFlowSettings s;
-  s.geometry = {number(b, "width", "bin"), number(b, "fill_height", "bin"), outlet, number(b, "thickness", "bin")};
-  s.grid_spacing = number(b, "grid_spacing", "bin");
-  const std::string base = b.value("base", "");
-  if (base == "no_slip") {
-    s.base = continuum::BaseFriction::kNoSlip;
-  } else if (base == "free_slip") {
-    s.base = continuum::BaseFriction::kFreeSlip;
-  } else {
-    throw std::runtime_error("settings bin.base = '" + base + "' must be no_slip or free_slip");
-  }
-  s.regularisation_shear_rate = number(b, "regularisation_shear_rate", "bin");
-  s.pressure_floor = number(b, "pressure_floor", "bin");
-  s.initial_shear_rate = number(b, "initial_shear_rate", "bin");
-  if (!b.contains("inertia") || !b.at("inertia").is_boolean()) {
-    throw std::runtime_error("settings bin.inertia must be true or false");
-  }
-  s.inertia = b.at("inertia").get<bool>();
-  s.max_iterations = static_cast<int>(number(b, "max_iterations", "bin"));
-  s.tolerance = number(b, "tolerance", "bin");
-  s.relaxation = number(b, "relaxation", "bin");
-  return s;
-}
-
 // ---- output helpers -------------------------------------------------------------------
 
-std::string stemOf(const std::string& out) {
-  const std::filesystem::path p(out);
-  return (p.parent_path() / p.stem()).string();
-}
-
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << std::setprecision(10) << x;
-  return s.str();
-}
+const auto fmt = io::continuumNumber;
 
 std::string outletName(double outlet) {
   std::ostringstream s;
@@ -178,9 +65,7 @@ std::string outletName(double outlet) {
   return s.str();
 }
 
-double speed(const continuum::BinFlowResult& r, std::size_t k) {
-  return std::hypot(r.velocity[2 * k], r.velocity[2 * k + 1]);
-}
+const auto speed = io::binSpeed;
 
 }  // namespace
 
@@ -190,26 +75,18 @@ int main(int argc, char** argv) {
   try {
     const std::string settings_path = cli.get("--settings");
     const std::string out = cli.get("--out");
-    const std::string stem = stemOf(out);
+    const std::string stem = io::pathStem(out);
     const json settings = json::parse(io::readText(settings_path));
 
     io::Manifest manifest;
     manifest.stage = "continuum";
     manifest.inputs.push_back(io::recordFile(settings_path));
-    Laws laws;
+    io::Laws laws;
     for (const std::string& f : cli.getAll("--fits")) {
-      applyFits(f, settings, &laws);
+      io::applyFits(f, settings, &laws);
       manifest.inputs.push_back(io::recordFile(f));
     }
-    const auto lawJson = [](const SystemLaw& s) {
-      if (!s.law) return json{{"solved", false}, {"why", s.why}, {"sources", s.sources}};
-      const continuum::ContinuumLaw& l = *s.law;
-      return json{{"solved", true}, {"m", l.viscosity.m}, {"n", l.viscosity.n},
-                  {"phi_low", {l.solid_fraction.low.phi_m, l.solid_fraction.low.r, l.solid_fraction.low.s}},
-                  {"phi_high", {l.solid_fraction.high.phi_m, l.solid_fraction.high.r, l.solid_fraction.high.s}},
-                  {"phi_split_I", l.solid_fraction.split}, {"sources", s.sources}};
-    };
-    const json law_record = {{"incline", lawJson(laws.incline)}, {"bin", lawJson(laws.bin)}};
+    const json law_record = {{"incline", io::lawToJson(laws.incline)}, {"bin", io::lawToJson(laws.bin)}};
     manifest.config = {{"settings", settings}, {"law", law_record}};
 
     std::vector<std::string> written;
@@ -223,8 +100,8 @@ int main(int argc, char** argv) {
     const json& inc = settings.at("incline");
     const std::vector<double> angles = inc.at("angles_deg").get<std::vector<double>>();
     continuum::InclinedFlowSettings is;
-    is.layer_height = number(inc, "layer_height", "incline");
-    is.samples = static_cast<int>(number(inc, "samples", "incline"));
+    is.layer_height = io::settings::requiredNumber(inc, "layer_height", "incline");
+    is.samples = static_cast<int>(io::settings::requiredNumber(inc, "samples", "incline"));
     std::vector<continuum::InclinedFlowProfile> profiles;
     if (!laws.incline.law) {  // not solved: the file says why, the data stay empty
       h5.writeString("incline/undetermined", laws.incline.why);
@@ -240,15 +117,6 @@ int main(int argc, char** argv) {
     }
     if (laws.incline.law) {
       std::vector<double> vx, inertial, phi, surface, rate;
-      std::ostringstream text;
-      text << "# y v_x(y) for theta =";
-      for (double a : angles) text << " " << a;
-      text << " deg (continuum, H = " << is.layer_height << ")\n";
-      for (int k = 0; k < is.samples; ++k) {
-        text << fmt(profiles.front().height[k]);
-        for (const auto& p : profiles) text << " " << fmt(p.velocity[k]);
-        text << "\n";
-      }
       for (const auto& p : profiles) {
         vx.insert(vx.end(), p.velocity.begin(), p.velocity.end());
         inertial.push_back(p.inertial_number);
@@ -264,7 +132,7 @@ int main(int argc, char** argv) {
       h5.writeDoubles("incline/surface_velocity", surface, {angles.size()});
       h5.writeDoubles("incline/mass_flow_rate_per_width", rate, {angles.size()});
       const std::string file = stem + "_incline_profiles.dat";
-      io::writeTextAtomically(file, text.str());
+      io::writeTextAtomically(file, io::inclineProfilesText(angles, profiles, is.layer_height, is.samples));
       written.push_back(file);
       summary["incline"] = {{"angles_deg", angles}, {"inertial_number", inertial}, {"surface_velocity", surface}};
     }
@@ -290,51 +158,10 @@ int main(int argc, char** argv) {
     json bins = json::array();
     std::vector<continuum::BinFlowResult> solved;  // kept: the checks reuse the check outlet's solve
     for (double outlet : outlets) {
-      solved.push_back(continuum::solveBinFlow(*laws.bin.law, binSettings(b, outlet)));
+      solved.push_back(continuum::solveBinFlow(*laws.bin.law, io::binSettings(b, outlet)));
       const continuum::BinFlowResult& r = solved.back();
-      const continuum::MacGrid& g = r.grid;
-      const std::string name = "bin/" + outletName(outlet) + "/";
-      std::vector<double> x, y;
-      for (int i = 0; i < g.nx; ++i) x.push_back(g.cellX(i));
-      for (int j = 0; j < g.ny; ++j) y.push_back(g.cellY(j));
-      const io::Shape field = {static_cast<std::size_t>(g.ny), static_cast<std::size_t>(g.nx)};
-      h5.writeDoubles(name + "grid/x", x, {x.size()});
-      h5.writeDoubles(name + "grid/y", y, {y.size()});
-      h5.writeDoubles(name + "velocity", r.velocity, {field[0], field[1], 2});
-      h5.writeDoubles(name + "pressure", r.pressure, field);
-      h5.writeDoubles(name + "viscosity", r.viscosity, field);
-      h5.writeDoubles(name + "shear_rate", r.shear_rate, field);
-      h5.writeDoubles(name + "inertial_number", r.inertial_number, field);
-      h5.writeDoubles(name + "solid_fraction", r.solid_fraction, field);
-      h5.writeDoubles(name + "outlet/x", r.outlet_x, {r.outlet_x.size()});
-      h5.writeDoubles(name + "outlet/v_y", r.outlet_velocity, {r.outlet_velocity.size()});
-      h5.writeScalar(name + "mass_flow_rate_per_thickness", r.mass_flow_rate_per_thickness);
-      h5.writeScalar(name + "mass_flow_rate", r.mass_flow_rate);
-      h5.writeScalar(name + "volume_flow_rate", r.inflow_volume_rate);
-      h5.writeScalar(name + "iterations", r.iterations);
-      h5.writeScalar(name + "converged", r.converged ? 1.0 : 0.0);
-      h5.writeDoubles(name + "picard_change", r.change_history, {r.change_history.size()});
-
-      std::ostringstream f, o, c;
-      f << "# x y v_x v_y |v| P eta phi I  (D_o = " << outlet << "; blank line between rows of y)\n";
-      for (int j = 0; j < g.ny; ++j) {
-        for (int i = 0; i < g.nx; ++i) {
-          const std::size_t k = g.cell(i, j);
-          f << fmt(x[i]) << " " << fmt(y[j]) << " " << fmt(r.velocity[2 * k]) << " " << fmt(r.velocity[2 * k + 1])
-            << " " << fmt(speed(r, k)) << " " << fmt(r.pressure[k]) << " " << fmt(r.viscosity[k]) << " "
-            << fmt(r.solid_fraction[k]) << " " << fmt(r.inertial_number[k]) << "\n";
-        }
-        f << "\n";
-      }
-      o << "# x v_y on the open base faces (D_o = " << outlet << ")\n";
-      for (std::size_t k = 0; k < r.outlet_x.size(); ++k) o << fmt(r.outlet_x[k]) << " " << fmt(r.outlet_velocity[k]) << "\n";
-      // Centreline: the column whose centre is nearest x = 0 (on x = 0 itself when D_o/dx is odd).
-      int centre = 0;
-      for (int i = 0; i < g.nx; ++i) centre = std::abs(x[i]) < std::abs(x[centre]) ? i : centre;
-      c << "# y v_y at x = " << x[centre] << " (D_o = " << outlet << ")\n";
-      for (int j = 0; j < g.ny; ++j) c << fmt(y[j]) << " " << fmt(r.velocity[2 * g.cell(centre, j) + 1]) << "\n";
-      for (const auto& [suffix, text] : {std::pair<std::string, std::string>{"_field.dat", f.str()},
-                                         {"_outlet.dat", o.str()}, {"_centreline.dat", c.str()}}) {
+      io::writeBinSolution(h5, "bin/" + outletName(outlet) + "/", r);
+      for (const auto& [suffix, text] : io::binSolutionTexts(r, outlet)) {
         const std::string file = stem + "_bin_" + outletName(outlet) + suffix;
         io::writeTextAtomically(file, text);
         written.push_back(file);
@@ -363,11 +190,11 @@ int main(int argc, char** argv) {
 
     // Checks on one outlet: grid refinement and the regularisation gdot_0.
     const json& checks = settings.at("checks");
-    const double check_outlet = number(checks, "outlet", "checks");
+    const double check_outlet = io::settings::requiredNumber(checks, "outlet", "checks");
     const continuum::BinFlowResult* check_solved = nullptr;
     for (std::size_t k = 0; k < outlets.size(); ++k) check_solved = outlets[k] == check_outlet ? &solved[k] : check_solved;
     const auto solveCheck = [&](const continuum::BinFlowSettings& s) {
-      const continuum::BinFlowSettings main_settings = binSettings(b, check_outlet);
+      const continuum::BinFlowSettings main_settings = io::binSettings(b, check_outlet);
       if (check_solved && s.grid_spacing == main_settings.grid_spacing &&
           s.regularisation_shear_rate == main_settings.regularisation_shear_rate) {
         return *check_solved;
@@ -381,7 +208,7 @@ int main(int argc, char** argv) {
     for (double h : spacings) {
       json bh = b;
       bh["grid_spacing"] = h;
-      grid_rates.push_back(solveCheck(binSettings(bh, check_outlet)).mass_flow_rate);
+      grid_rates.push_back(solveCheck(io::binSettings(bh, check_outlet)).mass_flow_rate);
       const double change = grid_rates.size() > 1 ? grid_rates.back() / grid_rates[grid_rates.size() - 2] - 1.0 : 0.0;
       grid_text << h << " " << fmt(grid_rates.back()) << " " << fmt(change) << "\n";
     }
@@ -392,8 +219,8 @@ int main(int argc, char** argv) {
       io::writeTextAtomically(file, grid_text.str());
       written.push_back(file);
     }
-    const double factor = number(checks, "regularisation_factor", "checks");
-    continuum::BinFlowSettings reference = binSettings(b, check_outlet);
+    const double factor = io::settings::requiredNumber(checks, "regularisation_factor", "checks");
+    continuum::BinFlowSettings reference = io::binSettings(b, check_outlet);
     continuum::BinFlowSettings altered = reference;
     altered.regularisation_shear_rate *= factor;
     const continuum::BinFlowResult r0 = solveCheck(reference);

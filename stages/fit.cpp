@@ -18,12 +18,15 @@
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
+#include "io/fit_case.hpp"
+#include "io/fit_settings_json.hpp"
+#include "io/fits_json.hpp"
 #include "io/manifest.hpp"
+#include "io/stage_inputs.hpp"
 
 namespace {
 
 using nlohmann::json;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const char* kUsage =
     "fit --settings data/fit.json --family bin|incline RHEOLOGY.manifest.json... --out FITS.json\n"
@@ -66,335 +69,6 @@ const char* kUsage =
     "  --include-unsteady  fit cases labelled not steady as well\n"
     "  --help            this text\n";
 
-// ---- settings: JSON -> fit::CorrelationSettings ------------------------------------
-
-bool isDoc(const std::string& key) { return key.rfind("_doc", 0) == 0; }
-
-void requireKnownKeys(const json& j, const std::string& where, const std::vector<std::string>& known) {
-  if (!j.is_object()) throw std::runtime_error("settings " + where + " must be an object");
-  for (const auto& [key, value] : j.items()) {
-    if (isDoc(key)) continue;
-    bool found = false;
-    for (const std::string& k : known) found = found || k == key;
-    if (!found) throw std::runtime_error("settings " + where + ": unknown key '" + key + "'");
-  }
-}
-
-double number(const json& j, const std::string& key, double fallback, const std::string& where) {
-  if (!j.contains(key) || j.at(key).is_null()) return fallback;
-  if (!j.at(key).is_number()) {
-    throw std::runtime_error("settings " + where + "." + key + " = " + j.at(key).dump() +
-                             " must be a number");
-  }
-  return j.at(key).get<double>();
-}
-
-bool flag(const json& j, const std::string& key, bool fallback, const std::string& where) {
-  if (!j.contains(key)) return fallback;
-  if (!j.at(key).is_boolean()) {
-    throw std::runtime_error("settings " + where + "." + key + " = " + j.at(key).dump() +
-                             " must be true or false");
-  }
-  return j.at(key).get<bool>();
-}
-
-fit::ParameterBound parseBound(const json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
-    throw std::runtime_error("settings " + where + " = " + j.dump() + " must be [lower, upper]");
-  }
-  return {j[0].get<double>(), j[1].get<double>()};
-}
-
-fit::ModelFitSettings parseModelFit(const json& j, const std::string& correlation,
-                                    const std::string& name, const std::string& where) {
-  requireKnownKeys(j, where, {"name", "enabled", "I_greater_than", "I_at_most", "max_relative_se",
-                              "initial_guess", "bounds"});
-  fit::ModelFitSettings s;
-  s.name = name;
-  s.enabled = flag(j, "enabled", true, where);
-  s.filter.x_greater_than = number(j, "I_greater_than", -kInf, where);
-  s.filter.x_at_most = number(j, "I_at_most", kInf, where);
-  s.filter.max_relative_se = number(j, "max_relative_se", kInf, where);
-  const std::vector<std::string> names = fit::correlationParameterNames(correlation);
-  const json guess = j.value("initial_guess", json::object());
-  const json bounds = j.value("bounds", json::object());
-  requireKnownKeys(guess, where + ".initial_guess", names);
-  requireKnownKeys(bounds, where + ".bounds", names);
-  for (const std::string& p : names) {
-    if (!guess.contains(p)) {
-      throw std::runtime_error("settings " + where + ".initial_guess lacks '" + p + "'");
-    }
-    s.initial_guess.push_back(number(guess, p, 0.0, where + ".initial_guess"));
-    s.bounds.push_back(bounds.contains(p) ? parseBound(bounds.at(p), where + ".bounds." + p)
-                                          : fit::ParameterBound{});
-  }
-  return s;
-}
-
-fit::ProfileFitSettings parseProfile(const json& j, const std::string& where) {
-  requireKnownKeys(j, where, {"enabled", "angles_deg", "angle_tolerance_deg", "y_greater_than",
-                              "y_at_most", "max_relative_se",
-                              "initial_n", "n_bounds", "per_angle", "joint"});
-  fit::ProfileFitSettings s;
-  s.enabled = flag(j, "enabled", true, where);
-  s.angles_deg = j.value("angles_deg", std::vector<double>{});
-  s.angle_tolerance_deg = number(j, "angle_tolerance_deg", s.angle_tolerance_deg, where);
-  s.filter.x_greater_than = number(j, "y_greater_than", -kInf, where);
-  s.filter.x_at_most = number(j, "y_at_most", kInf, where);
-  s.filter.max_relative_se = number(j, "max_relative_se", kInf, where);
-  s.initial_n = number(j, "initial_n", s.initial_n, where);
-  if (j.contains("n_bounds")) s.n_bounds = parseBound(j.at("n_bounds"), where + ".n_bounds");
-  if (!(s.n_bounds.upper < 2.0)) {
-    throw std::runtime_error("settings " + where + ".n_bounds upper " +
-                             std::to_string(s.n_bounds.upper) + " must be < 2 (exponent 1/(2-n))");
-  }
-  s.per_angle = flag(j, "per_angle", s.per_angle, where);
-  s.joint = flag(j, "joint", s.joint, where);
-  return s;
-}
-
-fit::CorrelationSettings parseSettings(const json& root, fit::FlowFamily family) {
-  requireKnownKeys(root, "(top)", {"solver", "constants", "curve_samples", "bin", "incline"});
-  fit::CorrelationSettings s;
-  const json solver = root.value("solver", json::object());
-  requireKnownKeys(solver, "solver", {"scale_errors_by_reduced_chi2", "max_iterations"});
-  s.solver.scale_errors_by_reduced_chi2 =
-      flag(solver, "scale_errors_by_reduced_chi2", s.solver.scale_errors_by_reduced_chi2, "solver");
-  s.solver.max_iterations = static_cast<int>(number(solver, "max_iterations", 200, "solver"));
-  const json constants = root.value("constants", json::object());
-  requireKnownKeys(constants, "constants", {"gravity", "diameter", "density"});
-  s.constants.gravity = number(constants, "gravity", 1.0, "constants");
-  s.constants.diameter = number(constants, "diameter", 1.0, "constants");
-  s.constants.density = number(constants, "density", 1.0, "constants");
-  s.curve_samples = static_cast<int>(number(root, "curve_samples", 200, "(top)"));
-
-  const std::string key = fit::toString(family);
-  if (!root.contains(key)) throw std::runtime_error("settings lack the block '" + key + "'");
-  const json& f = root.at(key);
-  requireKnownKeys(f, key, {"jop", "eta_bar", "u_bar", "eta_hat", "phi", "profile"});
-  for (const char* name : {"jop", "eta_bar", "u_bar", "eta_hat", "phi"}) {
-    if (!f.contains(name)) throw std::runtime_error("settings " + key + " lack '" + name + "'");
-  }
-  s.jop = parseModelFit(f.at("jop"), "jop", "jop", key + ".jop");
-  s.eta_bar = parseModelFit(f.at("eta_bar"), "eta_bar", "eta_bar", key + ".eta_bar");
-  s.u_bar = parseModelFit(f.at("u_bar"), "u_bar", "u_bar", key + ".u_bar");
-  s.eta_hat = parseModelFit(f.at("eta_hat"), "eta_hat", "eta_hat", key + ".eta_hat");
-  if (!f.at("phi").is_array()) throw std::runtime_error("settings " + key + ".phi must be an array");
-  for (std::size_t k = 0; k < f.at("phi").size(); ++k) {
-    const json& p = f.at("phi")[k];
-    const std::string where = key + ".phi[" + std::to_string(k) + "]";
-    if (!p.contains("name")) throw std::runtime_error("settings " + where + " lacks 'name'");
-    s.phi.push_back(parseModelFit(p, "phi", p.at("name").get<std::string>(), where));
-  }
-  s.profile.enabled = false;
-  if (f.contains("profile")) s.profile = parseProfile(f.at("profile"), key + ".profile");
-  return s;
-}
-
-// ---- input: rheology.h5 -> fit::CaseData -------------------------------------------
-
-std::string rheologyFileOf(const io::Manifest& manifest, const std::string& manifest_path) {
-  for (const io::FileRecord& f : manifest.outputs) {
-    if (std::filesystem::path(f.path).extension() == ".h5") return f.path;
-  }
-  throw std::runtime_error("manifest " + manifest_path + " lists no .h5 output");
-}
-
-fit::CaseData readCase(const std::string& h5_path, fit::FlowFamily family) {
-  io::H5Reader in(h5_path);
-  const json config = json::parse(in.readString("config"));
-  fit::CaseData c;
-  if (family == fit::FlowFamily::kBin) {
-    c.control = config.at("bin").at("outlet_width").get<double>();
-    c.label = "D_o=" + json(c.control).dump();
-  } else {
-    c.control = config.at("incline").at("angle_deg").get<double>();
-    c.label = "theta=" + json(c.control).dump();
-  }
-  const double base = in.readScalar("base_height");
-  c.layer_height = in.readScalar("free_surface") - base;
-
-  io::Shape shape;
-  const std::vector<std::int64_t> roi = in.readInts("roi", &shape);
-  if (shape.size() != 2) throw std::runtime_error(h5_path + ": roi must be [ny, nx]");
-  const std::size_t ny = shape[0], nx = shape[1];
-  auto quantity = [&](const std::string& q) {
-    io::Shape s_mean, s_se;
-    std::vector<double> mean = in.readDoubles("mean/" + q, &s_mean);
-    std::vector<double> se = in.readDoubles("stderr/" + q, &s_se);
-    if (s_mean != shape || s_se != shape) {
-      throw std::runtime_error(h5_path + ": mean/" + q + " and stderr/" + q +
-                               " must have the shape of roi [ny, nx]");
-    }
-    return std::make_pair(mean, se);
-  };
-  const auto i = quantity("I"), mu = quantity("mu"), eta_bar = quantity("eta_bar"),
-             u_bar2 = quantity("u_bar2"), eta_hat = quantity("eta_hat"), phi = quantity("phi"),
-             speed = quantity("speed"), eta = quantity("eta"), v_x = quantity("v_x");
-  auto at = [](const std::pair<std::vector<double>, std::vector<double>>& q, std::size_t k) {
-    return fit::Measured{q.first[k], q.second[k]};
-  };
-  for (std::size_t k = 0; k < ny * nx; ++k) {
-    if (roi[k] != 1) continue;
-    c.points.push_back({at(i, k), at(mu, k), at(eta_bar, k), at(u_bar2, k), at(eta_hat, k),
-                        at(phi, k), at(speed, k), at(eta, k)});
-  }
-  // v_x(y): the x-average over the grid row. The rows' errors come from the same runs,
-  // so the standard error of the average is bounded by the mean of the rows' errors
-  // (perfect correlation), which is what is used.
-  const std::vector<double> grid_y = in.readDoubles("grid/y");
-  for (std::size_t row = 0; row < ny; ++row) {
-    double sum = 0.0, se_sum = 0.0;
-    std::size_t n = 0;
-    for (std::size_t col = 0; col < nx; ++col) {
-      const fit::Measured v = at(v_x, row * nx + col);
-      if (std::isfinite(v.mean) && std::isfinite(v.se)) {
-        sum += v.mean;
-        se_sum += v.se;
-        ++n;
-      }
-    }
-    if (n == 0) continue;
-    c.profile.height.push_back(grid_y.at(row) - base);
-    c.profile.velocity_x.push_back({sum / n, se_sum / n});
-  }
-  return c;
-}
-
-// ---- output --------------------------------------------------------------------------
-
-json finiteOrNull(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-std::string formatTable(const std::string& header, const std::vector<std::vector<double>>& rows) {
-  std::ostringstream text;
-  text << std::setprecision(10) << header << "\n";
-  double last_case = std::numeric_limits<double>::quiet_NaN();
-  for (const std::vector<double>& row : rows) {
-    if (!std::isnan(last_case) && row.back() != last_case) text << "\n\n";  // gnuplot index per case
-    last_case = row.back();
-    for (std::size_t k = 0; k < row.size(); ++k) text << (k ? " " : "") << row[k];
-    text << "\n";
-  }
-  return text.str();
-}
-
-// chi2/dof against its limit, the runs test and the residuals by case (issue 21).
-json goodnessToJson(const fit::FitOutcome& f) {
-  if (!f.goodness) return nullptr;
-  const fit::GoodnessOfFit& g = *f.goodness;
-  json cases = json::array();
-  for (const fit::CaseResiduals& c : g.by_case) {
-    double control = std::nan("");
-    for (std::size_t k = 0; k < f.points_used.size(); ++k)
-      if (f.points_used[k].group == c.group) control = f.points_control[k];
-    cases.push_back({{"case", finiteOrNull(control)}, {"n", c.n}, {"mean_z", c.mean_z}, {"rms_z", c.rms_z}});
-  }
-  return {{"verdict", g.verdict},
-          {"good", g.good()},
-          {"reduced_chi2", g.reduced_chi2},
-          {"reduced_chi2_limit", g.reduced_chi2_limit},
-          {"runs", g.runs},
-          {"runs_z", g.runs_z},
-          {"positive", g.positive},
-          {"negative", g.negative},
-          {"by_case", cases},
-          {"rule", "good when chi2/dof <= 1 + 3 sqrt(2/dof) and the runs test z >= -3 (residual signs ordered by x)"}};
-}
-
-json fitToJson(const fit::FitOutcome& f) {
-  const fit::FitResult& r = f.result;
-  const bool has_parameters = r.status != fit::FitStatus::kFailed;
-  const bool has_covariance = fit::hasCovariance(r.status);
-  json params = json::object();
-  if (has_parameters) {
-    for (std::size_t k = 0; k < r.parameters.size(); ++k) {
-      const fit::BoundState bound =
-          k < r.bound_state.size() ? r.bound_state[k] : fit::BoundState::kFree;
-      const double jackknife = k < f.case_jackknife_se.size() ? f.case_jackknife_se[k] : std::nan("");
-      params[r.parameter_names[k]] = {
-          {"value", r.parameters[k]},
-          {"se", has_covariance ? finiteOrNull(f.reportedError(k)) : json(nullptr)},
-          {"se_within", has_covariance ? finiteOrNull(r.standard_errors[k]) : json(nullptr)},
-          {"se_case_jackknife", finiteOrNull(jackknife)},
-          {"se_unscaled", has_covariance ? finiteOrNull(r.standard_errors_unscaled[k]) : json(nullptr)},
-          {"at_bound", bound == fit::BoundState::kAtLower   ? json("lower")
-                       : bound == fit::BoundState::kAtUpper ? json("upper")
-                                                            : json(nullptr)}};
-    }
-  }
-  json covariance = json(nullptr);
-  if (has_covariance) {
-    covariance = json::array();
-    for (int i = 0; i < r.covariance.rows(); ++i) {
-      json row = json::array();
-      for (int j = 0; j < r.covariance.cols(); ++j) row.push_back(r.covariance(i, j));
-      covariance.push_back(row);
-    }
-  }
-  json fixed = json::object(), fixed_source = json::object();
-  for (std::size_t k = 0; k < f.fixed_parameter_names.size(); ++k) {
-    fixed[f.fixed_parameter_names[k]] = f.fixed_parameter_values[k];
-    if (k < f.fixed_parameter_sources.size()) {
-      fixed_source[f.fixed_parameter_names[k]] = f.fixed_parameter_sources[k];
-    }
-  }
-  json solver = json(nullptr);
-  if (r.solver_ran) {
-    solver = {{"termination", r.solver.termination},
-              {"usable", r.solver.usable},
-              {"iterations", r.solver.iterations},
-              {"initial_cost", r.solver.initial_cost},
-              {"final_cost", r.solver.final_cost},
-              {"message", r.solver.message}};
-  }
-  return {{"status", fit::toString(r.status)},
-          {"reason", r.status_reason.empty() ? json(nullptr) : json(r.status_reason)},
-          {"model", f.formula},
-          {"x", f.x_quantity},
-          {"y", f.y_quantity},
-          {"parameter_names", r.parameter_names},
-          {"params", has_parameters ? params : json(nullptr)},
-          {"fixed_params", fixed},
-          {"fixed_params_source", fixed_source},
-          {"covariance", covariance},
-          {"se_scaled_by_reduced_chi2", r.errors_scaled},
-          {"se_rule", "se: the larger of se_within (1/se^2 weights, scaled by chi2/dof when "
-                      "se_scaled_by_reduced_chi2) and se_case_jackknife (delete one case, >= 3 cases); "
-                      "the covariance is the within-fit one (bench/weighting-study)"},
-          {"n_used", f.filter_report.n_kept},
-          {"n_input", f.filter_report.n_input},
-          {"n_excluded",
-           {{"invalid", f.filter_report.n_invalid},
-            {"below_range", f.filter_report.n_below_range},
-            {"above_range", f.filter_report.n_above_range},
-            {"se_too_large", f.filter_report.n_se_too_large}}},
-          {"range", {{"x_greater_than", finiteOrNull(f.filter.x_greater_than)},
-                     {"x_at_most", finiteOrNull(f.filter.x_at_most)}}},
-          {"filter", {{"max_relative_se", finiteOrNull(f.filter.max_relative_se)},
-                      {"description", f.filter_description}}},
-          {"cases_missing", f.cases_missing},
-          {"chi2", has_parameters ? json(r.chi2) : json(nullptr)},
-          {"dof", r.dof},
-          {"reduced_chi2", has_parameters ? finiteOrNull(r.reduced_chi2) : json(nullptr)},
-          {"goodness", goodnessToJson(f)},
-          {"solver", solver}};
-}
-
-json rangeToJson(const fit::RangeSummary& r) {
-  return {{"min", finiteOrNull(r.min)}, {"max", finiteOrNull(r.max)}, {"n_points", r.n_points}};
-}
-
-std::vector<std::vector<double>> curveRows(const std::vector<fit::CurvePoint>& curve) {
-  std::vector<std::vector<double>> rows;
-  for (const fit::CurvePoint& p : curve) rows.push_back({p.x, p.y, p.control});
-  return rows;
-}
-
-std::string stemOf(const std::string& out) {
-  const std::filesystem::path p(out);
-  return (p.parent_path() / p.stem()).string();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -407,7 +81,7 @@ int main(int argc, char** argv) {
     const std::string settings_path = cli.get("--settings");
     if (cli.positional().empty()) cli.fail("give at least one rheology manifest");
     const json settings_json = json::parse(io::readText(settings_path));
-    const fit::CorrelationSettings settings = parseSettings(settings_json, family);
+    const fit::CorrelationSettings settings = io::fitSettingsFromJson(settings_json, family);
 
     io::Manifest manifest;
     manifest.stage = "fit";
@@ -417,7 +91,7 @@ int main(int argc, char** argv) {
     json inputs = json::array(), excluded_unsteady = json::array();
     for (const std::string& manifest_path : cli.positional()) {
       const io::Manifest rheology_manifest = io::readVerifiedManifest(manifest_path);
-      const std::string h5 = rheologyFileOf(rheology_manifest, manifest_path);
+      const std::string h5 = io::outputEndingIn(rheology_manifest, ".h5", manifest_path);
       manifest.inputs.push_back(io::recordFile(manifest_path));
       manifest.inputs.push_back(io::recordFile(h5));
       if (!rheology_manifest.extra.contains("steady") || !rheology_manifest.extra["steady"].is_boolean())
@@ -427,7 +101,7 @@ int main(int argc, char** argv) {
         std::cerr << "warning: " << manifest_path << " is not steady: left out of the fits\n";
         continue;
       }
-      cases.push_back(readCase(h5, family));
+      cases.push_back(io::readFitCase(h5, family));
       inputs.push_back({{"manifest", manifest_path}, {"rheology", h5},
                         {"label", cases.back().label}, {"control", cases.back().control},
                         {"layer_height", cases.back().layer_height},
@@ -436,7 +110,7 @@ int main(int argc, char** argv) {
 
     const fit::CorrelationSet set = fit::fitCorrelations(family, cases, settings);
 
-    const std::string stem = stemOf(out);
+    const std::string stem = io::pathStem(out);
     std::vector<std::string> written;
     auto writeText = [&](const std::string& path, const std::string& text) {
       io::writeTextAtomically(path, text);
@@ -463,7 +137,7 @@ int main(int argc, char** argv) {
         goodness_lists[f.goodness->good() ? "good" : "poor"].push_back(f.name);
         if (!f.goodness->good()) std::cerr << "warning: fit '" << f.name << "' is " << f.goodness->verdict << "\n";
       }
-      json entry = fitToJson(f);
+      json entry = io::fitToJson(f);
       std::vector<std::vector<double>> points;
       for (std::size_t k = 0; k < f.points_used.size(); ++k) {
         const fit::DataPoint& p = f.points_used[k];
@@ -471,15 +145,15 @@ int main(int argc, char** argv) {
       }
       const std::string points_file = stem + "_" + f.name + "_points.dat";
       const std::string curve_file = stem + "_" + f.name + "_curve.dat";
-      writeText(points_file, formatTable("# " + f.x_quantity + " " + f.y_quantity + " se case", points));
-      writeText(curve_file, formatTable("# " + f.x_quantity + " " + f.y_quantity + " case  (" +
-                                            f.formula + ")", curveRows(f.curve)));
+      writeText(points_file, io::formatTable("# " + f.x_quantity + " " + f.y_quantity + " se case", points));
+      writeText(curve_file, io::formatTable("# " + f.x_quantity + " " + f.y_quantity + " case  (" +
+                                            f.formula + ")", io::curveRows(f.curve)));
       if (!f.residuals_z.empty()) {
         std::vector<std::vector<double>> residuals;
         for (std::size_t k = 0; k < f.points_used.size(); ++k)
           residuals.push_back({f.points_used[k].x, f.residuals_z[k], f.points_control[k]});
         const std::string residuals_file = stem + "_" + f.name + "_residuals.dat";
-        writeText(residuals_file, formatTable("# " + f.x_quantity + " (y - f)/se case", residuals));
+        writeText(residuals_file, io::formatTable("# " + f.x_quantity + " (y - f)/se case", residuals));
         entry["residuals_file"] = residuals_file;
       }
       entry["points_file"] = points_file;
@@ -487,20 +161,20 @@ int main(int argc, char** argv) {
       fits[f.name] = entry;
     }
     const fit::DerivedPredictions& d = set.derived;
-    json derived = {{"reynolds_shear_fitted", rangeToJson(d.reynolds_shear_fitted)},
-                    {"reynolds_shear_roi", rangeToJson(d.reynolds_shear_roi)},
-                    {"reynolds", rangeToJson(d.reynolds)},
+    json derived = {{"reynolds_shear_fitted", io::rangeToJson(d.reynolds_shear_fitted)},
+                    {"reynolds_shear_roi", io::rangeToJson(d.reynolds_shear_roi)},
+                    {"reynolds", io::rangeToJson(d.reynolds)},
                     {"reynolds_above_one", d.reynolds_above_one},
                     {"reynolds_length", d.reynolds_length}};
     if (d.has_mu_from_eta_hat) {
       const std::string file = stem + "_mu_from_eta_hat_curve.dat";
-      writeText(file, formatTable("# I mu case  (mu = I^(2-n)/m, eta_hat fit)", curveRows(d.mu_from_eta_hat)));
+      writeText(file, io::formatTable("# I mu case  (mu = I^(2-n)/m, eta_hat fit)", io::curveRows(d.mu_from_eta_hat)));
       derived["mu_from_eta_hat"] = {{"m", d.m}, {"n", d.n}, {"curve_file", file}};
     }
     if (d.has_mu_from_profile) {
       const std::string file = stem + "_mu_from_profile_curve.dat";
-      writeText(file, formatTable("# I mu case  (mu = I^(2-n)/m, n of the joint profile fit)",
-                                  curveRows(d.mu_from_profile)));
+      writeText(file, io::formatTable("# I mu case  (mu = I^(2-n)/m, n of the joint profile fit)",
+                                  io::curveRows(d.mu_from_profile)));
       derived["mu_from_profile"] = {{"n", d.n_profile}, {"curve_file", file}};
     }
     const json result = {{"family", fit::toString(family)}, {"inputs", inputs},

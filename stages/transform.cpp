@@ -18,6 +18,8 @@
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
+#include "io/number_text.hpp"
+#include "io/stage_inputs.hpp"
 #include "rheology/error_propagation.hpp"
 #include "rheology/local_rheology.hpp"
 #include "rheology/region_of_interest.hpp"
@@ -49,31 +51,16 @@ const char* const kUsage =
     "  --roi-surface D     clearance below the free surface (default 9 bin, 6 incline)\n"
     "  --help              this text\n";
 
-// "X.h5" -> "X<suffix>"; another name gets the suffix appended.
-std::string besideH5(const std::string& h5_path, const std::string& suffix) {
-  const std::string h5 = ".h5";
-  if (h5_path.size() > h5.size() && h5_path.compare(h5_path.size() - h5.size(), h5.size(), h5) == 0)
-    return h5_path.substr(0, h5_path.size() - h5.size()) + suffix;
-  return h5_path + suffix;
-}
-
-std::string fieldsFileOf(const io::Manifest& manifest, const std::string& manifest_path) {
-  for (const io::FileRecord& f : manifest.outputs)
-    if (f.path.size() > 3 && f.path.compare(f.path.size() - 3, 3, ".h5") == 0) return f.path;
-  throw std::runtime_error("manifest " + manifest_path + " lists no .h5 output (the fields file)");
-}
-
+// A clearance option in particle diameters: a finite number >= 0.
 double clearanceOption(const io::CommandLine& cli, const std::string& option, double fallback) {
   if (!cli.has(option)) return fallback;
   const std::string text = cli.get(option);
-  double value = 0.0;
-  std::size_t used = 0;
+  double value = -1.0;
   try {
-    value = std::stod(text, &used);
+    value = io::parseNumber(text, option);
   } catch (const std::exception&) {
-    used = 0;
   }
-  if (used != text.size() || !(value >= 0.0) || !std::isfinite(value))
+  if (!(value >= 0.0))
     throw std::runtime_error(option + " = \"" + text + "\": must be a finite number >= 0 (particle diameters)");
   return value;
 }
@@ -189,7 +176,7 @@ int run(int argc, char** argv) {
                              " given, need exactly 1");
   const std::string fields_manifest_path = cli.positional().front();
   const io::Manifest fields_manifest = io::readVerifiedManifest(fields_manifest_path);
-  const std::string fields_path = fieldsFileOf(fields_manifest, fields_manifest_path);
+  const std::string fields_path = io::outputEndingIn(fields_manifest, ".h5", fields_manifest_path);
 
   if (!fields_manifest.extra.contains("steady") || !fields_manifest.extra["steady"].is_boolean())
     throw std::runtime_error(fields_manifest_path + " has no extra.steady label (made by an older coarse-grain?)");
@@ -245,7 +232,7 @@ int run(int argc, char** argv) {
     out.close();
   }
   io::commitFile(tmp, out_path);
-  const std::string table_path = besideH5(out_path, ".dat");
+  const std::string table_path = io::pathStem(out_path) + ".dat";
   io::writeTextAtomically(table_path, rheologyTable(x, y, roi, quantities));
 
   io::Manifest result;
@@ -261,7 +248,7 @@ int run(int argc, char** argv) {
                   {"free_surface", free_surface},
                   {"free_surface_source", surface.source},
                   {"roi_points", roi_points}};
-  io::writeManifest(besideH5(out_path, ".manifest.json"), result);
+  io::writeManifest(io::manifestPathBeside(out_path), result);
   std::cout << "transform: " << fields_path << " (" << runs << " runs) -> " << out_path << ", free surface "
             << number(free_surface) << ", " << roi_points << " points in the region of interest\n";
   return 0;
@@ -269,11 +256,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return io::runReportingErrors(argc, argv, run); }

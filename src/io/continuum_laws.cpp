@@ -1,0 +1,119 @@
+#include "io/continuum_laws.hpp"
+
+#include <iostream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/settings_reader.hpp"
+
+namespace io {
+
+using nlohmann::json;
+
+namespace {
+
+// Parameters of a fit that did not fail, or null.
+const json* usableParams(const json& fits, const std::string& name) {
+  if (!fits.contains(name)) return nullptr;
+  const json& f = fits.at(name);
+  if (f.value("status", "") == "failed" || !f.contains("params") || !f.at("params").is_object()) return nullptr;
+  return &f.at("params");
+}
+
+double paramValue(const json& params, const std::string& name, const std::string& where) {
+  if (!params.contains(name) || !params.at(name).contains("value") || !params.at(name).at("value").is_number()) {
+    throw std::runtime_error(where + ": parameter " + name + " has no numeric value");
+  }
+  return params.at(name).at("value").get<double>();
+}
+
+continuum::SolidFractionBranch fittedBranch(const json& params, const std::string& where) {
+  return {paramValue(params, "phi_m", where), paramValue(params, "r", where), paramValue(params, "s", where)};
+}
+
+}  // namespace
+
+// One family's fits (its "family" says bin or incline) -> that system's law, when its
+// eta_hat and phi fits exist and the law they make is admissible (continuum::validate).
+void applyFits(const std::string& path, const json& settings, Laws* laws) {
+  const json j = json::parse(readText(path));
+  const std::string family = j.value("family", "");
+  if (family != "bin" && family != "incline") {
+    throw std::runtime_error("fits " + path + ": family = '" + family + "' must be bin or incline");
+  }
+  const json& fits = j.at("fits");
+  SystemLaw& target = family == "bin" ? laws->bin : laws->incline;
+  const json& c = settings.at("constants");
+  continuum::ContinuumLaw law;
+  law.constants = {settings::requiredNumber(c, "density", "constants"),
+                   settings::requiredNumber(c, "diameter", "constants"),
+                   settings::requiredNumber(c, "gravity", "constants")};
+  const json* eta = usableParams(fits, "eta_hat");
+  const json* phi = family == "incline" ? usableParams(fits, "phi") : usableParams(fits, "phi_low_I");
+  const json* phi_high = family == "incline" ? phi : usableParams(fits, "phi_high_I");
+  if (!eta || !phi || !phi_high) {
+    target.why = "undetermined: " + path + " has no usable " +
+                 (!eta                  ? std::string("eta_hat")
+                  : family == "incline" ? std::string("phi")
+                                        : std::string("phi_low_I/phi_high_I")) +
+                 " fit";
+    target.sources = {{"eta_hat", eta ? path : "none"}, {"phi", phi && phi_high ? path : "none"}};
+    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
+    return;
+  }
+  law.viscosity = {paramValue(*eta, "m", path + " eta_hat"), paramValue(*eta, "n", path + " eta_hat")};
+  law.solid_fraction.low = fittedBranch(*phi, path + " phi");
+  law.solid_fraction.high = fittedBranch(*phi_high, path + " phi");
+  if (family == "bin") law.solid_fraction.split = settings::requiredNumber(settings.at("bin"), "phi_split_I", "bin");
+  try {
+    continuum::validate(law);
+  } catch (const std::exception& e) {
+    target.why = std::string("undetermined: the law of ") + path + " is not admissible (" + e.what() + ")";
+    target.sources = {{"eta_hat", path}, {"phi", path}};
+    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
+    return;
+  }
+  target.law = law;
+  target.why.clear();
+  target.sources = {{"eta_hat", path}, {"phi", path}};
+}
+
+nlohmann::json lawToJson(const SystemLaw& s) {
+  if (!s.law) return json{{"solved", false}, {"why", s.why}, {"sources", s.sources}};
+  const continuum::ContinuumLaw& l = *s.law;
+  return json{{"solved", true},
+              {"m", l.viscosity.m},
+              {"n", l.viscosity.n},
+              {"phi_low", {l.solid_fraction.low.phi_m, l.solid_fraction.low.r, l.solid_fraction.low.s}},
+              {"phi_high", {l.solid_fraction.high.phi_m, l.solid_fraction.high.r, l.solid_fraction.high.s}},
+              {"phi_split_I", l.solid_fraction.split},
+              {"sources", s.sources}};
+}
+
+continuum::BinFlowSettings binSettings(const json& b, double outlet) {
+  continuum::BinFlowSettings s;
+  s.geometry = {settings::requiredNumber(b, "width", "bin"), settings::requiredNumber(b, "fill_height", "bin"), outlet,
+                settings::requiredNumber(b, "thickness", "bin")};
+  s.grid_spacing = settings::requiredNumber(b, "grid_spacing", "bin");
+  const std::string base = b.value("base", "");
+  if (base == "no_slip") {
+    s.base = continuum::BaseFriction::kNoSlip;
+  } else if (base == "free_slip") {
+    s.base = continuum::BaseFriction::kFreeSlip;
+  } else {
+    throw std::runtime_error("settings bin.base = '" + base + "' must be no_slip or free_slip");
+  }
+  s.regularisation_shear_rate = settings::requiredNumber(b, "regularisation_shear_rate", "bin");
+  s.pressure_floor = settings::requiredNumber(b, "pressure_floor", "bin");
+  s.initial_shear_rate = settings::requiredNumber(b, "initial_shear_rate", "bin");
+  if (!b.contains("inertia") || !b.at("inertia").is_boolean()) {
+    throw std::runtime_error("settings bin.inertia must be true or false");
+  }
+  s.inertia = b.at("inertia").get<bool>();
+  s.max_iterations = static_cast<int>(settings::requiredNumber(b, "max_iterations", "bin"));
+  s.tolerance = settings::requiredNumber(b, "tolerance", "bin");
+  s.relaxation = settings::requiredNumber(b, "relaxation", "bin");
+  return s;
+}
+
+}  // namespace io

@@ -1,0 +1,35 @@
+// The continuum stage's inputs (DESIGN Sec. 9): each system's law from that system's
+// own fits.json (eta_hat m, n and the phi branches), or the reason it is not solved,
+// and the bin solver's settings from data/<profile>/continuum.json.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "continuum/bin_flow.hpp"
+#include "continuum/inclined_flow.hpp"
+
+namespace io {
+
+// The law of each system comes from that system's own fits, or the system is not
+// solved: no published value stands in (issue 20). `why` says what is missing.
+struct SystemLaw {
+  std::optional<continuum::ContinuumLaw> law;
+  nlohmann::json sources = nlohmann::json::object();
+  std::string why = "no fits given";
+};
+struct Laws {
+  SystemLaw incline, bin;
+};
+
+
+// One family's fits (its "family" says bin or incline) -> that system's law in `laws`,
+// when its eta_hat and phi fits exist and the law they make is admissible
+// (continuum::validate); otherwise the reason, with a warning on stderr.
+void applyFits(const std::string& fits_path, const nlohmann::json& settings, Laws* laws);
+// {"solved": ..., "m", "n", "phi_low", "phi_high", "phi_split_I", "sources"} or the why.
+nlohmann::json lawToJson(const SystemLaw& s);
+// The bin solver's settings for one outlet from the settings' bin block.
+continuum::BinFlowSettings binSettings(const nlohmann::json& bin, double outlet);
+
+}  // namespace io

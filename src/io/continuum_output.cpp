@@ -1,0 +1,88 @@
+#include "io/continuum_output.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace io {
+
+std::string continuumNumber(double x) {
+  std::ostringstream s;
+  s << std::setprecision(10) << x;
+  return s.str();
+}
+
+double binSpeed(const continuum::BinFlowResult& r, std::size_t k) {
+  return std::hypot(r.velocity[2 * k], r.velocity[2 * k + 1]);
+}
+
+std::string inclineProfilesText(const std::vector<double>& angles,
+                                const std::vector<continuum::InclinedFlowProfile>& profiles, double layer_height,
+                                int samples) {
+  const auto fmt = continuumNumber;
+  std::ostringstream text;
+  text << "# y v_x(y) for theta =";
+  for (double a : angles) text << " " << a;
+  text << " deg (continuum, H = " << layer_height << ")\n";
+  for (int k = 0; k < samples; ++k) {
+    text << fmt(profiles.front().height[k]);
+    for (const auto& p : profiles) text << " " << fmt(p.velocity[k]);
+    text << "\n";
+  }
+  return text.str();
+}
+
+void writeBinSolution(H5Writer& h5, const std::string& name, const continuum::BinFlowResult& r) {
+  const continuum::MacGrid& g = r.grid;
+  std::vector<double> x, y;
+  for (int i = 0; i < g.nx; ++i) x.push_back(g.cellX(i));
+  for (int j = 0; j < g.ny; ++j) y.push_back(g.cellY(j));
+  const Shape field = {static_cast<std::size_t>(g.ny), static_cast<std::size_t>(g.nx)};
+  h5.writeDoubles(name + "grid/x", x, {x.size()});
+  h5.writeDoubles(name + "grid/y", y, {y.size()});
+  h5.writeDoubles(name + "velocity", r.velocity, {field[0], field[1], 2});
+  h5.writeDoubles(name + "pressure", r.pressure, field);
+  h5.writeDoubles(name + "viscosity", r.viscosity, field);
+  h5.writeDoubles(name + "shear_rate", r.shear_rate, field);
+  h5.writeDoubles(name + "inertial_number", r.inertial_number, field);
+  h5.writeDoubles(name + "solid_fraction", r.solid_fraction, field);
+  h5.writeDoubles(name + "outlet/x", r.outlet_x, {r.outlet_x.size()});
+  h5.writeDoubles(name + "outlet/v_y", r.outlet_velocity, {r.outlet_velocity.size()});
+  h5.writeScalar(name + "mass_flow_rate_per_thickness", r.mass_flow_rate_per_thickness);
+  h5.writeScalar(name + "mass_flow_rate", r.mass_flow_rate);
+  h5.writeScalar(name + "volume_flow_rate", r.inflow_volume_rate);
+  h5.writeScalar(name + "iterations", r.iterations);
+  h5.writeScalar(name + "converged", r.converged ? 1.0 : 0.0);
+  h5.writeDoubles(name + "picard_change", r.change_history, {r.change_history.size()});
+}
+
+std::vector<std::pair<std::string, std::string>> binSolutionTexts(const continuum::BinFlowResult& r, double outlet) {
+  const auto fmt = continuumNumber;
+  const auto speed = binSpeed;
+  const continuum::MacGrid& g = r.grid;
+  std::vector<double> x, y;
+  for (int i = 0; i < g.nx; ++i) x.push_back(g.cellX(i));
+  for (int j = 0; j < g.ny; ++j) y.push_back(g.cellY(j));
+  std::ostringstream f, o, c;
+  f << "# x y v_x v_y |v| P eta phi I  (D_o = " << outlet << "; blank line between rows of y)\n";
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = g.cell(i, j);
+      f << fmt(x[i]) << " " << fmt(y[j]) << " " << fmt(r.velocity[2 * k]) << " " << fmt(r.velocity[2 * k + 1]) << " "
+        << fmt(speed(r, k)) << " " << fmt(r.pressure[k]) << " " << fmt(r.viscosity[k]) << " "
+        << fmt(r.solid_fraction[k]) << " " << fmt(r.inertial_number[k]) << "\n";
+    }
+    f << "\n";
+  }
+  o << "# x v_y on the open base faces (D_o = " << outlet << ")\n";
+  for (std::size_t k = 0; k < r.outlet_x.size(); ++k)
+    o << fmt(r.outlet_x[k]) << " " << fmt(r.outlet_velocity[k]) << "\n";
+  // Centreline: the column whose centre is nearest x = 0 (on x = 0 itself when D_o/dx is odd).
+  int centre = 0;
+  for (int i = 0; i < g.nx; ++i) centre = std::abs(x[i]) < std::abs(x[centre]) ? i : centre;
+  c << "# y v_y at x = " << x[centre] << " (D_o = " << outlet << ")\n";
+  for (int j = 0; j < g.ny; ++j) c << fmt(y[j]) << " " << fmt(r.velocity[2 * g.cell(centre, j) + 1]) << "\n";
+  return {{"_field.dat", f.str()}, {"_outlet.dat", o.str()}, {"_centreline.dat", c.str()}};
+}
+
+}  // namespace io

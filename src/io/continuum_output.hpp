@@ -1,0 +1,26 @@
+// The continuum stage's results as HDF5 groups and gnuplot-ready text: the inclined
+// profiles v_x(y) per angle, and per outlet the bin's fields, outlet and centreline.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "continuum/bin_flow.hpp"
+#include "continuum/inclined_flow.hpp"
+#include "io/h5_file.hpp"
+
+namespace io {
+
+// "# y v_x(y) for theta = ..." then one row per height: y and v_x of every angle.
+std::string inclineProfilesText(const std::vector<double>& angles,
+                                const std::vector<continuum::InclinedFlowProfile>& profiles, double layer_height,
+                                int samples);
+// One outlet's solution under `group` ("bin/D8/"): grid, fields, outlet, rates, Picard.
+void writeBinSolution(H5Writer& h5, const std::string& group, const continuum::BinFlowResult& r);
+// {"_field.dat", ...}, {"_outlet.dat", ...}, {"_centreline.dat", ...} of one outlet.
+std::vector<std::pair<std::string, std::string>> binSolutionTexts(const continuum::BinFlowResult& r, double outlet);
+// 10 significant digits, as every continuum text file writes numbers.
+std::string continuumNumber(double x);
+double binSpeed(const continuum::BinFlowResult& r, std::size_t k);  // |v| of cell k
+
+}  // namespace io
