@@ -1,32 +1,7 @@
-// Which thread runs which chunk of a force pass, decided while the pass runs.
-//
-// The chunks (see NeighbourList) come in two phases: even chunks write to disjoint
-// spheres, and so do odd ones. Odd chunk c writes to the spheres of chunks c and c + 1,
-// which the even chunks c - 1 and c + 1 write to as well; each sphere's sum must run
-// in an order fixed by the chunks alone (even contributions first), so odd chunk c
-// runs only once even chunks c - 1 and c + 1 are done. That is the only wait: there
-// is no barrier between the phases, and a thread whose home run is done takes what is
-// left of the others' instead of waiting for the slowest.
-//
-// Each thread has a home run of chunks, the same in both phases (its particles stay
-// in its cache from pass to pass); it takes its own chunks in order (runOf) and then
-// the others' from the ends their owners get to last. A chunk taken from
-// another's run costs the move of its particles to the taker's cache, so the runs
-// follow the threads' speeds: each thread's share of the chunks' counted work tracks
-// the work it got done per second of the last passes (the cores of a shared machine
-// need not be equally fast, and the count is only a model of the work). Which thread
-// runs a chunk never changes its result.
-//
-// A run of steps (startSteps, workSteps) keeps one parallel region over many force
-// passes, with no barrier between them either. Step k's even chunk c needs only the
-// spheres of chunks c and c + 1 finished by step k - 1, that is, odd chunks c - 1 (chunk
-// 1 for chunk 0) and c + 1 done; its odd chunks need step k's even neighbours done and
-// the step's gate open: a serial check, made by the thread that finishes step k - 1's
-// last odd chunk, that step k needs no exit handled and no rebuild. A thread whose part
-// of step k - 1 is done runs its even chunks of step k before the gate is known; if the
-// gate then closes, the run stops and that work is thrown away (the even chunks only add
-// to the loads and refresh their own near pairs). So a thread that the host holds up
-// for up to half a step is not waited for.
+// Which thread runs which chunk of a force pass, or of a run of steps, decided while it
+// runs: no barrier between the phases or the steps, a thread done with its home run takes
+// what is left of the others', and the home runs follow the threads' measured speeds.
+// Which thread runs a chunk never changes its result. The design: src/dem/README.md.
 #pragma once
 #include <omp.h>
 #if defined(__x86_64__) || defined(__i386__)
@@ -46,10 +21,17 @@ namespace dem {
 
 class ChunkSchedule {
  public:
+  // The clock the threads' speeds are measured by: the wall clock, or a test's own, so
+  // that the balancing can be checked on speeds the test sets.
+  using Clock = double (*)();
   ChunkSchedule() = default;
-  // The flags belong to one pass: a copy starts with fresh ones.
-  ChunkSchedule(const ChunkSchedule&) {}
-  ChunkSchedule& operator=(const ChunkSchedule&) { return *this; }
+  explicit ChunkSchedule(Clock clock) : clock_(clock) {}
+  // The flags belong to one pass: a copy starts with fresh ones (and the same clock).
+  ChunkSchedule(const ChunkSchedule& other) : clock_(other.clock_) {}
+  ChunkSchedule& operator=(const ChunkSchedule& other) {
+    clock_ = other.clock_;
+    return *this;
+  }
 
   // Before a pass, outside its parallel region: cost holds the prefix sums of the
   // chunks' work (cost.size() = chunks + 1), threads the number that will call work().
@@ -115,7 +97,7 @@ class ChunkSchedule {
   template <typename Run, typename Gate>
   void workSteps(int t, int threads_here, Run&& run, Gate&& gate) {
     PerThread& me = per_thread_[t];
-    me.begin = omp_get_wtime();
+    me.begin = clock_();
     me.pass = pass_;
     for (long k = 0; k < steps_ && !stopped(); ++k) {
       const std::uint32_t stamp = first_ + static_cast<std::uint32_t>(k);
@@ -157,7 +139,7 @@ class ChunkSchedule {
         }
       }
     }
-    me.end = omp_get_wtime();
+    me.end = clock_();
     me.busy_seconds += me.end - me.begin;
   }
 
@@ -281,7 +263,7 @@ class ChunkSchedule {
   template <typename Until>
   void waitUntil(PerThread& me, Until&& until) {
     if (until()) return;
-    const double t0 = omp_get_wtime();
+    const double t0 = clock_();
     for (int k = 0; !until(); ++k) {
       if (k < 2000) {
 #if defined(__x86_64__) || defined(__i386__)
@@ -291,11 +273,12 @@ class ChunkSchedule {
         std::this_thread::yield();  // more threads than cores: let the one it waits for run
       }
     }
-    const double waited = omp_get_wtime() - t0;
+    const double waited = clock_() - t0;
     me.wait_seconds += waited;
     me.pass_wait += waited;
   }
 
+  Clock clock_ = &omp_get_wtime;
   std::unique_ptr<Flags[]> flags_;
   std::size_t capacity_ = 0, chunks_ = 0;
   std::uint32_t pass_ = 0;

@@ -383,23 +383,8 @@ inline PairForce Simulation::forceOn(std::size_t i, const Touch& c) const {
   return contactForce(coefficients_, c.n_ij, c.overlap, rel, p_.radius[i], c.R_j, c.gamma_n);
 }
 
-// Each pair once, added to both spheres at once. The chunks of the list (see
-// NeighbourList) make this safe without atomics: the even chunks run in parallel,
-// and each odd one once the even ones beside it are done (ChunkSchedule). Two passes
-// keep the hot loop free of unpredictable branches: a branch-free distance test over
-// all listed pairs that compacts the touching ones (about a third of the list at skin
-// 0.2), then the contact law on those alone.
-//
-// The owners of chunk c, a block of kOwnerBlock at a time. Each of the two loops runs flat
-// over the block's slots (then its contacts), not per owner: an inner loop of one or
-// two contacts would end in a mispredicted branch per owner, and the core could not
-// overlap the long dependent chain of one contact law with the next.
-//
-// A chunk's near pairs (see near_i_) are refreshed when its spheres may have closed the
-// near gap since the last refresh: both spheres of each lie in chunks c and c + 1 (or
-// one is fixed), so its gap has closed by at most twice the sum of dt times the larger
-// of the two chunks' largest speeds; a chunk in the dense, slow bulk keeps its near
-// pairs longer than one that holds a fast grain. A step (`in_step`) adds its drift.
+// Chunk c's pairs, each once and added to both spheres (race-free by the chunks' order):
+// a branch-free distance test, then the law on the touching pairs (src/dem/README.md).
 void Simulation::chunkForces(std::size_t c, bool in_step, ForceScratch& scratch) {
   const double Lx = spec_.domain.x_length, Lz = spec_.domain.z_length;
   const std::int32_t* nb = list_.neighbours().data();

@@ -1,6 +1,7 @@
 // The bin solver on a coarse grid: mass conservation, the regularisation, the base option.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "continuum/bin_flow.hpp"
@@ -65,14 +66,26 @@ TEST_F(SolvedBin, FlowIsSlowAndDense) {
   // The paper's bin: I < 0.15 in its region of interest (5 d above the base, 9 d below the
   // surface). The continuum's largest I sits at the outlet and the surface, where P -> 0, so
   // only that region is checked, against a loose bound (the continuum is not the DEM).
+  const ContinuumLaw law = paperLaw();
   const MacGrid& g = result_->grid;
-  double i_max = 0.0;
+  double i_max = 0.0, phi_min = 1.0, phi_max = 0.0;
   for (int j = 0; j < g.ny; ++j) {
     if (g.cellY(j) < 5.0 || g.cellY(j) > g.height() - 9.0) continue;
-    for (int i = 0; i < g.nx; ++i) i_max = std::max(i_max, result_->inertial_number[g.cell(i, j)]);
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = g.cell(i, j);
+      i_max = std::max(i_max, result_->inertial_number[k]);
+      phi_min = std::min(phi_min, result_->solid_fraction[k]);
+      phi_max = std::max(phi_max, result_->solid_fraction[k]);
+      // solid_fraction is the density the solver uses over rho: phi(I) of the cell's own I
+      EXPECT_NEAR(result_->solid_fraction[k], solidFraction(law.solid_fraction, result_->inertial_number[k]), 1e-12);
+    }
   }
   EXPECT_LT(i_max, 0.5);
   EXPECT_GT(i_max, 1e-3);
+  // Dense: phi(I) falls with I, so I < 0.5 keeps phi above phi(0.5) = 0.662 - 0.112 0.5^0.169
+  // = 0.562, and below phi(0) = 0.644 (the low-I branch's phi_m); a flowing cell is below it.
+  EXPECT_GT(phi_min, solidFraction(law.solid_fraction, 0.5)) << "phi from " << phi_min << " to " << phi_max;
+  EXPECT_LT(phi_max, law.solid_fraction.low.phi_m) << "phi from " << phi_min << " to " << phi_max;
 }
 
 TEST(BinFlow, HalvingTheRegularisationBarelyChangesTheFlowRate) {

@@ -1,12 +1,15 @@
 // The force pass's schedule: every chunk runs once, an odd chunk only after the even
-// chunks beside it, with any number of threads, whatever their speeds; and the home
-// runs follow the threads' speeds.
+// chunks beside it, with any number of threads, whatever their speeds; a thread held up
+// has its run taken over; and the home runs follow the threads' speeds, measured on
+// clocks the test advances, so a busy host cannot change what the tests see.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "dem/chunk_schedule.hpp"
@@ -15,12 +18,40 @@ using dem::ChunkSchedule;
 
 namespace {
 
-// Busy work for about `seconds`.
+// Busy work for about `seconds`: real speeds that differ, for the tests of order.
 void spin(double seconds) {
   const double end = omp_get_wtime() + seconds;
   while (omp_get_wtime() < end) {
   }
 }
+
+// Each thread's own clock, which only the work it is given advances: the schedule
+// measures exactly the speeds a test sets.
+thread_local double virtual_seconds = 0.0;
+double virtualClock() { return virtual_seconds; }
+
+// Spins until `ready()`; false after 30 s, which only a schedule that never lets it
+// happen takes (the test then fails instead of hanging).
+template <typename Ready>
+bool waitFor(Ready&& ready) {
+  const double give_up = omp_get_wtime() + 30.0;
+  while (!ready()) {
+    if (omp_get_wtime() > give_up) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+// Holds each thread in its first chunk until every thread of the team has one, so that
+// every thread does some of the work and has a speed to measure.
+struct Meeting {
+  std::atomic<int> arrived{0};
+  std::atomic<bool> failed{false};
+  void arrive(int team) {
+    ++arrived;
+    if (!waitFor([&] { return arrived.load() >= team; })) failed = true;
+  }
+};
 
 std::vector<std::size_t> randomCost(std::size_t chunks, unsigned seed) {
   std::mt19937 rng(seed);
@@ -33,24 +64,33 @@ std::vector<std::size_t> randomCost(std::size_t chunks, unsigned seed) {
 struct PassRecord {
   std::unique_ptr<std::atomic<int>[]> runs, done;
   std::atomic<int> order_violations{0};
+  int team = 0;  // the threads that turned up
+  Meeting meeting;
   explicit PassRecord(std::size_t chunks)
       : runs(std::make_unique<std::atomic<int>[]>(chunks)), done(std::make_unique<std::atomic<int>[]>(chunks)) {}
 };
 
-// One pass with `threads` threads; thread `slow` takes `slowdown` times longer per unit.
+// One pass with `threads` threads; thread `slow` takes `slowdown` times longer per unit,
+// on the wall clock and on its virtual one. With `meet`, see Meeting.
 void runPass(ChunkSchedule& schedule, const std::vector<std::size_t>& cost, int threads, PassRecord& rec,
-             int slow = -1, double slowdown = 1.0) {
+             int slow = -1, double slowdown = 1.0, bool meet = false) {
   const std::size_t chunks = cost.size() - 1;
   schedule.start(cost, threads);
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
-    schedule.work(t, omp_get_num_threads(), [&](std::size_t c) {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    if (t == 0) rec.team = team;
+    bool first = true;
+    schedule.work(t, team, [&](std::size_t c) {
+      if (meet && first) rec.meeting.arrive(team);
+      first = false;
       // an odd chunk writes to spheres the even chunks beside it write to: they must be done
       if (c % 2 == 1 && (!rec.done[c - 1].load() || (c + 1 < chunks && !rec.done[c + 1].load())))
         ++rec.order_violations;
       ++rec.runs[c];
-      spin(2e-6 * static_cast<double>(cost[c + 1] - cost[c]) * (t == slow ? slowdown : 1.0));
+      const double units = static_cast<double>(cost[c + 1] - cost[c]) * (t == slow ? slowdown : 1.0);
+      spin(2e-6 * units);
+      virtual_seconds += units;
       rec.done[c].store(1);
     });
   }
@@ -75,30 +115,69 @@ TEST(ChunkSchedule, EveryChunkRunsOnceAndOddChunksAfterTheirEvenNeighbours) {
   }
 }
 
-// A thread that has finished its home run takes chunks of the slow one's, and the
-// home runs move toward the threads' speeds: the slow thread's share shrinks.
-//
-// The speeds are wall-clock spins of microseconds, so a host that time-slices the two
-// threads on one core (ctest -j beside another test) can drown them in its slices of
-// milliseconds for a whole attempt. Up to three attempts are made: a schedule whose
-// shares do not follow the speeds fails every one.
-TEST(ChunkSchedule, TheFastThreadTakesOverAndTheSlowOnesShareShrinks) {
+// Passes on the threads' virtual clocks, thread 0 four times slower per unit of counted
+// work: its part of the summed speed is (1/4) / (1/4 + 1) = 0.2, and each pass moves its
+// share a twentieth of the way there from where it was (even, 0.5, at the start).
+TEST(ChunkSchedule, TheSharesMoveTowardTheThreadsSpeeds) {
   const std::vector<std::size_t> cost = randomCost(40, 7);
-  double share = 0.5;
-  long steals = 0;
-  for (int attempt = 0; attempt < 3 && !(share < 0.45 && steals > 0); ++attempt) {
-    ChunkSchedule schedule;
-    for (int pass = 0; pass < 150; ++pass) {
-      PassRecord rec(40);
-      runPass(schedule, cost, 2, rec, /*slow=*/0, /*slowdown=*/4.0);
-      ASSERT_EQ(rec.order_violations.load(), 0);
-    }
-    EXPECT_NEAR(schedule.share(0) + schedule.share(1), 1.0, 1e-12);
-    share = schedule.share(0);
-    steals = schedule.steals();
+  ChunkSchedule schedule(&virtualClock);
+  const int passes = 60;
+  for (int pass = 0; pass < passes; ++pass) {
+    PassRecord rec(40);
+    runPass(schedule, cost, 2, rec, /*slow=*/0, /*slowdown=*/4.0, /*meet=*/true);
+    ASSERT_EQ(rec.team, 2);
+    ASSERT_FALSE(rec.meeting.failed.load());
+    ASSERT_EQ(rec.order_violations.load(), 0);
   }
-  EXPECT_GT(steals, 0);
-  EXPECT_LT(share, 0.45);  // even shares at the start; 0.2 at the rates' ratio
+  // share_n = 0.2 + (0.5 - 0.2) 0.95^n
+  EXPECT_NEAR(schedule.share(0), 0.2 + 0.3 * std::pow(0.95, passes), 1e-9);
+  EXPECT_NEAR(schedule.share(0) + schedule.share(1), 1.0, 1e-12);
+  // Thread 0's home run is then the chunks up to the first prefix sum at or above its
+  // share of the total: past it by less than one chunk's cost (at most 20).
+  schedule.start(cost, 2);
+  const double home = static_cast<double>(cost[schedule.homeEnd(0)] - cost[schedule.homeBegin(0)]);
+  const double due = schedule.share(0) * static_cast<double>(cost.back());
+  EXPECT_EQ(schedule.homeBegin(0), 0u);
+  EXPECT_GE(home, due);
+  EXPECT_LT(home, due + 20.0);
+  EXPECT_EQ(schedule.homeBegin(1), schedule.homeEnd(0));
+  EXPECT_EQ(schedule.homeEnd(1), 40u);
+}
+
+// A thread held up in its first chunk (the host took its core): the other, done with its
+// own run, takes the held one's from the end that one gets to last instead of waiting.
+TEST(ChunkSchedule, TheRunOfAThreadHeldUpIsTakenOver) {
+  const std::vector<std::size_t> cost = randomCost(40, 7);
+  ChunkSchedule schedule;
+  schedule.start(cost, 2);
+  const std::size_t end0 = schedule.homeEnd(0);  // thread 0 runs [0, end0), ascending
+  PassRecord rec(40);
+  std::vector<int> ran_by(40, -1);
+  std::atomic<int> taken_from_0{0};
+  std::atomic<bool> gave_up{false};
+#pragma omp parallel num_threads(2)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    if (t == 0) rec.team = team;
+    bool first = true;
+    schedule.work(t, team, [&](std::size_t c) {
+      if (t == 0 && first && team == 2 && !waitFor([&] { return taken_from_0.load() > 0; })) gave_up = true;
+      first = false;
+      if (c % 2 == 1 && (!rec.done[c - 1].load() || (c + 1 < 40 && !rec.done[c + 1].load()))) ++rec.order_violations;
+      ++rec.runs[c];
+      ran_by[c] = t;
+      rec.done[c].store(1);
+      if (t == 1 && c < end0) ++taken_from_0;
+    });
+  }
+  schedule.finish();
+  ASSERT_EQ(rec.team, 2);
+  EXPECT_FALSE(gave_up.load()) << "thread 1 took nothing of thread 0's run";
+  for (std::size_t c = 0; c < 40; ++c) EXPECT_EQ(rec.runs[c].load(), 1) << c;
+  EXPECT_EQ(rec.order_violations.load(), 0);
+  EXPECT_GT(schedule.steals(), 0);
+  const std::size_t last_even = (end0 - 1) % 2 == 0 ? end0 - 1 : end0 - 2;
+  EXPECT_EQ(ran_by[last_even], 1) << "taken from the far end of thread 0's run";
 }
 
 // Fewer threads than planned (a nested or capped region): the ones there do it all.
@@ -129,6 +208,8 @@ struct StepsRecord {
   std::unique_ptr<std::atomic<int>[]> gate_calls;
   std::atomic<long> last_open_gate{0};
   std::atomic<int> violations{0}, after_closed_gate{0};
+  int team = 0;  // the threads that turned up
+  Meeting meeting;
   StepsRecord(std::size_t n, long steps)
       : chunks(n),
         steps_run(std::make_unique<std::atomic<long>[]>(n)),
@@ -136,19 +217,23 @@ struct StepsRecord {
   long run(std::size_t c) const { return steps_run[c].load(); }
 };
 
-// A run of `steps` steps; gate(k) closes at step close_at (never if < 0). Each task
-// checks what the run promises before it runs: its own step before, and the chunks
-// whose spheres it reads or writes.
+// A run of `steps` steps; gate(k) closes at step close_at (never if < 0); `slow`,
+// `slowdown` and `meet` as in runPass. Each task checks what the run promises before it
+// runs: its own step before, and the chunks whose spheres it reads or writes.
 void runSteps(ChunkSchedule& schedule, const std::vector<std::size_t>& cost, int threads, long steps,
-              StepsRecord& rec, long close_at = -1, int slow = -1, double slowdown = 1.0) {
+              StepsRecord& rec, long close_at = -1, int slow = -1, double slowdown = 1.0, bool meet = false) {
   const std::size_t chunks = cost.size() - 1;
   schedule.startSteps(cost, threads, steps);
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    if (t == 0) rec.team = team;
+    bool first = true;
     schedule.workSteps(
-        t, omp_get_num_threads(),
+        t, team,
         [&](std::size_t c, long k) {
+          if (meet && first) rec.meeting.arrive(team);
+          first = false;
           bool ok = rec.run(c) == k;  // step k - 1 done, step k not yet: once per step, in order
           if (c % 2 == 1) {
             // both even neighbours of this step done, and the step's gate passed
@@ -160,7 +245,9 @@ void runSteps(ChunkSchedule& schedule, const std::vector<std::size_t>& cost, int
           }
           if (!ok) ++rec.violations;
           if (close_at >= 0 && k >= close_at) ++rec.after_closed_gate;
-          spin(1e-6 * static_cast<double>(cost[c + 1] - cost[c]) * (t == slow ? slowdown : 1.0));
+          const double units = static_cast<double>(cost[c + 1] - cost[c]) * (t == slow ? slowdown : 1.0);
+          spin(1e-6 * units);
+          virtual_seconds += units;
           rec.steps_run[c].store(k + 1);
         },
         [&](long k) {
@@ -229,16 +316,23 @@ TEST(ChunkSchedule, AClosedGateEndsTheRunAndNamesTheChunksThatRanAhead) {
   }
 }
 
-// Over runs of steps the home runs follow the threads' speeds, as over single passes.
+// Over runs of steps the shares follow the threads' speeds as over single passes, on
+// the virtual clocks: a run of 20 steps moves a share as 20 passes do, so after 3 runs
+// thread 0's is 0.2 + (0.5 - 0.2) 0.95^60 (TheSharesMoveTowardTheThreadsSpeeds).
 TEST(ChunkSchedule, RunsOfStepsMoveTheSharesTowardTheThreadsSpeeds) {
   const std::vector<std::size_t> cost = randomCost(40, 5);
-  ChunkSchedule schedule;
-  for (int run = 0; run < 6; ++run) {
-    StepsRecord rec(40, 20);
-    runSteps(schedule, cost, 2, 20, rec, /*close_at=*/-1, /*slow=*/0, /*slowdown=*/4.0);
+  ChunkSchedule schedule(&virtualClock);
+  const long runs = 3, steps = 20;
+  for (long run = 0; run < runs; ++run) {
+    StepsRecord rec(40, steps);
+    runSteps(schedule, cost, 2, steps, rec, /*close_at=*/-1, /*slow=*/0, /*slowdown=*/4.0, /*meet=*/true);
+    ASSERT_EQ(rec.team, 2);
+    ASSERT_FALSE(rec.meeting.failed.load());
     ASSERT_EQ(rec.violations.load(), 0);
+    ASSERT_EQ(schedule.completedSteps(), steps);
   }
-  EXPECT_GT(schedule.steals(), 0);
-  EXPECT_LT(schedule.share(0), 0.45);
+  EXPECT_NEAR(schedule.share(0), 0.2 + 0.3 * std::pow(0.95, runs * steps), 1e-9);
   EXPECT_NEAR(schedule.share(0) + schedule.share(1), 1.0, 1e-12);
+  EXPECT_EQ(schedule.passes(), runs * steps);
+  EXPECT_EQ(schedule.regions(), runs);
 }

@@ -106,6 +106,18 @@ int runFitWith(const std::string& settings, const std::string& arguments,
 
 int runFit(const std::string& arguments) { return runFitWith(kDefaultSettings, arguments); }
 
+// The stage's exit status and stderr, with the default settings. Every error exits 1, so
+// the message is what tells them apart.
+struct Outcome {
+  int status = -1;
+  std::string err;
+};
+Outcome runFitCapturing(const fs::path& dir, const std::string& arguments) {
+  const fs::path log = dir / "stderr.txt";
+  const int status = runFitWith(kDefaultSettings, arguments, log.string());
+  return {status, io::readText(log.string())};
+}
+
 // data/default/fit.json with one change applied, written into dir.
 std::string settingsWith(const fs::path& dir, const std::string& name,
                          const std::function<void(json&)>& change) {
@@ -169,8 +181,14 @@ TEST_F(FitStage, RecoversJopParametersFromTwoCases) {
 
 TEST_F(FitStage, RefusesATamperedInput) {
   std::ofstream(dir_ / "bin_6.h5", std::ios::app) << "x";  // hash no longer matches
-  EXPECT_EQ(runFit("--family bin " + manifests_ + " --out " + (dir_ / "f.json").string()), 1);
+  const Outcome run = runFitCapturing(dir_, "--family bin " + manifests_ + " --out " + (dir_ / "f.json").string());
+  EXPECT_EQ(run.status, 1);
   EXPECT_FALSE(fs::exists(dir_ / "f.json"));
+  // names the file whose hash no longer matches its manifest, and not the untouched one
+  EXPECT_NE(run.err.find("error: manifest "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("bin_6.h5 has sha256 "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("but the manifest records"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("bin_8.h5"), std::string::npos) << run.err;
 }
 
 TEST_F(FitStage, InclineFamilyFitsProfilesOfTheAnglesGiven) {
@@ -246,10 +264,13 @@ TEST_F(FitStage, AFilterLeavingNoPointsFailsThatFitAndTheStageGoesOn) {
   EXPECT_EQ(curve.rfind("#", 0), 0u);
   EXPECT_EQ(std::count(curve.begin(), curve.end(), '\n'), 1);  // the comment line only
   EXPECT_NE(io::readText(log.string()).find("warning: fit 'jop' failed: "), std::string::npos);
-  // --strict: the same outputs, exit status 1.
-  EXPECT_EQ(runFitWith(settings, "--strict --family bin " + manifests_ + " --out " + out.string()),
+  // --strict: the same outputs, exit status 1, and the count of failed fits is the reason.
+  EXPECT_EQ(runFitWith(settings, "--strict --family bin " + manifests_ + " --out " + out.string(),
+                       log.string()),
             1);
   EXPECT_TRUE(fs::exists(out));
+  const std::string strict_err = io::readText(log.string());
+  EXPECT_NE(strict_err.find("error: 1 of 6 fits failed (--strict)"), std::string::npos) << strict_err;
 }
 
 TEST_F(FitStage, StrictPassesWhenEveryFitSucceeds) {
@@ -287,7 +308,10 @@ TEST_F(FitStage, AnUnsteadyCaseIsLeftOutUnlessIncluded) {
 }
 
 TEST_F(FitStage, RejectsAnUnknownFamily) {
-  EXPECT_EQ(runFit("--family hopper " + manifests_ + " --out " + (dir_ / "f.json").string()), 1);
+  const Outcome run = runFitCapturing(dir_, "--family hopper " + manifests_ + " --out " + (dir_ / "f.json").string());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("error: family 'hopper' is not one of: bin, incline"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "f.json"));
 }
 
 }  // namespace
