@@ -124,6 +124,11 @@ $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOL
 	  --bin-rheology $(B)/rheology/$(C).manifest.json) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
 	  --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS)
 
+# The discharge's sensitivity to the grid, the regularisation and the base (issue 23),
+# a side output of the continuum stage.
+CONTINUUM_TABLE := $(B)/continuum/continuum_sensitivity.tex
+$(CONTINUUM_TABLE): $(CONTINUUM)
+
 # ---------------------------------------------------------------- verify (the gate before the paper)
 VERIFY := $(B)/verify.txt
 VERIFY_TABLE := $(TABLES)/verify.tex
@@ -228,10 +233,10 @@ figures: $(FIGURE_FILES)
 # ---------------------------------------------------------------- the report
 # pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
 REPORT := $(REPORT_DIR)/report.pdf
-$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(filter %.pdf,$(FIGURE_FILES))
+$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(filter %.pdf,$(FIGURE_FILES))
 	@mkdir -p $(REPORT_DIR)
 	cd $(REPORT_DIR) && for pass in 1 2; do \
-	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES): \
+	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES):$(CURDIR)/$(B)/continuum: \
 	  pdflatex -interaction=nonstopmode -halt-on-error -jobname=report-build $(CURDIR)/paper/report.tex \
 	    > report-build.log 2>&1 || { tail -30 report-build.log; exit 1; }; done
 	mv $(REPORT_DIR)/report-build.pdf $@
@@ -243,5 +248,5 @@ ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE)
 
 # The one list of what a profile must produce; tools/check-outputs.sh reads it from here.
 print-outputs:
-	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(REPORT))
+	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
 .PHONY: print-outputs

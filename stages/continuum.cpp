@@ -1,7 +1,7 @@
 // continuum: settings (+ optional fits.json) -> CONTINUUM.h5 + CONTINUUM.manifest.json and
 // gnuplot-ready text files. Solves the power-law continuum (src/continuum) for the inclined
-// flow at every angle of the settings and for the bin at every outlet, plus the grid and
-// regularisation checks of the bin solver.
+// flow at every angle of the settings and for the bin at every outlet, plus the discharge's
+// sensitivity to the grid, the regularisation and the base.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +16,7 @@
 
 #include "continuum/bin_flow.hpp"
 #include "continuum/inclined_flow.hpp"
+#include "continuum/sensitivity.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
@@ -46,7 +47,8 @@ const char* kUsage =
     "Writes CONTINUUM.h5 (incline/..., bin/D<D>/..., bin/mass_flow_rate, checks/...; see the\n"
     "report of issue 9 or the code), CONTINUUM.manifest.json and beside them\n"
     "<stem>_incline_profiles.dat, <stem>_bin_D<D>_field.dat, <stem>_bin_D<D>_outlet.dat,\n"
-    "<stem>_bin_D<D>_centreline.dat, <stem>_mass_flow_rate.dat, <stem>_grid_convergence.dat,\n"
+    "<stem>_bin_D<D>_centreline.dat, <stem>_mass_flow_rate.dat, <stem>_sensitivity.dat|tex (the\n"
+    "discharge of checks.outlet as the grid, gdot_0, P_floor and the base are varied one at a time),\n"
     "each written to a .tmp and renamed when complete.\n"
     "\n"
     "Options:\n"
@@ -65,7 +67,6 @@ std::string outletName(double outlet) {
   return s.str();
 }
 
-const auto speed = io::binSpeed;
 
 }  // namespace
 
@@ -142,7 +143,7 @@ int main(int argc, char** argv) {
     const std::vector<double> outlets = b.at("outlets").get<std::vector<double>>();
     if (!laws.bin.law) {
       h5.writeString("bin/undetermined", laws.bin.why);
-      std::vector<std::string> files = {stem + "_mass_flow_rate.dat", stem + "_grid_convergence.dat"};
+      std::vector<std::string> files = {stem + "_mass_flow_rate.dat", stem + "_sensitivity.dat", stem + "_sensitivity.tex"};
       for (double outlet : outlets)
         for (const char* suffix : {"_field.dat", "_outlet.dat", "_centreline.dat"})
           files.push_back(stem + "_bin_" + outletName(outlet) + suffix);
@@ -188,59 +189,19 @@ int main(int argc, char** argv) {
     }
     summary["bin"] = bins;
 
-    // Checks on one outlet: grid refinement and the regularisation gdot_0.
+    // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
     const json& checks = settings.at("checks");
     const double check_outlet = io::settings::requiredNumber(checks, "outlet", "checks");
     const continuum::BinFlowResult* check_solved = nullptr;
     for (std::size_t k = 0; k < outlets.size(); ++k) check_solved = outlets[k] == check_outlet ? &solved[k] : check_solved;
-    const auto solveCheck = [&](const continuum::BinFlowSettings& s) {
-      const continuum::BinFlowSettings main_settings = io::binSettings(b, check_outlet);
-      if (check_solved && s.grid_spacing == main_settings.grid_spacing &&
-          s.regularisation_shear_rate == main_settings.regularisation_shear_rate) {
-        return *check_solved;
-      }
-      return continuum::solveBinFlow(*laws.bin.law, s);
-    };
-    const std::vector<double> spacings = checks.at("grid_spacings").get<std::vector<double>>();
-    std::vector<double> grid_rates;
-    std::ostringstream grid_text;
-    grid_text << "# grid_spacing mass_flow_rate(x L) relative_change_to_previous (D_o = " << check_outlet << ")\n";
-    for (double h : spacings) {
-      json bh = b;
-      bh["grid_spacing"] = h;
-      grid_rates.push_back(solveCheck(io::binSettings(bh, check_outlet)).mass_flow_rate);
-      const double change = grid_rates.size() > 1 ? grid_rates.back() / grid_rates[grid_rates.size() - 2] - 1.0 : 0.0;
-      grid_text << h << " " << fmt(grid_rates.back()) << " " << fmt(change) << "\n";
+    const std::vector<continuum::SensitivityRow> rows =
+        continuum::runSensitivity(*laws.bin.law, io::sensitivityVariants(checks, b), check_solved);
+    io::writeSensitivity(h5, rows);
+    for (const auto& [suffix, text] : io::sensitivityTexts(rows, check_outlet)) {
+      io::writeTextAtomically(stem + suffix, text);
+      written.push_back(stem + suffix);
     }
-    h5.writeDoubles("checks/grid/spacing", spacings, {spacings.size()});
-    h5.writeDoubles("checks/grid/mass_flow_rate", grid_rates, {grid_rates.size()});
-    {
-      const std::string file = stem + "_grid_convergence.dat";
-      io::writeTextAtomically(file, grid_text.str());
-      written.push_back(file);
-    }
-    const double factor = io::settings::requiredNumber(checks, "regularisation_factor", "checks");
-    continuum::BinFlowSettings reference = io::binSettings(b, check_outlet);
-    continuum::BinFlowSettings altered = reference;
-    altered.regularisation_shear_rate *= factor;
-    const continuum::BinFlowResult r0 = solveCheck(reference);
-    const continuum::BinFlowResult r1 = solveCheck(altered);
-    // Flowing region: gdot > 10 gdot_0, where gdot_reg = gdot to within 0.5 %.
-    double max_speed_change = 0.0;
-    for (std::size_t k = 0; k < r0.shear_rate.size(); ++k) {
-      if (r0.shear_rate[k] <= 10.0 * reference.regularisation_shear_rate) continue;
-      max_speed_change = std::max(max_speed_change, std::abs(speed(r1, k) / speed(r0, k) - 1.0));
-    }
-    const double rate_change = r1.mass_flow_rate / r0.mass_flow_rate - 1.0;
-    h5.writeScalar("checks/regularisation/shear_rate", reference.regularisation_shear_rate);
-    h5.writeScalar("checks/regularisation/altered_shear_rate", altered.regularisation_shear_rate);
-    h5.writeScalar("checks/regularisation/mass_flow_rate_change", rate_change);
-    h5.writeScalar("checks/regularisation/max_speed_change_flowing", max_speed_change);
-    summary["checks"] = {{"outlet", check_outlet}, {"grid_spacings", spacings}, {"grid_mass_flow_rate", grid_rates},
-                         {"regularisation", {{"gdot_0", reference.regularisation_shear_rate},
-                                             {"altered_gdot_0", altered.regularisation_shear_rate},
-                                             {"mass_flow_rate_change", rate_change},
-                                             {"max_speed_change_where_gdot_above_10_gdot_0", max_speed_change}}}};
+    summary["sensitivity"] = io::sensitivityToJson(rows, check_outlet);
     }
     h5.close();
     io::commitFile(tmp, out);

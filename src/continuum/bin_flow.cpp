@@ -53,16 +53,47 @@ MacDomain binDomain(const BinFlowSettings& s) {
   g.dy = geo.fill_height / g.ny;
   // Shift the periodic grid so the slot [-D_o/2, D_o/2] spans whole cells.
   g.x_start = -0.5 * slot_cells * g.dx - std::floor(0.5 * (g.nx - slot_cells)) * g.dx;
-  const BaseCondition wall =
-      s.base == BaseFriction::kNoSlip ? BaseCondition::kNoSlipWall : BaseCondition::kFreeSlipWall;
+  const BaseCondition wall = s.base == BaseFriction::kNoSlip     ? BaseCondition::kNoSlipWall
+                             : s.base == BaseFriction::kFreeSlip ? BaseCondition::kFreeSlipWall
+                                                                 : BaseCondition::kSlipWall;
   const double half = 0.5 * geo.outlet_width;
   for (int i = 0; i < g.nx; ++i) {
     d.base_faces.push_back(std::abs(g.cellX(i)) < half ? BaseCondition::kOpen : wall);
     d.base_nodes.push_back(std::abs(g.faceX(i)) < half - 1e-9 * g.dx ? BaseCondition::kOpen : wall);
   }
+  d.base_shear_fraction.assign(g.nx, 1.0);  // a Coulomb base starts stuck
   d.top = TopCondition::kFreeSurfaceInflow;
   return d;
 }
+
+namespace {
+
+// eta and P at base node i: the harmonic and the arithmetic mean of the two cells beside it.
+double baseNodeViscosity(const StokesProblem& p, int i) {
+  const MacGrid& g = p.domain.grid;
+  return 2.0 / (1.0 / p.viscosity[g.cell(g.west(i), 0)] + 1.0 / p.viscosity[g.cell(i, 0)]);
+}
+double baseNodePressure(const MacGrid& g, const std::vector<double>& pressure, int i) {
+  return 0.5 * (pressure[g.cell(g.west(i), 0)] + pressure[g.cell(i, 0)]);
+}
+
+// The Coulomb base, lagged: from the last solve's wall velocity u_w = (1 - f) u_0 and
+// pressure, beta = mu_w P / max(|u_w|, floor), and f = beta / (beta + 2 eta/dy) (mac_grid.hpp).
+void updateCoulombBase(const BinFlowSettings& s, const StokesSolution& sol, StokesProblem* p) {
+  MacDomain& d = p->domain;
+  const MacGrid& g = d.grid;
+  for (int i = 0; i < g.nx; ++i) {
+    if (d.base_nodes[i] != BaseCondition::kSlipWall) continue;
+    const double f = d.base_shear_fraction[i];
+    const double u_wall = (1.0 - f) * sol.u[g.uFace(i, 0)];
+    const double pressure = std::max(baseNodePressure(g, sol.pressure, i), s.pressure_floor);
+    const double beta = s.wall_friction * pressure / std::max(std::abs(u_wall), s.slip_velocity_floor);
+    const double f_new = beta / (beta + 2.0 * baseNodeViscosity(*p, i) / g.dy);
+    d.base_shear_fraction[i] = (1.0 - s.relaxation) * f + s.relaxation * f_new;
+  }
+}
+
+}  // namespace
 
 BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
   validate(law);
@@ -74,6 +105,8 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
   require(s.tolerance > 0.0, "tolerance", s.tolerance, "(0, inf)");
   require(s.relaxation > 0.0 && s.relaxation <= 1.0, "relaxation", s.relaxation, "(0, 1]");
   require(s.geometry.thickness > 0.0, "thickness", s.geometry.thickness, "(0, inf)");
+  require(s.wall_friction >= 0.0, "wall_friction", s.wall_friction, "[0, inf)");
+  require(s.slip_velocity_floor > 0.0, "slip_velocity_floor", s.slip_velocity_floor, "(0, inf)");
 
   const MaterialConstants& c = law.constants;
   StokesProblem problem;
@@ -113,6 +146,7 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
       inertial[k] = inertialNumber(c, shear[k], p_eff);
       problem.density[k] = c.density * solidFraction(law.solid_fraction, inertial[k]);
     }
+    if (s.base == BaseFriction::kCoulomb) updateCoulombBase(s, sol, &problem);
     if (s.inertia) {
       problem.advecting_u = sol.u;
       problem.advecting_v = sol.v;
@@ -160,6 +194,16 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
     r.mass_flow_rate_per_thickness -= c.density * r.solid_fraction[g.cell(i, 0)] * vy * g.dx;
   }
   r.mass_flow_rate = r.mass_flow_rate_per_thickness * s.geometry.thickness;
+  for (int i = 0; i < g.nx; ++i) {  // the wall's slip and stress, tau_xy = eta f u_0 / (dy/2)
+    if (problem.domain.base_nodes[i] == BaseCondition::kOpen) continue;
+    const double f = problem.domain.base_nodes[i] == BaseCondition::kFreeSlipWall ? 0.0
+                     : problem.domain.base_nodes[i] == BaseCondition::kSlipWall ? problem.domain.base_shear_fraction[i]
+                                                                                : 1.0;
+    const double u0 = sol.u[g.uFace(i, 0)];
+    r.base_x.push_back(g.faceX(i));
+    r.base_slip_velocity.push_back((1.0 - f) * u0);
+    r.base_shear_stress.push_back(baseNodeViscosity(problem, i) * f * u0 / (0.5 * g.dy));
+  }
   return r;
 }
 

@@ -5,7 +5,7 @@
 //   gdot_reg = sqrt(gdot^2 + gdot_0^2),  P_eff = max(P, P_floor),  phi = phi(I(gdot, P_eff)).
 // Domain x in one period of width W (periodic), y in [0, H], H the DEM's mean free-surface
 // height. Base y = 0: the slot |x| < D_o/2 is open (sigma . n = 0), the rest a wall, no-slip
-// or free-slip. Top y = H: the re-inserted flux enters as v_y = -Q/W with tau_xy = 0, and Q is
+// free-slip or Coulomb (the wall's slip lagged in the Picard loop). Top y = H: the re-inserted flux enters as v_y = -Q/W with tau_xy = 0, and Q is
 // set by a zero mean normal traction on the surface (so inflow = outflow by continuity).
 // Picard iteration: eta, phi and the advecting velocity are lagged, log(eta) under-relaxed;
 // each linear step is stokes_system.hpp. The grid is shifted so that the slot edges are faces
@@ -25,12 +25,17 @@ struct BinGeometry {
   double thickness = 8.0;      // L in z, to turn rates per unit thickness into the DEM's
 };
 
-enum class BaseFriction { kNoSlip, kFreeSlip };
+// The base outside the slot: no slip, free slip, or Coulomb sliding as the DEM's flat
+// frictional base does: |tau_xy| = mu_w P where the wall slides, held where it sticks
+// (regularised: tau_xy = mu_w P u_w / max(|u_w|, slip_velocity_floor)).
+enum class BaseFriction { kNoSlip, kFreeSlip, kCoulomb };
 
 struct BinFlowSettings {
   BinGeometry geometry;
   double grid_spacing = 0.5;               // dx (dy = H/round(H/dx))
   BaseFriction base = BaseFriction::kNoSlip;
+  double wall_friction = 0.4;               // mu_w of the Coulomb base
+  double slip_velocity_floor = 1e-3;        // u_w below which the Coulomb base sticks (sqrt(g d))
   double regularisation_shear_rate = 1e-3; // gdot_0 (sqrt(g/d))
   double pressure_floor = 1e-3;            // P_floor (rho g d)
   double initial_shear_rate = 0.1;         // gdot of the first viscosity guess
@@ -52,6 +57,7 @@ struct BinFlowResult {
   std::vector<double> solid_fraction;  // phi [ny, nx]
   std::vector<double> outlet_x;        // centres of the open base faces
   std::vector<double> outlet_velocity; // v_y on them (negative: out)
+  std::vector<double> base_x, base_slip_velocity, base_shear_stress;  // wall nodes: u_w, tau_xy
   double inflow_volume_rate = 0.0;     // Q through the surface, per unit thickness
   double outflow_volume_rate = 0.0;    // sum over the slot of -v_y dx
   double mass_flow_rate_per_thickness = 0.0;  // sum over the slot of rho phi (-v_y) dx

@@ -37,6 +37,10 @@ enum class BaseCondition {
   kNoSlipWall,    // u = v = 0
   kFreeSlipWall,  // v = 0, tau_xy = 0
   kOpen,          // traction-free outflow: sigma . n = 0
+  // v = 0 and a wall that slides: the wall velocity u_w and the u face above it, u_0, share
+  // the shear so that tau_xy = eta (u_0 - u_w)/(dy/2) = beta u_w. The domain holds
+  // f = (u_0 - u_w)/u_0 = beta/(beta + 2 eta/dy) per node (1: no slip, 0: free slip).
+  kSlipWall,
 };
 
 enum class TopCondition {
@@ -50,6 +54,7 @@ struct MacDomain {
   MacGrid grid;
   std::vector<BaseCondition> base_faces;  // [nx], v face (i, 0)
   std::vector<BaseCondition> base_nodes;  // [nx], node (x_i, 0)
+  std::vector<double> base_shear_fraction;  // [nx] f of each kSlipWall node (else unused)
   TopCondition top = TopCondition::kNoSlipWall;
 };
 

@@ -38,12 +38,23 @@ double nodeViscosity(const MacGrid& g, const std::vector<double>& eta, int i, in
                 1.0 / eta[g.cell(i, j)]);
 }
 
+// The part f of u(i, 0) sheared between the base node i and the face above it: 1 on a
+// no-slip wall, 0 on a free-slip wall or the open slot, the domain's f on a sliding wall.
+double wallShearFraction(const MacDomain& d, int i) {
+  switch (d.base_nodes[i]) {
+    case BaseCondition::kNoSlipWall: return 1.0;
+    case BaseCondition::kSlipWall: return d.base_shear_fraction[i];
+    default: return 0.0;
+  }
+}
+
 // tau_xy on node (i, j) as a linear form in the unknowns: sum coef * x (+ nothing: walls are at rest).
 void addNodeShear(const MacDomain& d, const Numbering& num, double eta_node, int i, int j,
                   std::vector<std::pair<int, double>>* form) {
   const MacGrid& g = d.grid;
   if (j == 0) {
-    if (d.base_nodes[i] == BaseCondition::kNoSlipWall) form->push_back({num.u(i, 0), eta_node / (0.5 * g.dy)});
+    const double f = wallShearFraction(d, i);
+    if (f > 0.0) form->push_back({num.u(i, 0), f * eta_node / (0.5 * g.dy)});
     return;  // open or free slip: tau_xy = 0
   }
   if (j == g.ny) {
@@ -74,6 +85,8 @@ StokesSolution solveStokes(const StokesProblem& problem) {
   }
   requireSize(d.base_faces.size(), g.nx, "base_faces");
   requireSize(d.base_nodes.size(), g.nx, "base_nodes");
+  for (BaseCondition c : d.base_nodes)
+    if (c == BaseCondition::kSlipWall) requireSize(d.base_shear_fraction.size(), g.nx, "base_shear_fraction");
   requireSize(problem.viscosity.size(), g.cellCount(), "viscosity");
   requireSize(problem.density.size(), g.cellCount(), "density");
   const bool inertia = !problem.advecting_u.empty();
@@ -88,7 +101,7 @@ StokesSolution solveStokes(const StokesProblem& problem) {
     throw std::invalid_argument("stokes problem: a free surface with inflow needs an open base face");
   }
 
-  // Periodic in x with no no-slip wall anywhere, a uniform u is a rigid drift that no
+  // Periodic in x with no no-slip wall anywhere (a sliding wall may hold almost nothing), a uniform u is a rigid drift that no
   // stress resists: the mean of u is then held at zero by a uniform force lambda on every
   // u face (lambda = 0 when the forcing has no net x component, as in the bin).
   bool any_no_slip = d.top == TopCondition::kNoSlipWall;
@@ -148,8 +161,8 @@ StokesSolution solveStokes(const StokesProblem& problem) {
         if (j > 0) {
           t.emplace_back(row, num.u(i, j), cy);
           t.emplace_back(row, num.u(i, j - 1), -cy);
-        } else if (d.base_nodes[i] == BaseCondition::kNoSlipWall) {
-          t.emplace_back(row, num.u(i, j), 2.0 * cy);
+        } else if (wallShearFraction(d, i) > 0.0) {  // ghost (1 - 2f) u: -u on a no-slip wall
+          t.emplace_back(row, num.u(i, j), 2.0 * wallShearFraction(d, i) * cy);
         }
       } else {
         if (j < g.ny - 1) {
@@ -282,7 +295,7 @@ std::vector<double> cellShearRate(const MacDomain& d, const std::vector<double>&
   // du/dy + dv/dx on node (i, j) under the solver's boundary conditions.
   auto node_shear = [&](int i, int j) {
     if (j == 0) {
-      return d.base_nodes[i] == BaseCondition::kNoSlipWall ? u[g.uFace(i, 0)] / (0.5 * g.dy) : 0.0;
+      return wallShearFraction(d, i) * u[g.uFace(i, 0)] / (0.5 * g.dy);
     }
     if (j == g.ny) {
       return d.top == TopCondition::kNoSlipWall ? -u[g.uFace(i, g.ny - 1)] / (0.5 * g.dy) : 0.0;

@@ -12,6 +12,24 @@ using nlohmann::json;
 
 namespace {
 
+continuum::BaseFriction baseFriction(const std::string& base, const std::string& where) {
+  if (base == "no_slip") return continuum::BaseFriction::kNoSlip;
+  if (base == "free_slip") return continuum::BaseFriction::kFreeSlip;
+  if (base == "coulomb") return continuum::BaseFriction::kCoulomb;
+  throw std::runtime_error("settings " + where + " = '" + base + "' must be no_slip, free_slip or coulomb");
+}
+
+std::vector<double> numbers(const json& j, const std::string& key, const std::string& where) {
+  if (!j.contains(key)) return {};
+  if (!j.at(key).is_array()) throw std::runtime_error("settings " + where + "." + key + " must be an array of numbers");
+  std::vector<double> out;
+  for (const json& x : j.at(key)) {
+    if (!x.is_number()) throw std::runtime_error("settings " + where + "." + key + " = " + j.at(key).dump() + " must hold numbers");
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
 // Parameters of a fit that did not fail, or null.
 const json* usableParams(const json& fits, const std::string& name) {
   if (!fits.contains(name)) return nullptr;
@@ -95,14 +113,9 @@ continuum::BinFlowSettings binSettings(const json& b, double outlet) {
   s.geometry = {settings::requiredNumber(b, "width", "bin"), settings::requiredNumber(b, "fill_height", "bin"), outlet,
                 settings::requiredNumber(b, "thickness", "bin")};
   s.grid_spacing = settings::requiredNumber(b, "grid_spacing", "bin");
-  const std::string base = b.value("base", "");
-  if (base == "no_slip") {
-    s.base = continuum::BaseFriction::kNoSlip;
-  } else if (base == "free_slip") {
-    s.base = continuum::BaseFriction::kFreeSlip;
-  } else {
-    throw std::runtime_error("settings bin.base = '" + base + "' must be no_slip or free_slip");
-  }
+  s.base = baseFriction(b.value("base", ""), "bin.base");
+  s.wall_friction = settings::optionalNumber(b, "wall_friction", s.wall_friction, "bin");
+  s.slip_velocity_floor = settings::optionalNumber(b, "slip_velocity_floor", s.slip_velocity_floor, "bin");
   s.regularisation_shear_rate = settings::requiredNumber(b, "regularisation_shear_rate", "bin");
   s.pressure_floor = settings::requiredNumber(b, "pressure_floor", "bin");
   s.initial_shear_rate = settings::requiredNumber(b, "initial_shear_rate", "bin");
@@ -114,6 +127,22 @@ continuum::BinFlowSettings binSettings(const json& b, double outlet) {
   s.tolerance = settings::requiredNumber(b, "tolerance", "bin");
   s.relaxation = settings::requiredNumber(b, "relaxation", "bin");
   return s;
+}
+
+std::vector<continuum::SensitivityVariant> sensitivityVariants(const json& checks, const json& bin) {
+  settings::requireKnownKeys(checks, "checks",
+                             {"outlet", "grid_spacings", "regularisation_factors", "pressure_floor_factors", "bases"});
+  const double outlet = settings::requiredNumber(checks, "outlet", "checks");
+  std::vector<continuum::BaseFriction> bases;
+  if (checks.contains("bases")) {
+    for (const json& b : checks.at("bases")) {
+      if (!b.is_string()) throw std::runtime_error("settings checks.bases must hold strings");
+      bases.push_back(baseFriction(b.get<std::string>(), "checks.bases"));
+    }
+  }
+  return continuum::sensitivityVariants(binSettings(bin, outlet), numbers(checks, "grid_spacings", "checks"),
+                                        numbers(checks, "regularisation_factors", "checks"),
+                                        numbers(checks, "pressure_floor_factors", "checks"), bases);
 }
 
 }  // namespace io

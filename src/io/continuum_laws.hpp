@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "continuum/bin_flow.hpp"
 #include "continuum/inclined_flow.hpp"
+#include "continuum/sensitivity.hpp"
 
 namespace io {
 
@@ -31,5 +33,9 @@ void applyFits(const std::string& fits_path, const nlohmann::json& settings, Law
 nlohmann::json lawToJson(const SystemLaw& s);
 // The bin solver's settings for one outlet from the settings' bin block.
 continuum::BinFlowSettings binSettings(const nlohmann::json& bin, double outlet);
+// The sensitivity runs of the settings' checks block on its outlet: grid_spacings,
+// regularisation_factors and pressure_floor_factors (scaling gdot_0 and P_floor), bases.
+std::vector<continuum::SensitivityVariant> sensitivityVariants(const nlohmann::json& checks,
+                                                               const nlohmann::json& bin);
 
 }  // namespace io

@@ -54,6 +54,9 @@ void writeBinSolution(H5Writer& h5, const std::string& name, const continuum::Bi
   h5.writeScalar(name + "iterations", r.iterations);
   h5.writeScalar(name + "converged", r.converged ? 1.0 : 0.0);
   h5.writeDoubles(name + "picard_change", r.change_history, {r.change_history.size()});
+  h5.writeDoubles(name + "base/x", r.base_x, {r.base_x.size()});
+  h5.writeDoubles(name + "base/slip_velocity", r.base_slip_velocity, {r.base_slip_velocity.size()});
+  h5.writeDoubles(name + "base/shear_stress", r.base_shear_stress, {r.base_shear_stress.size()});
 }
 
 std::vector<std::pair<std::string, std::string>> binSolutionTexts(const continuum::BinFlowResult& r, double outlet) {
@@ -83,6 +86,48 @@ std::vector<std::pair<std::string, std::string>> binSolutionTexts(const continuu
   c << "# y v_y at x = " << x[centre] << " (D_o = " << outlet << ")\n";
   for (int j = 0; j < g.ny; ++j) c << fmt(y[j]) << " " << fmt(r.velocity[2 * g.cell(centre, j) + 1]) << "\n";
   return {{"_field.dat", f.str()}, {"_outlet.dat", o.str()}, {"_centreline.dat", c.str()}};
+}
+
+void writeSensitivity(H5Writer& h5, const std::vector<continuum::SensitivityRow>& rows) {
+  std::vector<double> rate, change, converged;
+  for (const continuum::SensitivityRow& r : rows) {
+    rate.push_back(r.mass_flow_rate);
+    change.push_back(r.relative_change);
+    converged.push_back(r.converged ? 1.0 : 0.0);
+  }
+  h5.writeDoubles("checks/sensitivity/mass_flow_rate", rate, {rate.size()});
+  h5.writeDoubles("checks/sensitivity/relative_change", change, {change.size()});
+  h5.writeDoubles("checks/sensitivity/converged", converged, {converged.size()});
+  h5.writeString("checks_sensitivity_rows", sensitivityToJson(rows, std::nan("")).dump());
+}
+
+nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& rows, double outlet) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const continuum::SensitivityRow& r : rows)
+    list.push_back({{"parameter", r.parameter}, {"value", r.value}, {"mass_flow_rate", r.mass_flow_rate},
+                    {"relative_change", r.relative_change}, {"iterations", r.iterations}, {"converged", r.converged}});
+  return {{"outlet", std::isfinite(outlet) ? nlohmann::json(outlet) : nlohmann::json(nullptr)}, {"rows", list}};
+}
+
+std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vector<continuum::SensitivityRow>& rows,
+                                                                  double outlet) {
+  std::ostringstream dat, tex;
+  dat << "# parameter value mass_flow_rate(x L) relative_change converged  (D_o = " << outlet << ")\n";
+  tex << "\\begin{tabular}{llrrl}\n\\toprule\nVaried & Setting & Discharge & Change & Converged \\\\\n\\midrule\n";
+  for (const continuum::SensitivityRow& r : rows) {
+    dat << r.parameter << " " << r.value << " " << continuumNumber(r.mass_flow_rate) << " "
+        << continuumNumber(r.relative_change) << " " << (r.converged ? 1 : 0) << "\n";
+    std::string parameter = r.parameter, value = r.value;
+    for (std::string* text : {&parameter, &value})
+      for (std::size_t k = text->find('_'); k != std::string::npos; k = text->find('_', k + 2)) text->replace(k, 1, "\\_");
+    std::ostringstream rate, change;
+    rate << std::setprecision(4) << r.mass_flow_rate;
+    change << std::showpos << std::fixed << std::setprecision(1) << 100.0 * r.relative_change << "\\%";
+    tex << parameter << " & " << value << " & " << rate.str() << " & " << change.str() << " & "
+        << (r.converged ? "yes" : "\\textbf{no}") << " \\\\\n";
+  }
+  tex << "\\bottomrule\n\\end{tabular}\n";
+  return {{"_sensitivity.dat", dat.str()}, {"_sensitivity.tex", tex.str()}};
 }
 
 }  // namespace io

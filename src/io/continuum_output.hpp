@@ -1,12 +1,14 @@
 // The continuum stage's results as HDF5 groups and gnuplot-ready text: the inclined
 // profiles v_x(y) per angle, and per outlet the bin's fields, outlet and centreline.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "continuum/bin_flow.hpp"
 #include "continuum/inclined_flow.hpp"
+#include "continuum/sensitivity.hpp"
 #include "io/h5_file.hpp"
 
 namespace io {
@@ -19,6 +21,12 @@ std::string inclineProfilesText(const std::vector<double>& angles,
 void writeBinSolution(H5Writer& h5, const std::string& group, const continuum::BinFlowResult& r);
 // {"_field.dat", ...}, {"_outlet.dat", ...}, {"_centreline.dat", ...} of one outlet.
 std::vector<std::pair<std::string, std::string>> binSolutionTexts(const continuum::BinFlowResult& r, double outlet);
+// The sensitivity table: checks/sensitivity_* in the HDF5 file; {"_sensitivity.dat", text},
+// {"_sensitivity.tex", a LaTeX tabular}; and as JSON for the manifest.
+void writeSensitivity(H5Writer& h5, const std::vector<continuum::SensitivityRow>& rows);
+std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vector<continuum::SensitivityRow>& rows,
+                                                                  double outlet);
+nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& rows, double outlet);
 // 10 significant digits, as every continuum text file writes numbers.
 std::string continuumNumber(double x);
 double binSpeed(const continuum::BinFlowResult& r, std::size_t k);  // |v| of cell k

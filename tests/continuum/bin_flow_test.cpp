@@ -131,5 +131,48 @@ TEST(BinFlow, RejectsBadSettings) {
   EXPECT_THROW(solveBinFlow(paperLaw(), s), std::invalid_argument);
 }
 
+// The Coulomb base between its limits: a stiff wall friction sticks (the no-slip
+// discharge), none slides freely (the free-slip one). At mu_w = 0.1 the wall slides near
+// the slot, where it carries |tau_xy| = mu_w P, and the discharge lies between the limits;
+// at the DEM's mu_w = 0.4 the wall's stress stays below mu_w P: it sticks (to within the
+// regularisation's creep) and the discharge is the no-slip one.
+TEST(BinFlow, ACoulombBaseSlidesAtItsFrictionAndSitsBetweenTheLimits) {
+  auto solve = [](BaseFriction base, double mu_w) {
+    BinFlowSettings s = coarseBin();
+    s.base = base;
+    s.wall_friction = mu_w;
+    const BinFlowResult r = solveBinFlow(paperLaw(), s);
+    EXPECT_TRUE(r.converged) << "mu_w = " << mu_w << ": change " << r.final_change;
+    return r;
+  };
+  auto wallPressure = [](const BinFlowResult& r, std::size_t k) {
+    const MacGrid& g = r.grid;
+    int i = 0;
+    while (std::abs(g.faceX(i) - r.base_x[k]) > 1e-9) ++i;
+    return 0.5 * (r.pressure[g.cell(g.west(i), 0)] + r.pressure[g.cell(i, 0)]);
+  };
+  const double no_slip = solve(BaseFriction::kNoSlip, 0.0).mass_flow_rate;
+  const double free_slip = solve(BaseFriction::kFreeSlip, 0.0).mass_flow_rate;
+  EXPECT_NEAR(solve(BaseFriction::kCoulomb, 1e6).mass_flow_rate, no_slip, 1e-3 * no_slip);
+  EXPECT_NEAR(solve(BaseFriction::kCoulomb, 0.0).mass_flow_rate, free_slip, 1e-3 * free_slip);
+  const BinFlowResult low = solve(BaseFriction::kCoulomb, 0.1);
+  EXPECT_GT(low.mass_flow_rate, std::min(no_slip, free_slip) * (1.0 + 1e-3));
+  EXPECT_LT(low.mass_flow_rate, std::max(no_slip, free_slip));
+  std::size_t sliding = 0;
+  for (std::size_t k = 0; k < low.base_x.size(); ++k) {
+    if (std::abs(low.base_slip_velocity[k]) < 1e-2) continue;  // 10 x the floor: the node slides
+    EXPECT_NEAR(std::abs(low.base_shear_stress[k]), 0.1 * wallPressure(low, k), 0.02 * 0.1 * wallPressure(low, k))
+        << "x = " << low.base_x[k];
+    ++sliding;
+  }
+  EXPECT_GT(sliding, 0u);
+  const BinFlowResult dem = solve(BaseFriction::kCoulomb, 0.4);
+  for (std::size_t k = 0; k < dem.base_x.size(); ++k) {
+    EXPECT_LT(std::abs(dem.base_slip_velocity[k]), 2e-3) << "x = " << dem.base_x[k];
+    EXPECT_LE(std::abs(dem.base_shear_stress[k]), 0.4 * std::max(wallPressure(dem, k), 1e-3) * (1.0 + 1e-6));
+  }
+  EXPECT_NEAR(dem.mass_flow_rate, no_slip, 1e-3 * no_slip);
+}
+
 }  // namespace
 }  // namespace continuum

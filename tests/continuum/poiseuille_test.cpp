@@ -86,5 +86,50 @@ TEST(Poiseuille, ViscosityContrastAcrossTheChannelKeepsTheStressLinear) {
   }
 }
 
+// A base that slides with tau_xy = beta u_w (Navier slip) under a no-slip lid:
+// u(y) = -G y^2/(2 eta) + A y + B with eta A = beta B and u(H) = 0, G = rho g_x.
+double slipChannelError(int ny, double beta, double* slip_velocity) {
+  const double height = 2.0, eta = 0.7, rho = 1.3, force = 0.9, big_g = rho * force;
+  StokesProblem p;
+  p.domain = channel(4, ny, height);
+  p.domain.base_nodes.assign(4, BaseCondition::kSlipWall);
+  p.domain.base_faces.assign(4, BaseCondition::kSlipWall);
+  const double f = beta / (beta + 2.0 * eta / p.domain.grid.dy);
+  p.domain.base_shear_fraction.assign(4, f);
+  p.viscosity.assign(p.domain.grid.cellCount(), eta);
+  p.density.assign(p.domain.grid.cellCount(), rho);
+  p.body_x = force;
+  const StokesSolution s = solveStokes(p);
+  const double b = big_g * height * height / (2.0 * eta * (1.0 + beta * height / eta)), a = beta * b / eta;
+  *slip_velocity = (1.0 - f) * s.u[p.domain.grid.uFace(0, 0)];  // u_w of the scheme
+  double error = 0.0;
+  for (int j = 0; j < ny; ++j) {
+    const double y = p.domain.grid.cellY(j);
+    const double exact = -big_g * y * y / (2.0 * eta) + a * y + b;
+    for (int i = 0; i < 4; ++i) error = std::max(error, std::abs(s.u[p.domain.grid.uFace(i, j)] - exact));
+  }
+  return error;
+}
+
+TEST(Poiseuille, ASlidingBaseGivesTheNavierSlipProfile) {
+  const double beta = 0.8;  // the exact slip velocity B = G H^2 / (2 eta (1 + beta H / eta))
+  const double exact_slip = 1.3 * 0.9 * 4.0 / (2.0 * 0.7 * (1.0 + beta * 2.0 / 0.7));
+  double slip8 = 0.0, slip32 = 0.0;
+  const double e1 = slipChannelError(8, beta, &slip8);
+  const double e2 = slipChannelError(16, beta, &slip8);
+  const double e3 = slipChannelError(32, beta, &slip32);
+  EXPECT_GT(e1, 1e-6);
+  EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.3);
+  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.3);
+  EXPECT_NEAR(slip32, exact_slip, 2e-3 * exact_slip);
+  // the two limits: a stiff slip law is the no-slip parabola, a weak one slides freely
+  double slip_stiff = 0.0;
+  slipChannelError(16, 1e12, &slip_stiff);
+  EXPECT_LT(std::abs(slip_stiff), 1e-9);
+  double slip_weak = 0.0;
+  slipChannelError(16, 1e-9, &slip_weak);
+  EXPECT_NEAR(slip_weak, 1.3 * 0.9 * 4.0 / (2.0 * 0.7), 1e-3);  // plug sheared only by the lid
+}
+
 }  // namespace
 }  // namespace continuum
