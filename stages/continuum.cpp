@@ -172,13 +172,19 @@ int main(int argc, char** argv) {
       volume_rates.push_back(r.inflow_volume_rate);
       rate_text << outlet << " " << fmt(r.mass_flow_rate_per_thickness) << " " << fmt(r.mass_flow_rate) << " "
                 << fmt(r.inflow_volume_rate) << " " << r.iterations << " " << (r.converged ? 1 : 0) << "\n";
+      const continuum::BeyondRange beyond = continuum::outflowBeyond(r, laws.bin.fitted_I_max);
+      h5.writeScalar("bin/" + outletName(outlet) + "/max_inertial_number", beyond.max_inertial_number);
+      h5.writeScalar("bin/" + outletName(outlet) + "/outflow_share_beyond_fit", beyond.outflow_share);
       bins.push_back({{"outlet", outlet}, {"mass_flow_rate", r.mass_flow_rate},
+                      {"max_inertial_number", beyond.max_inertial_number},
+                      {"outflow_share_beyond_fitted_I", beyond.outflow_share},
                       {"mass_flow_rate_per_thickness", r.mass_flow_rate_per_thickness},
                       {"iterations", r.iterations}, {"converged", r.converged}, {"final_change", r.final_change},
                       {"max_reynolds_grain", r.max_reynolds_grain}});
       if (!r.converged) std::cerr << "warning: bin D_o = " << outlet << " did not converge (change " << r.final_change << ")\n";
     }
     h5.writeDoubles("bin/outlets", outlets, {outlets.size()});
+    h5.writeScalar("bin/fitted_I_max", laws.bin.fitted_I_max);
     h5.writeDoubles("bin/mass_flow_rate_per_thickness", rates, {rates.size()});
     h5.writeDoubles("bin/mass_flow_rate", rates_per_l, {rates_per_l.size()});
     h5.writeDoubles("bin/volume_flow_rate", volume_rates, {volume_rates.size()});

@@ -207,4 +207,24 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
   return r;
 }
 
+BeyondRange outflowBeyond(const BinFlowResult& r, double fitted_I_max) {
+  BeyondRange b;
+  for (double i : r.inertial_number) b.max_inertial_number = std::max(b.max_inertial_number, i);
+  if (std::isnan(fitted_I_max)) {
+    b.outflow_share = fitted_I_max;
+    return b;
+  }
+  const MacGrid& g = r.grid;
+  double beyond = 0.0, total = 0.0;
+  for (std::size_t k = 0; k < r.outlet_x.size(); ++k) {
+    int i = 0;
+    while (i < g.nx && std::abs(g.cellX(i) - r.outlet_x[k]) > 1e-9 * g.dx) ++i;
+    const double flux = r.solid_fraction[g.cell(i, 0)] * -r.outlet_velocity[k];
+    total += flux;
+    if (r.inertial_number[g.cell(i, 0)] > fitted_I_max) beyond += flux;
+  }
+  b.outflow_share = total > 0.0 ? beyond / total : 0.0;
+  return b;
+}
+
 }  // namespace continuum

@@ -74,6 +74,14 @@ struct BinFlowResult {
 // linear solve fails. Not converging within max_iterations is reported, not thrown.
 BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& settings);
 
+// Where the law is used beyond the I it was fitted on: the largest I of the solution and
+// the share of the discharge through open faces whose cell has I > fitted_I_max (NaN
+// when fitted_I_max is).
+struct BeyondRange {
+  double max_inertial_number = 0.0, outflow_share = 0.0;
+};
+BeyondRange outflowBeyond(const BinFlowResult& r, double fitted_I_max);
+
 // The MAC domain of the bin (grid and per-face base conditions), exposed for tests.
 MacDomain binDomain(const BinFlowSettings& settings);
 

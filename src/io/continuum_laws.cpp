@@ -1,6 +1,9 @@
 #include "io/continuum_laws.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
@@ -51,6 +54,25 @@ continuum::SolidFractionBranch fittedBranch(const json& params, const std::strin
 
 }  // namespace
 
+namespace {
+
+// The largest x of a fit's points file (x y se case), NaN without one.
+double largestFittedX(const json& fit) {
+  const std::string path = fit.value("points_file", "");
+  if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::istringstream lines(readText(path));
+  std::string line;
+  double largest = std::numeric_limits<double>::quiet_NaN();
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const double x = std::stod(line);
+    largest = std::isnan(largest) ? x : std::max(largest, x);
+  }
+  return largest;
+}
+
+}  // namespace
+
 // One family's fits (its "family" says bin or incline) -> that system's law, when its
 // eta_hat and phi fits exist and the law they make is admissible (continuum::validate).
 void applyFits(const std::string& path, const json& settings, Laws* laws) {
@@ -93,6 +115,7 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   }
   target.law = law;
   target.why.clear();
+  target.fitted_I_max = largestFittedX(fits.at("eta_hat"));
   target.sources = {{"eta_hat", path}, {"phi", path}};
 }
 

@@ -3,6 +3,7 @@
 // and the bin solver's settings from data/<profile>/continuum.json.
 #pragma once
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct SystemLaw {
   std::optional<continuum::ContinuumLaw> law;
   nlohmann::json sources = nlohmann::json::object();
   std::string why = "no fits given";
+  double fitted_I_max = std::numeric_limits<double>::quiet_NaN();  // the eta_hat fit's largest I
 };
 struct Laws {
   SystemLaw incline, bin;

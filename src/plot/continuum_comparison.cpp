@@ -166,6 +166,10 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     command("DemMassRate" + key + "Se", dem_se, 2);
     command("MassRateRatio" + key, rate / dem_rate, 3);
     command("MaxRelSpeedDiff" + key, diff.max, 2);
+    // where the law runs beyond the I it was fitted on (issue 23)
+    const std::string beyond = group + "/outflow_share_beyond_fit", largest = group + "/max_inertial_number";
+    command("OutflowShareBeyondFit" + key, continuum.has(beyond) ? continuum.readScalar(beyond) : kNaN, 2);
+    command("MaxInertialNumber" + key, continuum.has(largest) ? continuum.readScalar(largest) : kNaN, 3);
     command("MeanRelSpeedDiff" + key, diff.mean, 2);
   }
   const RelativeDifference all = relativeDifference(all_model, all_reference, all_mask);
@@ -173,6 +177,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
           << " points): max |v_c - v_d|/v_d = " << formatNumber(all.max, 3) << ", mean = " << formatNumber(all.mean, 3)
           << "\n";
   command("MaxRelSpeedDiff", all.max, 2);
+  command("FittedIMax", continuum.has("bin/fitted_I_max") ? continuum.readScalar("bin/fitted_I_max") : kNaN, 3);
   command("MeanRelSpeedDiff", all.mean, 2);
   write("continuum_vs_dem_mass_rate.dat", rates.str());
 
@@ -184,7 +189,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
   const std::vector<double> profiles = incline_solved ? continuum.readDoubles("incline/v_x") : std::vector<double>{};
   if (profiles.size() != angles.size() * ys.size())
     throw std::runtime_error(continuum_path + ": incline/v_x is not [angles, y]");
-  summary << "# theta  surface v_x continuum  DEM (top row with data)\n";
+  summary << "# theta  surface v_x continuum  DEM (top row with data)  bulk max|dv|/v  mean|dv|/v  points"
+             "  (bulk: 0.2-0.8 of the DEM layer)\n";
   for (const std::string& input : incline_rheology) {
     const io::H5Reader rheology(io::resolveH5(input));
     const double theta = caseControl(rheology);
@@ -202,10 +208,13 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
          << ", y_base = " << formatNumber(base) << ", free surface at y-y_base = " << formatNumber(surface - base)
          << "\n";
     double dem_top = kNaN;
+    std::vector<double> dem_y, dem_v;
     for (std::size_t j = 0; j < g.y.size(); ++j) {
       if (!std::isfinite(p.mean[j]) || g.y[j] < base || g.y[j] > surface) continue;
       text << formatNumber(g.y[j] - base) << " " << formatNumber(p.mean[j]) << " " << formatNumber(p.se[j]) << "\n";
       dem_top = p.mean[j];
+      dem_y.push_back(g.y[j] - base);
+      dem_v.push_back(p.mean[j]);
     }
     text << "\n\n# continuum: y v_x"
          << (incline_solved ? "" : " (not solved: " + continuum.readString("incline/undetermined") + ")") << "\n";
@@ -213,7 +222,16 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       text << formatNumber(ys[k]) << " " << formatNumber(profiles[a * ys.size() + k]) << "\n";
     write("continuum_vs_dem_profile_" + io::caseName(input) + ".dat", text.str());
     const double model_top = incline_solved ? profiles[a * ys.size() + ys.size() - 1] : kNaN;
-    summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "\n";
+    // the bulk, away from the bumpy base and the dilute surface: 0.2-0.8 of the DEM layer
+    RelativeDifference bulk{kNaN, kNaN, 0};
+    if (incline_solved) {
+      const std::vector<double> model(profiles.begin() + a * ys.size(), profiles.begin() + (a + 1) * ys.size());
+      bulk = profileDifference(ys, model, dem_y, dem_v, 0.2 * (surface - base), 0.8 * (surface - base));
+    }
+    summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "  "
+            << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << bulk.count << "\n";
+    command("BulkMaxRelDiffA" + formatNumber(theta), bulk.count ? bulk.max : kNaN, 2);
+    command("BulkMeanRelDiffA" + formatNumber(theta), bulk.count ? bulk.mean : kNaN, 2);
     command("SurfaceVelocityA" + formatNumber(theta), model_top, 3);
     command("DemSurfaceVelocityA" + formatNumber(theta), dem_top, 3);
   }

@@ -1,5 +1,7 @@
 #include "plot/field_comparison.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -68,6 +70,23 @@ RowProfile rowAverage(const std::vector<double>& values, const std::vector<doubl
     p.count.push_back(n);
   }
   return p;
+}
+
+RelativeDifference profileDifference(const std::vector<double>& y_model, const std::vector<double>& v_model,
+                                     const std::vector<double>& y_reference, const std::vector<double>& v_reference,
+                                     double y_low, double y_high) {
+  std::vector<double> model, reference;
+  for (std::size_t j = 0; j < y_reference.size(); ++j) {
+    const double y = y_reference[j];
+    if (!(y >= y_low && y <= y_high) || y_model.size() < 2) continue;
+    const auto above = std::upper_bound(y_model.begin(), y_model.end(), y);
+    if (above == y_model.begin() || above == y_model.end()) continue;
+    const std::size_t k = static_cast<std::size_t>(above - y_model.begin());
+    const double w = (y - y_model[k - 1]) / (y_model[k] - y_model[k - 1]);
+    model.push_back((1.0 - w) * v_model[k - 1] + w * v_model[k]);
+    reference.push_back(v_reference[j]);
+  }
+  return relativeDifference(model, reference, {});
 }
 
 }  // namespace plot

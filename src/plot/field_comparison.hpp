@@ -39,4 +39,11 @@ struct RowProfile {
 RowProfile rowAverage(const std::vector<double>& values, const std::vector<double>& se, std::size_t nx,
                       std::size_t ny);
 
+// A model profile v_m(y_m) against a reference v_r(y_r) at the reference heights within
+// [y_low, y_high], the model interpolated linearly (points outside its heights or with
+// a non-finite value are skipped): max and mean |v_m - v_r| / |v_r|.
+RelativeDifference profileDifference(const std::vector<double>& y_model, const std::vector<double>& v_model,
+                                     const std::vector<double>& y_reference, const std::vector<double>& v_reference,
+                                     double y_low, double y_high);
+
 }  // namespace plot

@@ -69,3 +69,25 @@ TEST(FieldComparison, RowAverageMeansFiniteValuesAndCombinesTheirErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// A model profile 10 % above a reference that is linear in y: interpolated at the
+// reference heights inside the window, the relative difference is 0.1 everywhere.
+TEST(ProfileDifference, InterpolatesTheModelAtTheReferenceHeightsInTheWindow) {
+  const std::vector<double> y_model = {0.0, 1.0, 2.0, 3.0, 4.0};
+  std::vector<double> v_model;
+  for (double y : y_model) v_model.push_back(1.1 * (1.0 + y));
+  const std::vector<double> y_ref = {0.25, 0.75, 1.5, 2.5, 3.5, 4.5};
+  std::vector<double> v_ref;
+  for (double y : y_ref) v_ref.push_back(1.0 + y);
+  const plot::RelativeDifference d = plot::profileDifference(y_model, v_model, y_ref, v_ref, 0.5, 3.6);
+  EXPECT_EQ(d.count, 4u);  // 0.25 lies below the window; 4.5 beyond the model
+  EXPECT_NEAR(d.max, 0.1, 1e-12);
+  EXPECT_NEAR(d.mean, 0.1, 1e-12);
+  v_ref[2] = 2.5 * 1.1 / 1.3;  // the model 30 % above at y = 1.5
+  EXPECT_NEAR(plot::profileDifference(y_model, v_model, y_ref, v_ref, 0.5, 3.6).max, 0.3, 1e-12);
+  EXPECT_EQ(plot::profileDifference(y_model, v_model, y_ref, v_ref, 10.0, 11.0).count, 0u);
+}
+
+}  // namespace
