@@ -1,11 +1,11 @@
 # Benchmarks print figures and never assert timings (DESIGN Sec. 1).
 add_executable(engine-bench engine_bench.cpp steady_state_cache.cpp restitution_probe.cpp core_latency.cpp)
-target_link_libraries(engine-bench PRIVATE gr_io gr_dem gr_cg OpenMP::OpenMP_CXX)
+target_link_libraries(engine-bench PRIVATE gr_io_runs gr_dem gr_cg OpenMP::OpenMP_CXX)
 target_compile_definitions(engine-bench PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(engine-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 add_executable(lammps-input lammps_input.cpp steady_state_cache.cpp)
-target_link_libraries(lammps-input PRIVATE gr_io gr_dem gr_cg)
+target_link_libraries(lammps-input PRIVATE gr_io_runs gr_dem gr_cg)
 target_compile_definitions(lammps-input PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(lammps-input PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 

@@ -12,7 +12,8 @@ foreach(area_dir ${TEST_AREAS})
       if(TARGET gr_${area} AND NOT area STREQUAL "io")
         target_link_libraries(test_${area} PRIVATE gr_${area} GTest::gtest_main)
       else()
-        target_link_libraries(test_${area} PRIVATE gr_io gr_dem gr_cg gr_rheology gr_fit GTest::gtest_main)
+        target_link_libraries(test_${area} PRIVATE gr_io_runs gr_io_fit gr_io_continuum gr_dem gr_cg gr_rheology gr_fit
+                              GTest::gtest_main)
       endif()
       target_compile_definitions(test_${area} PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                  GR_BINARY_DIR="${CMAKE_BINARY_DIR}")
