@@ -111,9 +111,16 @@ int main(int argc, char** argv) {
       written.push_back(file);
       summary["incline"] = {{"solved", false}, {"why", laws.incline.why}};
     }
-    for (double a : angles) {
+    const double settings_height = is.layer_height;
+    std::vector<double> heights;
+    json height_sources = json::array();
+    for (double a : angles) {  // each angle's layer at the DEM's measured height
       if (!laws.incline.law) break;
       is.angle_deg = a;
+      std::string source;
+      is.layer_height = io::measuredHeight(laws.incline, a, settings_height, &source);
+      heights.push_back(is.layer_height);
+      height_sources.push_back(source);
       profiles.push_back(continuum::solveInclinedFlow(*laws.incline.law, is));
     }
     if (laws.incline.law) {
@@ -126,16 +133,20 @@ int main(int argc, char** argv) {
         rate.push_back(p.mass_flow_rate_per_width);
       }
       h5.writeDoubles("incline/angles_deg", angles, {angles.size()});
-      h5.writeDoubles("incline/y", profiles.front().height, {profiles.front().height.size()});
+      std::vector<double> ys;
+      for (const auto& p : profiles) ys.insert(ys.end(), p.height.begin(), p.height.end());
+      h5.writeDoubles("incline/y", ys, {angles.size(), profiles.front().height.size()});
+      h5.writeDoubles("incline/layer_height", heights, {angles.size()});
       h5.writeDoubles("incline/v_x", vx, {angles.size(), profiles.front().height.size()});
       h5.writeDoubles("incline/inertial_number", inertial, {angles.size()});
       h5.writeDoubles("incline/solid_fraction", phi, {angles.size()});
       h5.writeDoubles("incline/surface_velocity", surface, {angles.size()});
       h5.writeDoubles("incline/mass_flow_rate_per_width", rate, {angles.size()});
       const std::string file = stem + "_incline_profiles.dat";
-      io::writeTextAtomically(file, io::inclineProfilesText(angles, profiles, is.layer_height, is.samples));
+      io::writeTextAtomically(file, io::inclineProfilesText(angles, profiles, is.samples));
       written.push_back(file);
-      summary["incline"] = {{"angles_deg", angles}, {"inertial_number", inertial}, {"surface_velocity", surface}};
+      summary["incline"] = {{"angles_deg", angles}, {"layer_height", heights}, {"layer_height_source", height_sources},
+                            {"inertial_number", inertial}, {"surface_velocity", surface}};
     }
 
     // Bin flow per outlet (not solved without the bin's own law: the files say why).
@@ -159,7 +170,11 @@ int main(int argc, char** argv) {
     json bins = json::array();
     std::vector<continuum::BinFlowResult> solved;  // kept: the checks reuse the check outlet's solve
     for (double outlet : outlets) {
-      solved.push_back(continuum::solveBinFlow(*laws.bin.law, io::binSettings(b, outlet)));
+      std::string fill_source;
+      json b_case = b;  // the fill at the DEM's measured free surface of this outlet
+      b_case["fill_height"] = io::measuredHeight(laws.bin, outlet, io::settings::requiredNumber(b, "fill_height", "bin"),
+                                                 &fill_source);
+      solved.push_back(continuum::solveBinFlow(*laws.bin.law, io::binSettings(b_case, outlet)));
       const continuum::BinFlowResult& r = solved.back();
       io::writeBinSolution(h5, "bin/" + outletName(outlet) + "/", r);
       for (const auto& [suffix, text] : io::binSolutionTexts(r, outlet)) {
@@ -176,6 +191,7 @@ int main(int argc, char** argv) {
       h5.writeScalar("bin/" + outletName(outlet) + "/max_inertial_number", beyond.max_inertial_number);
       h5.writeScalar("bin/" + outletName(outlet) + "/outflow_share_beyond_fit", beyond.outflow_share);
       bins.push_back({{"outlet", outlet}, {"mass_flow_rate", r.mass_flow_rate},
+                      {"fill_height", b_case["fill_height"]}, {"fill_height_source", fill_source},
                       {"max_inertial_number", beyond.max_inertial_number},
                       {"outflow_share_beyond_fitted_I", beyond.outflow_share},
                       {"mass_flow_rate_per_thickness", r.mass_flow_rate_per_thickness},
@@ -198,10 +214,14 @@ int main(int argc, char** argv) {
     // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
     const json& checks = settings.at("checks");
     const double check_outlet = io::settings::requiredNumber(checks, "outlet", "checks");
+    json check_bin = b;
+    std::string check_source;
+    check_bin["fill_height"] = io::measuredHeight(laws.bin, check_outlet, io::settings::requiredNumber(b, "fill_height", "bin"),
+                                                  &check_source);
     const continuum::BinFlowResult* check_solved = nullptr;
     for (std::size_t k = 0; k < outlets.size(); ++k) check_solved = outlets[k] == check_outlet ? &solved[k] : check_solved;
     const std::vector<continuum::SensitivityRow> rows =
-        continuum::runSensitivity(*laws.bin.law, io::sensitivityVariants(checks, b), check_solved);
+        continuum::runSensitivity(*laws.bin.law, io::sensitivityVariants(checks, check_bin), check_solved);
     io::writeSensitivity(h5, rows);
     for (const auto& [suffix, text] : io::sensitivityTexts(rows, check_outlet)) {
       io::writeTextAtomically(stem + suffix, text);

@@ -116,7 +116,21 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   target.law = law;
   target.why.clear();
   target.fitted_I_max = largestFittedX(fits.at("eta_hat"));
+  for (const json& input : j.value("inputs", json::array()))
+    if (input.contains("control") && input.contains("layer_height") && input.at("layer_height").is_number())
+      target.layer_heights[input.at("control").get<double>()] = input.at("layer_height").get<double>();
   target.sources = {{"eta_hat", path}, {"phi", path}};
+}
+
+double measuredHeight(const SystemLaw& s, double control, double fallback, std::string* source) {
+  for (const auto& [c, h] : s.layer_heights) {
+    if (std::abs(c - control) < 1e-9) {
+      *source = "DEM (fits inputs)";
+      return h;
+    }
+  }
+  *source = "settings";
+  return fallback;
 }
 
 nlohmann::json lawToJson(const SystemLaw& s) {

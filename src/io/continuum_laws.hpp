@@ -4,6 +4,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct SystemLaw {
   nlohmann::json sources = nlohmann::json::object();
   std::string why = "no fits given";
   double fitted_I_max = std::numeric_limits<double>::quiet_NaN();  // the eta_hat fit's largest I
+  // The DEM's measured height of each case (fits.json inputs: control -> free surface
+  // above the base): the incline's layer, the bin's fill.
+  std::map<double, double> layer_heights;
 };
 struct Laws {
   SystemLaw incline, bin;
@@ -31,6 +35,10 @@ struct Laws {
 // when its eta_hat and phi fits exist and the law they make is admissible
 // (continuum::validate); otherwise the reason, with a warning on stderr.
 void applyFits(const std::string& fits_path, const nlohmann::json& settings, Laws* laws);
+// The DEM's height for a case (`control`: D_o or theta) when its fits recorded one, else
+// `fallback` (the settings'); `source` says which.
+double measuredHeight(const SystemLaw& s, double control, double fallback, std::string* source);
+
 // {"solved": ..., "m", "n", "phi_low", "phi_high", "phi_split_I", "sources"} or the why.
 nlohmann::json lawToJson(const SystemLaw& s);
 // The bin solver's settings for one outlet from the settings' bin block.

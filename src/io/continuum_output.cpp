@@ -17,17 +17,13 @@ double binSpeed(const continuum::BinFlowResult& r, std::size_t k) {
 }
 
 std::string inclineProfilesText(const std::vector<double>& angles,
-                                const std::vector<continuum::InclinedFlowProfile>& profiles, double layer_height,
-                                int samples) {
-  const auto fmt = continuumNumber;
+                                const std::vector<continuum::InclinedFlowProfile>& profiles, int samples) {
   std::ostringstream text;
-  text << "# y v_x(y) for theta =";
-  for (double a : angles) text << " " << a;
-  text << " deg (continuum, H = " << layer_height << ")\n";
-  for (int k = 0; k < samples; ++k) {
-    text << fmt(profiles.front().height[k]);
-    for (const auto& p : profiles) text << " " << fmt(p.velocity[k]);
-    text << "\n";
+  for (std::size_t a = 0; a < profiles.size(); ++a) {
+    text << (a ? "\n\n" : "") << "# y v_x(y), theta = " << angles[a] << " deg (continuum, H = " << profiles[a].layer_height
+         << ")\n";
+    for (int k = 0; k < samples; ++k)
+      text << continuumNumber(profiles[a].height[k]) << " " << continuumNumber(profiles[a].velocity[k]) << "\n";
   }
   return text.str();
 }

@@ -13,10 +13,9 @@
 
 namespace io {
 
-// "# y v_x(y) for theta = ..." then one row per height: y and v_x of every angle.
+// One gnuplot index per angle: "# theta = ..., H = ..." then rows y v_x(y).
 std::string inclineProfilesText(const std::vector<double>& angles,
-                                const std::vector<continuum::InclinedFlowProfile>& profiles, double layer_height,
-                                int samples);
+                                const std::vector<continuum::InclinedFlowProfile>& profiles, int samples);
 // One outlet's solution under `group` ("bin/D8/"): grid, fields, outlet, rates, Picard.
 void writeBinSolution(H5Writer& h5, const std::string& group, const continuum::BinFlowResult& r);
 // {"_field.dat", ...}, {"_outlet.dat", ...}, {"_centreline.dat", ...} of one outlet.

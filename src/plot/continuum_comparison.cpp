@@ -187,8 +187,14 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       incline_solved ? continuum.readDoubles("incline/angles_deg") : std::vector<double>{};
   const std::vector<double> ys = incline_solved ? continuum.readDoubles("incline/y") : std::vector<double>{};
   const std::vector<double> profiles = incline_solved ? continuum.readDoubles("incline/v_x") : std::vector<double>{};
-  if (profiles.size() != angles.size() * ys.size())
-    throw std::runtime_error(continuum_path + ": incline/v_x is not [angles, y]");
+  // y per angle ([angles, samples]: each layer at its own height) or one for all
+  const std::size_t samples = angles.empty() ? 0 : profiles.size() / angles.size();
+  if (profiles.size() != angles.size() * samples || (ys.size() != samples && ys.size() != profiles.size()))
+    throw std::runtime_error(continuum_path + ": incline/v_x and incline/y are not [angles, y]");
+  auto heightsOf = [&](std::size_t a) {
+    const std::size_t first = ys.size() == samples ? 0 : a * samples;
+    return std::vector<double>(ys.begin() + first, ys.begin() + first + samples);
+  };
   summary << "# theta  surface v_x continuum  DEM (top row with data)  bulk max|dv|/v  mean|dv|/v  points"
              "  (bulk: 0.2-0.8 of the DEM layer)\n";
   for (const std::string& input : incline_rheology) {
@@ -218,15 +224,16 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     }
     text << "\n\n# continuum: y v_x"
          << (incline_solved ? "" : " (not solved: " + continuum.readString("incline/undetermined") + ")") << "\n";
-    for (std::size_t k = 0; k < ys.size(); ++k)
-      text << formatNumber(ys[k]) << " " << formatNumber(profiles[a * ys.size() + k]) << "\n";
+    const std::vector<double> model_y = incline_solved ? heightsOf(a) : std::vector<double>{};
+    for (std::size_t k = 0; k < model_y.size(); ++k)
+      text << formatNumber(model_y[k]) << " " << formatNumber(profiles[a * samples + k]) << "\n";
     write("continuum_vs_dem_profile_" + io::caseName(input) + ".dat", text.str());
-    const double model_top = incline_solved ? profiles[a * ys.size() + ys.size() - 1] : kNaN;
+    const double model_top = incline_solved ? profiles[a * samples + samples - 1] : kNaN;
     // the bulk, away from the bumpy base and the dilute surface: 0.2-0.8 of the DEM layer
     RelativeDifference bulk{kNaN, kNaN, 0};
     if (incline_solved) {
-      const std::vector<double> model(profiles.begin() + a * ys.size(), profiles.begin() + (a + 1) * ys.size());
-      bulk = profileDifference(ys, model, dem_y, dem_v, 0.2 * (surface - base), 0.8 * (surface - base));
+      const std::vector<double> model(profiles.begin() + a * samples, profiles.begin() + (a + 1) * samples);
+      bulk = profileDifference(model_y, model, dem_y, dem_v, 0.2 * (surface - base), 0.8 * (surface - base));
     }
     summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "  "
             << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << bulk.count << "\n";
