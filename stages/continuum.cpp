@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
       io::applyFits(f, settings, &laws);
       manifest.inputs.push_back(io::recordFile(f));
     }
-    const json law_record = {{"incline", io::lawToJson(laws.incline)}, {"bin", io::lawToJson(laws.bin)}};
+    const json law_record = {{"incline", io::lawToJson(laws.incline)}, {"bin", io::lawToJson(laws.bin)},
+                             {"incline_jop", io::lawToJson(laws.incline_jop)}, {"bin_jop", io::lawToJson(laws.bin_jop)}};
     manifest.config = {{"settings", settings}, {"law", law_record}};
 
     std::vector<std::string> written;
@@ -210,6 +211,9 @@ int main(int argc, char** argv) {
       written.push_back(file);
     }
     summary["bin"] = bins;
+
+    // The alternative law (the fitted Jop mu(I), same phi(I)) on every outlet and angle.
+    summary["jop"] = io::solveAlternative(laws.bin_jop, laws.incline_jop, b, inc, outlets, angles, &h5);
 
     // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
     const json& checks = settings.at("checks");

@@ -126,7 +126,7 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
   problem.viscosity.resize(g.cellCount());
   for (std::size_t k = 0; k < g.cellCount(); ++k) {
     const double shear = std::hypot(s.initial_shear_rate, s.regularisation_shear_rate);
-    problem.viscosity[k] = powerLawViscosity(law, shear, std::max(pressure[k], s.pressure_floor));
+    problem.viscosity[k] = viscosityOf(law, shear, std::max(pressure[k], s.pressure_floor));
   }
 
   BinFlowResult r;
@@ -140,7 +140,7 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
     for (std::size_t k = 0; k < g.cellCount(); ++k) {
       const double p_eff = std::max(sol.pressure[k], s.pressure_floor);
       const double shear_reg = std::hypot(shear[k], s.regularisation_shear_rate);
-      const double eta_new = powerLawViscosity(law, shear_reg, p_eff);
+      const double eta_new = viscosityOf(law, shear_reg, p_eff);
       problem.viscosity[k] = std::exp((1.0 - s.relaxation) * std::log(problem.viscosity[k]) +
                                       s.relaxation * std::log(eta_new));
       inertial[k] = inertialNumber(c, shear[k], p_eff);
@@ -174,7 +174,7 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
   r.solid_fraction.resize(g.cellCount());
   for (std::size_t k = 0; k < g.cellCount(); ++k) {
     r.solid_fraction[k] = problem.density[k] / c.density;
-    r.max_reynolds_grain = std::max(r.max_reynolds_grain, law.viscosity.m * std::pow(inertial[k], law.viscosity.n));
+    r.max_reynolds_grain = std::max(r.max_reynolds_grain, inverseScaledViscosity(law, inertial[k]));
   }
   r.velocity.resize(2 * g.cellCount());
   for (int j = 0; j < g.ny; ++j) {

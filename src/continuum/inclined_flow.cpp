@@ -57,7 +57,7 @@ InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlo
   out.angle_deg = settings.angle_deg;
   out.layer_height = height;
   out.friction = std::tan(theta);
-  out.inertial_number = inertialNumberForFriction(law.viscosity, out.friction);
+  out.inertial_number = inertialNumberAtFriction(law, out.friction);
   const double inertial = out.inertial_number;
   // phi(z) at depth z = H - y; it depends on y only through I, which the balance fixes.
   auto phi_at_depth = [&](double /*depth*/) { return solidFraction(law.solid_fraction, inertial); };

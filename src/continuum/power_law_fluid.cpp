@@ -40,9 +40,15 @@ void validate(const ContinuumLaw& law) {
   require(law.constants.density > 0.0, "density", law.constants.density, "(0, inf)");
   require(law.constants.diameter > 0.0, "diameter", law.constants.diameter, "(0, inf)");
   require(law.constants.gravity > 0.0, "gravity", law.constants.gravity, "(0, inf)");
-  require(law.viscosity.m > 0.0, "viscosity.m", law.viscosity.m, "(0, inf)");
-  // mu = I^(2-n)/m must increase with I, or tan(theta) fixes no I: 0 < n < 2.
-  require(law.viscosity.n > 0.0 && law.viscosity.n < 2.0, "viscosity.n", law.viscosity.n, "(0, 2)");
+  if (law.model == ViscosityModel::kPowerLaw) {
+    require(law.viscosity.m > 0.0, "viscosity.m", law.viscosity.m, "(0, inf)");
+    // mu = I^(2-n)/m must increase with I, or tan(theta) fixes no I: 0 < n < 2.
+    require(law.viscosity.n > 0.0 && law.viscosity.n < 2.0, "viscosity.n", law.viscosity.n, "(0, 2)");
+  } else {
+    require(law.jop.mu_s > 0.0, "jop.mu_s", law.jop.mu_s, "(0, inf)");
+    require(law.jop.mu_m > law.jop.mu_s, "jop.mu_m", law.jop.mu_m, "(mu_s, inf)");
+    require(law.jop.I0 > 0.0, "jop.I0", law.jop.I0, "(0, inf)");
+  }
   const bool split = !(law.solid_fraction.low.phi_m == law.solid_fraction.high.phi_m &&
                        law.solid_fraction.low.r == law.solid_fraction.high.r &&
                        law.solid_fraction.low.s == law.solid_fraction.high.s);

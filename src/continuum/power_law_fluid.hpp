@@ -40,14 +40,24 @@ struct SolidFractionLaw {
   double split = 0.0;  // I at which the branches meet (ignored when both are equal)
 };
 
+// The alternative law of issue 23: Jop's mu(I) = mu_s + (mu_m - mu_s) / (1 + I0/I), which
+// saturates at mu_m where the power law's mu = I^(2-n)/m keeps rising; eta = mu(I) P / gdot.
+struct JopLaw {
+  double mu_s = 0.38, mu_m = 0.65, I0 = 0.3;
+};
+enum class ViscosityModel { kPowerLaw, kJop };
+
 struct ContinuumLaw {
   MaterialConstants constants;
-  ViscosityLaw viscosity;
+  ViscosityModel model = ViscosityModel::kPowerLaw;
+  ViscosityLaw viscosity;  // the power law (model kPowerLaw)
+  JopLaw jop;              // model kJop
   SolidFractionLaw solid_fraction;
 };
 
 // Throws std::invalid_argument naming the field when a parameter is out of range
-// (m > 0, 0 < n < 2 so that mu(I) increases, phi_m in (0, 1], r >= 0, s > 0, constants > 0).
+// (m > 0, 0 < n < 2 so that mu(I) increases; Jop: 0 < mu_s < mu_m, I0 > 0; phi_m in (0, 1],
+// r >= 0, s > 0, constants > 0).
 void validate(const ContinuumLaw& law);
 
 inline double solidFraction(const SolidFractionLaw& law, double inertial_number) {
@@ -74,6 +84,30 @@ inline double frictionCoefficient(const ViscosityLaw& law, double inertial_numbe
 }
 inline double inertialNumberForFriction(const ViscosityLaw& law, double friction) {
   return std::pow(law.m * friction, 1.0 / (2.0 - law.n));
+}
+
+// mu(I) of the law's model, its inverse (I where mu(I) = friction; throws
+// std::invalid_argument when the law reaches no such I: Jop outside (mu_s, mu_m)), the
+// viscosity eta = mu(I) P / gdot, and 1/eta_hat = I^2 / mu(I).
+inline double frictionOf(const ContinuumLaw& law, double inertial_number) {
+  if (law.model == ViscosityModel::kPowerLaw) return frictionCoefficient(law.viscosity, inertial_number);
+  const JopLaw& j = law.jop;
+  return j.mu_s + (j.mu_m - j.mu_s) / (1.0 + j.I0 / inertial_number);
+}
+inline double inertialNumberAtFriction(const ContinuumLaw& law, double friction) {
+  if (law.model == ViscosityModel::kPowerLaw) return inertialNumberForFriction(law.viscosity, friction);
+  const JopLaw& j = law.jop;
+  if (!(friction > j.mu_s && friction < j.mu_m))
+    throw std::invalid_argument("Jop law: mu = " + std::to_string(friction) + " lies outside (mu_s, mu_m) = (" +
+                                std::to_string(j.mu_s) + ", " + std::to_string(j.mu_m) + "): no steady flow");
+  return j.I0 * (friction - j.mu_s) / (j.mu_m - friction);
+}
+inline double viscosityOf(const ContinuumLaw& law, double shear_rate, double pressure) {
+  if (law.model == ViscosityModel::kPowerLaw) return powerLawViscosity(law, shear_rate, pressure);
+  return frictionOf(law, inertialNumber(law.constants, shear_rate, pressure)) * pressure / shear_rate;
+}
+inline double inverseScaledViscosity(const ContinuumLaw& law, double inertial_number) {
+  return inertial_number * inertial_number / frictionOf(law, inertial_number);
 }
 
 }  // namespace continuum

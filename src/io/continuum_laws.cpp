@@ -113,6 +113,25 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
     std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
     return;
   }
+  // the alternative: the same phi(I) with the family's own Jop mu(I) fit (issue 23)
+  SystemLaw& alternative = family == "bin" ? laws->bin_jop : laws->incline_jop;
+  alternative.layer_heights = target.layer_heights;
+  if (const json* jop = usableParams(fits, "jop")) {
+    continuum::ContinuumLaw jop_law = law;
+    jop_law.model = continuum::ViscosityModel::kJop;
+    jop_law.jop = {paramValue(*jop, "mu_s", path + " jop"), paramValue(*jop, "mu_m", path + " jop"),
+                   paramValue(*jop, "I0", path + " jop")};
+    try {
+      continuum::validate(jop_law);
+      alternative.law = jop_law;
+      alternative.why.clear();
+    } catch (const std::exception& e) {
+      alternative.why = std::string("undetermined: the Jop law of ") + path + " is not admissible (" + e.what() + ")";
+    }
+  } else {
+    alternative.why = "undetermined: " + path + " has no usable jop fit";
+  }
+  alternative.sources = {{"jop", alternative.law ? path : "none"}, {"phi", path}};
   target.law = law;
   target.why.clear();
   target.fitted_I_max = largestFittedX(fits.at("eta_hat"));

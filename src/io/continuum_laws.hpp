@@ -28,6 +28,7 @@ struct SystemLaw {
 };
 struct Laws {
   SystemLaw incline, bin;
+  SystemLaw incline_jop, bin_jop;  // the same phi(I) with the fitted Jop mu(I) instead
 };
 
 

@@ -1,5 +1,8 @@
 #include "io/continuum_output.hpp"
 
+#include "io/continuum_laws.hpp"
+#include "io/settings_reader.hpp"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -124,6 +127,62 @@ std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vec
   }
   tex << "\\bottomrule\n\\end{tabular}\n";
   return {{"_sensitivity.dat", dat.str()}, {"_sensitivity.tex", tex.str()}};
+}
+
+nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, const nlohmann::json& b,
+                                const nlohmann::json& inc, const std::vector<double>& outlets,
+                                const std::vector<double>& angles, H5Writer* h5) {
+  nlohmann::json out = {{"bin", nlohmann::json::array()}, {"incline", nlohmann::json::array()}};
+  if (!bin.law) {
+    h5->writeString("bin_jop/undetermined", bin.why);
+    out["bin_why"] = bin.why;
+  }
+  for (double outlet : outlets) {
+    if (!bin.law) break;
+    std::string source;
+    nlohmann::json b_case = b;
+    b_case["fill_height"] = measuredHeight(bin, outlet, settings::requiredNumber(b, "fill_height", "bin"), &source);
+    nlohmann::json row = {{"outlet", outlet}};
+    try {
+      const continuum::BinFlowResult r = continuum::solveBinFlow(*bin.law, binSettings(b_case, outlet));
+      std::ostringstream group;
+      group << "bin_jop/D" << outlet << "/";
+      writeBinSolution(*h5, group.str(), r);
+      row["mass_flow_rate"] = r.mass_flow_rate;
+      row["converged"] = r.converged;
+      row["iterations"] = r.iterations;
+    } catch (const std::exception& e) {  // a law the solver cannot take is a result too
+      row["failed"] = e.what();
+    }
+    out["bin"].push_back(row);
+  }
+  if (!incline.law) {
+    h5->writeString("incline_jop/undetermined", incline.why);
+    out["incline_why"] = incline.why;
+  }
+  continuum::InclinedFlowSettings is;
+  is.samples = static_cast<int>(settings::requiredNumber(inc, "samples", "incline"));
+  const double settings_height = settings::requiredNumber(inc, "layer_height", "incline");
+  for (double a : angles) {
+    if (!incline.law) break;
+    std::string source;
+    is.angle_deg = a;
+    is.layer_height = measuredHeight(incline, a, settings_height, &source);
+    nlohmann::json row = {{"angle_deg", a}};
+    try {
+      const continuum::InclinedFlowProfile p = continuum::solveInclinedFlow(*incline.law, is);
+      std::ostringstream group;
+      group << "incline_jop/A" << a << "/";
+      h5->writeDoubles(group.str() + "y", p.height, {p.height.size()});
+      h5->writeDoubles(group.str() + "v_x", p.velocity, {p.velocity.size()});
+      row["surface_velocity"] = p.surface_velocity;
+      row["inertial_number"] = p.inertial_number;
+    } catch (const std::exception& e) {  // tan(theta) outside (mu_s, mu_m): no steady flow
+      row["failed"] = e.what();
+    }
+    out["incline"].push_back(row);
+  }
+  return out;
 }
 
 }  // namespace io

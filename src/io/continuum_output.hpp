@@ -26,6 +26,12 @@ void writeSensitivity(H5Writer& h5, const std::vector<continuum::SensitivityRow>
 std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vector<continuum::SensitivityRow>& rows,
                                                                   double outlet);
 nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& rows, double outlet);
+// The alternative law of each system (bin_jop/D<D>/..., incline_jop/...), or why it was
+// not solved; returns the summary (discharge per outlet, surface velocity per angle).
+struct SystemLaw;
+nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, const nlohmann::json& bin_settings,
+                                const nlohmann::json& incline_settings, const std::vector<double>& outlets,
+                                const std::vector<double>& angles, H5Writer* h5);
 // 10 significant digits, as every continuum text file writes numbers.
 std::string continuumNumber(double x);
 double binSpeed(const continuum::BinFlowResult& r, std::size_t k);  // |v| of cell k

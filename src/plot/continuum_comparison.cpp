@@ -73,6 +73,12 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     if (caseControl(rheology) != d)
       throw std::runtime_error(bin_fields[c] + " and " + bin_rheology[c] + " are different outlets");
     const std::string group = "bin/D" + formatNumber(d), name = io::caseName(bin_fields[c]);
+    {  // the alternative law, the fitted Jop mu(I) (issue 23)
+      const std::string jop = "bin_jop/D" + formatNumber(d) + "/mass_flow_rate";
+      const double jop_rate = continuum.has(jop) ? continuum.readScalar(jop) : kNaN;
+      command("JopMassRateD" + formatNumber(d), jop_rate, 4);
+      command("JopMassRateRatioD" + formatNumber(d), jop_rate / fields.readScalar("flow/mass_rate_mean"), 3);
+    }
     if (continuum.hasString("bin/undetermined")) {  // not solved: each file says why
       const std::string why = "# continuum bin not solved: " + continuum.readString("bin/undetermined") + "\n";
       for (const char* file : {"speed_map_continuum_", "speed_map_dem_", "continuum_vs_dem_outlet_",
@@ -240,6 +246,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     command("BulkMaxRelDiffA" + formatNumber(theta), bulk.count ? bulk.max : kNaN, 2);
     command("BulkMeanRelDiffA" + formatNumber(theta), bulk.count ? bulk.mean : kNaN, 2);
     command("SurfaceVelocityA" + formatNumber(theta), model_top, 3);
+    const std::string jop = "incline_jop/A" + formatNumber(theta) + "/v_x";
+    command("JopSurfaceVelocityA" + formatNumber(theta), continuum.has(jop) ? continuum.readDoubles(jop).back() : kNaN, 3);
     command("DemSurfaceVelocityA" + formatNumber(theta), dem_top, 3);
   }
   result.summary = summary.str();

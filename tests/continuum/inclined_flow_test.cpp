@@ -92,5 +92,31 @@ TEST(ContinuumLaw, RefusesASolidFractionThatVanishesWhereTheSolverGoes) {
   EXPECT_THROW(validate(split), std::invalid_argument);
 }
 
+// The Jop law mu(I) = mu_s + (mu_m - mu_s)/(1 + I0/I): tan(theta) fixes
+// I = I0 (tan - mu_s)/(mu_m - tan), so the layer is Bagnold's, v_s = (2/3)(I/d) sqrt(phi g cos) H^(3/2);
+// an angle with tan(theta) outside (mu_s, mu_m) has no steady flow.
+TEST(InclinedFlow, TheJopLawGivesBagnoldsProfileInsideItsFrictionRange) {
+  ContinuumLaw law = paperLaw();
+  law.model = ViscosityModel::kJop;
+  law.jop = {0.38, 0.64, 0.28};
+  InclinedFlowSettings s;
+  s.angle_deg = 22.5;
+  s.layer_height = 30.0;
+  const InclinedFlowProfile p = solveInclinedFlow(law, s);
+  const double t = std::tan(22.5 * M_PI / 180.0);
+  const double inertial = 0.28 * (t - 0.38) / (0.64 - t);
+  EXPECT_NEAR(p.inertial_number, inertial, 1e-12);
+  EXPECT_NEAR(frictionOf(law, inertial), t, 1e-12);
+  const double bagnold = 2.0 / 3.0 * inertial * std::sqrt(p.solid_fraction * std::cos(22.5 * M_PI / 180.0)) *
+                         std::pow(30.0, 1.5);
+  EXPECT_NEAR(p.surface_velocity, bagnold, 1e-8 * bagnold);
+  // eta = mu(I) P / gdot
+  EXPECT_NEAR(viscosityOf(law, 0.5, 2.0), frictionOf(law, inertialNumber(law.constants, 0.5, 2.0)) * 2.0 / 0.5, 1e-14);
+  s.angle_deg = 19.0;  // tan = 0.344 < mu_s
+  EXPECT_THROW(solveInclinedFlow(law, s), std::invalid_argument);
+  law.jop.mu_m = 0.3;  // below mu_s: not a Jop law
+  EXPECT_THROW(validate(law), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace continuum
