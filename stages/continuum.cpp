@@ -160,7 +160,9 @@ int main(int argc, char** argv) {
         for (const char* suffix : {"_field.dat", "_outlet.dat", "_centreline.dat"})
           files.push_back(stem + "_bin_" + outletName(outlet) + suffix);
       for (const std::string& file : files) {
-        io::writeTextAtomically(file, "# bin not solved: " + laws.bin.why + "\n");
+        io::writeTextAtomically(file, io::endsWith(file, ".tex")
+                                          ? "\\emph{The bin was not solved:} \\texttt{\\detokenize{" + laws.bin.why + "}}\n"
+                                          : "# bin not solved: " + laws.bin.why + "\n");
         written.push_back(file);
       }
       summary["bin"] = {{"solved", false}, {"why", laws.bin.why}};

@@ -10,6 +10,14 @@ curve = file_or_empty(FITS."/incline_profile_joint_curve.dat")
 # the colour its case has in every other figure
 FITTED = system("awk '!/^#/ && NF {printf \" %g \", $4}' ".file_or_empty(points)." | tr -s ' '")." "
 fitted(a) = strstrt(" ".FITTED, sprintf(" %g ", a + 0)) > 0
+if (words(FITTED) == 0) {
+  # no case fitted (every inclined case labelled not steady, or the fit undetermined): say so
+  set xrange [0:1]; set yrange [0:1]; unset xtics; unset ytics; unset key
+  set label 1 "no velocity-profile fit: no inclined case was fitted\n(fits.json: excluded\\_unsteady and the profile fits' reasons; Table S1)" \
+    at graph 0.5, 0.5 center font ",9"
+  plot NaN notitle
+  exit
+}
 plot for [i=1:words(ANGLES)] points using ($4 == word(ANGLES,i)+0 ? $2 : NaN):1:3 with xerrorbars \
        lc rgb case_colour(i) pt case_point(i) ps 0.5 \
        title (fitted(word(ANGLES,i)) ? "{/Symbol q} = ".word(ANGLES,i)."°" : ""), \

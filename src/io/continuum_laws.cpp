@@ -83,6 +83,9 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   }
   const json& fits = j.at("fits");
   SystemLaw& target = family == "bin" ? laws->bin : laws->incline;
+  for (const json& input : j.value("inputs", json::array()))
+    if (input.contains("control") && input.contains("layer_height") && input.at("layer_height").is_number())
+      target.layer_heights[input.at("control").get<double>()] = input.at("layer_height").get<double>();
   const json& c = settings.at("constants");
   continuum::ContinuumLaw law;
   law.constants = {settings::requiredNumber(c, "density", "constants"),
@@ -105,14 +108,6 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   law.solid_fraction.low = fittedBranch(*phi, path + " phi");
   law.solid_fraction.high = fittedBranch(*phi_high, path + " phi");
   if (family == "bin") law.solid_fraction.split = settings::requiredNumber(settings.at("bin"), "phi_split_I", "bin");
-  try {
-    continuum::validate(law);
-  } catch (const std::exception& e) {
-    target.why = std::string("undetermined: the law of ") + path + " is not admissible (" + e.what() + ")";
-    target.sources = {{"eta_hat", path}, {"phi", path}};
-    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
-    return;
-  }
   // the alternative: the same phi(I) with the family's own Jop mu(I) fit (issue 23)
   SystemLaw& alternative = family == "bin" ? laws->bin_jop : laws->incline_jop;
   alternative.layer_heights = target.layer_heights;
@@ -132,12 +127,17 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
     alternative.why = "undetermined: " + path + " has no usable jop fit";
   }
   alternative.sources = {{"jop", alternative.law ? path : "none"}, {"phi", path}};
+  try {
+    continuum::validate(law);
+  } catch (const std::exception& e) {
+    target.why = std::string("undetermined: the law of ") + path + " is not admissible (" + e.what() + ")";
+    target.sources = {{"eta_hat", path}, {"phi", path}};
+    std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
+    return;
+  }
   target.law = law;
   target.why.clear();
   target.fitted_I_max = largestFittedX(fits.at("eta_hat"));
-  for (const json& input : j.value("inputs", json::array()))
-    if (input.contains("control") && input.contains("layer_height") && input.at("layer_height").is_number())
-      target.layer_heights[input.at("control").get<double>()] = input.at("layer_height").get<double>();
   target.sources = {{"eta_hat", path}, {"phi", path}};
 }
 
