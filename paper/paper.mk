@@ -114,7 +114,8 @@ $(NUMBERS) $(FIT_VALUES) &: $(NUMBERS_PREREQUISITES)
 # The continuum solution beside the DEM (issue 9): mass rates, outlet and centreline v_y,
 # |v| maps on the DEM grid, continuum streamlines, incline profiles, and its macro file.
 CONTINUUM_MACROS := $(REPORT_DIR)/continuum_macros.tex
-CONTINUUM_PLOTS := $(PLOTS)/continuum_vs_dem_mass_rate.dat $(PLOTS)/continuum_vs_dem_summary.txt \
+CONTINUUM_NUMBERS := $(PLOTS)/continuum_vs_dem_numbers.json
+CONTINUUM_PLOTS := $(PLOTS)/continuum_vs_dem_mass_rate.dat $(PLOTS)/continuum_vs_dem_summary.txt $(CONTINUUM_NUMBERS) \
   $(foreach C,$(BIN_CASES),$(PLOTS)/continuum_vs_dem_outlet_$(C).dat $(PLOTS)/continuum_vs_dem_centreline_$(C).dat \
     $(PLOTS)/speed_map_continuum_$(C).dat $(PLOTS)/speed_map_dem_$(C).dat $(PLOTS)/streamlines_continuum_$(C).dat) \
   $(foreach C,$(INCLINE_CASES),$(PLOTS)/continuum_vs_dem_profile_$(C).dat)
@@ -122,7 +123,7 @@ $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOL
 	@mkdir -p $(PLOTS) $(REPORT_DIR)
 	$(CONTINUUM_COMPARE) --continuum $(CONTINUUM) $(foreach C,$(BIN_CASES),--bin-fields $(B)/fields/$(C).manifest.json \
 	  --bin-rheology $(B)/rheology/$(C).manifest.json) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
-	  --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS)
+	  --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS) --numbers $(CONTINUUM_NUMBERS)
 
 # The discharge's sensitivity to the grid, the regularisation and the base (issue 23),
 # a side output of the continuum stage.
@@ -135,9 +136,18 @@ VERIFY_TABLE := $(TABLES)/verify.tex
 $(VERIFY) $(VERIFY_TABLE) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(TABLES)
 	$(REPORT_NUMBERS) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
-# the gate for completeness: every claim has a reproduced number (deviations stay listed)
-verify: $(VERIFY)
-	@cat $(VERIFY)
+# The project's own targets (data/targets.json, issue 23) beside the paper's claims.
+TARGETS_CLAIMS := data/targets.json
+TARGETS := $(B)/targets.txt
+TARGETS_TABLE := $(TABLES)/targets.tex
+$(TARGETS) $(TARGETS_TABLE) &: $(TARGETS_CLAIMS) $(CONTINUUM_NUMBERS) $(REPORT_NUMBERS)
+	@mkdir -p $(TABLES)
+	$(REPORT_NUMBERS) targets --targets $(TARGETS_CLAIMS) --numbers $(CONTINUUM_NUMBERS) --profile $(PROFILE) \
+	  --out $(TARGETS) --latex $(TARGETS_TABLE) > /dev/null
+# the gate for completeness: every published claim has a reproduced number (deviations
+# stay listed); the project's targets are shown beside them, not gated
+verify: $(VERIFY) $(TARGETS)
+	@cat $(VERIFY) $(TARGETS)
 	@if grep -q "MISSING" $(VERIFY); then echo "verify: claims without a reproduced number (MISSING above)" >&2; exit 1; fi
 
 # ---------------------------------------------------------------- Table 1
@@ -233,7 +243,7 @@ figures: $(FIGURE_FILES)
 # ---------------------------------------------------------------- the report
 # pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
 REPORT := $(REPORT_DIR)/report.pdf
-$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(filter %.pdf,$(FIGURE_FILES))
+$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(TARGETS_TABLE) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(filter %.pdf,$(FIGURE_FILES))
 	@mkdir -p $(REPORT_DIR)
 	cd $(REPORT_DIR) && for pass in 1 2; do \
 	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES):$(CURDIR)/$(B)/continuum: \
@@ -242,11 +252,11 @@ $(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(
 	mv $(REPORT_DIR)/report-build.pdf $@
 paper: $(REPORT)
 
-ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
+ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
 
 .PHONY: figures table1 paper verify
 
 # The one list of what a profile must produce; tools/check-outputs.sh reads it from here.
 print-outputs:
-	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
+	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
 .PHONY: print-outputs

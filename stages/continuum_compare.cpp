@@ -1,6 +1,7 @@
 // continuum-compare: the continuum solution beside the DEM it models (issue 9) ->
 // the comparison's plot data, its summary and its macro file. The comparison is made
 // in src/plot/continuum_comparison; this file wires.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -15,7 +16,7 @@ namespace {
 const char* const kUsage =
     "continuum-compare --continuum CONTINUUM.h5|.manifest.json --bin-fields F... --bin-rheology R...\n"
     "                  --incline-rheology R... --out-dir DIR --macros FILE.tex\n"
-    "                  [--published data/published.json] [--seeds N]\n"
+    "                  [--published data/published.json] [--seeds N] [--numbers FILE.json]\n"
     "The continuum solution (the `continuum` stage) beside the DEM it models. Repeat\n"
     "--bin-fields, --bin-rheology, --incline-rheology once per case; bin cases pair by D_o,\n"
     "incline cases with the continuum angle they equal. Writes to DIR (CASE = input file stem):\n"
@@ -34,14 +35,16 @@ const char* const kUsage =
     "and FILE.tex: \\contMassRateD<D>, \\contDemMassRateD<D> (+ Se), \\contMassRateRatioD<D>,\n"
     "\\contMaxRelSpeedDiff and \\contMeanRelSpeedDiff (|v_c - v_d| / v_d over the DEM region of\n"
     "interest of every outlet; per outlet with the suffix D<D>), \\contSurfaceVelocityA<theta>\n"
-    "and \\contDemSurfaceVelocityA<theta> (digits spelled, as report-numbers macros names them).";
+    "and \\contDemSurfaceVelocityA<theta> (digits spelled, as report-numbers macros names them);\n"
+    "--numbers FILE.json: the comparison's numbers by key (continuum.mass_rate_ratio_D<D>,\n"
+    "continuum.jop_mass_rate_ratio_D<D>, continuum.bulk_max_rel_diff_A<theta>; null: not measured).";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const io::CommandLine cli(argc, argv, kUsage,
                             {"--continuum", "--bin-fields", "--bin-rheology", "--incline-rheology", "--out-dir",
-                             "--macros", "--published", "--seeds"});
+                             "--macros", "--published", "--seeds", "--numbers"});
   try {
     plot::ContinuumCompareInputs in;
     in.continuum = cli.get("--continuum");
@@ -58,6 +61,12 @@ int main(int argc, char** argv) {
     for (const auto& [name, text] : result.files) io::writeTextAtomically((dir / name).string(), text);
     io::writeTextAtomically((dir / "continuum_vs_dem_summary.txt").string(), result.summary);
     io::writeTextAtomically(cli.get("--macros"), result.macros);
+    if (cli.has("--numbers")) {  // for report-numbers targets: NaN as null
+      nlohmann::json numbers = nlohmann::json::object();
+      for (const auto& [key, value] : result.numbers)
+        numbers[key] = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+      io::writeTextAtomically(cli.get("--numbers"), numbers.dump(2) + "\n");
+    }
     std::cout << result.summary;
     return 0;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 // the report's macro file, the verify table and Table 1 (DESIGN Sec. 7). The numbers
 // are made in src/plot (report_numbers, published_claims, report_tables,
 // report_macros); this file wires.
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -30,7 +31,8 @@ const char* const kUsage =
     "the .h5/.json themselves). Commands:\n"
     "  macros     the report's \\newcommand file and a gnuplot variable file\n"
     "  verify     reproduced against published numbers: text + LaTeX table\n"
-    "  phi-table  Table 1: phi = phi_m - r I^s fit parameters (LaTeX + text)\n";
+    "  phi-table  Table 1: phi = phi_m - r I^s fit parameters (LaTeX + text)\n"
+    "  targets    the project's own targets (data/targets.json) against the continuum comparison\n";
 
 const char* const kNumbersOptions =
     "  --bin-fields F...        fields of the bin cases (manifests or .h5; repeat the option)\n"
@@ -143,10 +145,32 @@ int phiTable(int argc, char** argv) {
   return 0;
 }
 
+int targets(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      "report-numbers targets --targets data/targets.json --numbers CONTINUUM_NUMBERS.json --profile NAME\n"
+      "                       --out TARGETS.txt --latex TARGETS.tex\n"
+      "The project's own claims (issue 23: the continuum's discharge within 10 % of the DEM's, its\n"
+      "inclined profile within 5 % in the bulk) against the numbers continuum-compare --numbers\n"
+      "wrote; a number it could not measure (a system not solved) is MISSING here, but `make\n"
+      "verify` gates only the published claims.",
+      {"--targets", "--numbers", "--profile", "--out", "--latex"});
+  std::map<std::string, plot::ReproducedNumber> numbers;
+  const nlohmann::json measured = io::readJsonFile(cli.get("--numbers"));
+  for (const auto& [key, value] : measured.items())
+    numbers[key] = {io::numberOrNaN(value), std::nan(""), std::nan(""), std::nan("")};
+  const std::vector<plot::Comparison> rows =
+      plot::compareAll(numbers, plot::publishedClaims(io::readJsonFile(cli.get("--targets"))));
+  const plot::TextAndLatex table = plot::verifyTable(rows, cli.get("--profile", "unknown"), "the project's targets");
+  io::writeTextAtomically(cli.get("--out"), table.text);
+  io::writeTextAtomically(cli.get("--latex"), table.latex);
+  std::cout << table.text;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(int, char**)>> commands = {
-      {"macros", macros}, {"verify", verify}, {"phi-table", phiTable}};
+      {"macros", macros}, {"verify", verify}, {"phi-table", phiTable}, {"targets", targets}};
   return io::runSubCommand("report-numbers", kUsage, commands, argc, argv);
 }

@@ -78,6 +78,9 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       const double jop_rate = continuum.has(jop) ? continuum.readScalar(jop) : kNaN;
       command("JopMassRateD" + formatNumber(d), jop_rate, 4);
       command("JopMassRateRatioD" + formatNumber(d), jop_rate / fields.readScalar("flow/mass_rate_mean"), 3);
+      result.numbers["continuum.jop_mass_rate_ratio_D" + formatNumber(d)] =
+          jop_rate / fields.readScalar("flow/mass_rate_mean");
+      result.numbers["continuum.mass_rate_ratio_D" + formatNumber(d)] = kNaN;  // set below when solved
     }
     if (continuum.hasString("bin/undetermined")) {  // not solved: each file says why
       const std::string why = "# continuum bin not solved: " + continuum.readString("bin/undetermined") + "\n";
@@ -171,6 +174,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     command("DemMassRate" + key, dem_rate, 4);
     command("DemMassRate" + key + "Se", dem_se, 2);
     command("MassRateRatio" + key, rate / dem_rate, 3);
+    result.numbers["continuum.mass_rate_ratio_" + key] = rate / dem_rate;
     command("MaxRelSpeedDiff" + key, diff.max, 2);
     // where the law runs beyond the I it was fitted on (issue 23)
     const std::string beyond = group + "/outflow_share_beyond_fit", largest = group + "/max_inertial_number";
@@ -244,6 +248,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "  "
             << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << bulk.count << "\n";
     command("BulkMaxRelDiffA" + formatNumber(theta), bulk.count ? bulk.max : kNaN, 2);
+    result.numbers["continuum.bulk_max_rel_diff_A" + formatNumber(theta)] = bulk.count ? bulk.max : kNaN;
     command("BulkMeanRelDiffA" + formatNumber(theta), bulk.count ? bulk.mean : kNaN, 2);
     command("SurfaceVelocityA" + formatNumber(theta), model_top, 3);
     const std::string jop = "incline_jop/A" + formatNumber(theta) + "/v_x";

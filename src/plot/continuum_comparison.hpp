@@ -3,6 +3,7 @@
 // streamlines per outlet, and the incline v_x profiles (issue 9, issue 23). A system
 // the continuum stage did not solve gets files that say why.
 #pragma once
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -20,6 +21,9 @@ struct ContinuumCompareInputs {
 struct ContinuumComparison {
   std::vector<std::pair<std::string, std::string>> files;  // file name -> text, in order
   std::string summary, macros;
+  // the comparison's numbers by key (continuum.mass_rate_ratio_D<D>,
+  // continuum.bulk_max_rel_diff_A<theta>; NaN where not measured), for the targets table
+  std::map<std::string, double> numbers;
 };
 
 ContinuumComparison compareContinuum(const ContinuumCompareInputs& in);

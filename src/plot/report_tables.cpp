@@ -12,13 +12,16 @@ namespace plot {
 
 using io::significant;
 
-TextAndLatex verifyTable(const std::vector<Comparison>& rows, const std::string& profile) {
+TextAndLatex verifyTable(const std::vector<Comparison>& rows, const std::string& profile, const std::string& against) {
   std::ostringstream text, tex;
   std::size_t passed = 0, missing = 0, poor = 0;
-  text << "# verify (" << profile << " profile): reproduced vs published (Bhateja & Khakhar)\n";
-  text << std::left << std::setw(34) << "# claim" << std::setw(16) << "published" << std::setw(28) << "reproduced"
+  text << "# verify (" << profile << " profile): reproduced vs " << against << "\n";
+  const bool published = against.rfind("published", 0) == 0;  // else the project's own targets
+  text << std::left << std::setw(34) << "# claim" << std::setw(16) << (published ? "published" : "target")
+       << std::setw(28) << "reproduced"
        << std::setw(14) << "tolerance" << "status\n";
-  tex << "\\begin{tabular}{llllll}\n\\toprule\nClaim & Published & Reproduced & Tolerance & Status & Source \\\\\n\\midrule\n";
+  tex << "\\begin{tabular}{llllll}\n\\toprule\nClaim & " << (published ? "Published" : "Target")
+      << " & Reproduced & Tolerance & Status & Source \\\\\n\\midrule\n";
   for (const Comparison& c : rows) {
     passed += c.verdict.passed ? 1 : 0;
     missing += c.verdict.available ? 0 : 1;

@@ -15,7 +15,8 @@ struct TextAndLatex {
 
 // One row per claim with published, reproduced, tolerance and status; the text ends
 // with the counts (within tolerance, deviations, missing, from poor fits).
-TextAndLatex verifyTable(const std::vector<Comparison>& rows, const std::string& profile);
+TextAndLatex verifyTable(const std::vector<Comparison>& rows, const std::string& profile,
+                         const std::string& against = "published (Bhateja & Khakhar)");
 
 // Table 1: the incline's phi fit and the bin's low- and high-I fits, value +- se (or
 // the bound a parameter is held on) beside the published value of each.

@@ -74,6 +74,9 @@ TEST(VerifyTable, CountsPassesDeviationsMissingAndPoorFits) {
       << t.text;
   EXPECT_NE(t.latex.find("\\textbf{pass (poor fit)}"), std::string::npos);
   EXPECT_NE(t.latex.find("2.05 $\\pm$ 0.01"), std::string::npos);
+  const plot::TextAndLatex own = plot::verifyTable(rows, "test", "the project's targets");
+  EXPECT_NE(own.text.find("vs the project's targets"), std::string::npos);
+  EXPECT_NE(own.latex.find("Claim & Target &"), std::string::npos);
 }
 
 TEST(PhiTable, ACellGivesValueAndSeOrTheBoundItIsHeldOn) {
