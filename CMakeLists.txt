@@ -27,6 +27,7 @@ find_package(Ceres REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(CLI11 CONFIG REQUIRED)
 
 # The program version recorded in every manifest.
 execute_process(COMMAND git describe --always --dirty --tags

@@ -1,7 +1,8 @@
-// Minimal command-line parsing shared by the stage executables: named options
+// Command-line parsing shared by the stage executables, over CLI11: named options
 // ("--out PATH"), flags ("--force"), positional arguments, and --help text.
 // Unknown options and missing values stop with a message and exit code 2.
 #pragma once
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdlib>
 #include <exception>
@@ -16,29 +17,38 @@ namespace io {
 
 class CommandLine {
  public:
-  // usage: the whole --help text (what the program does, every option).
+  // usage: the whole --help text (what the program does, every option). The tokens are
+  // read by CLI11 (each valued option takes one value per occurrence, "--opt=value" too);
+  // values are checked where they are read (getInteger), naming the option.
   CommandLine(int argc, char** argv, std::string usage, std::set<std::string> valued_options,
               std::set<std::string> flags = {})
       : usage_(std::move(usage)) {
     for (int k = 1; k < argc; ++k) {
-      std::string a = argv[k];
+      const std::string a = argv[k];
       if (a == "--help" || a == "-h") {
         std::cout << usage_ << "\n";
         std::exit(0);
       }
-      if (a.rfind("--", 0) == 0) {
-        if (flags.count(a)) {
-          flags_.insert(a);
-        } else if (valued_options.count(a)) {
-          if (k + 1 >= argc) fail("option " + a + " needs a value");
-          values_[a].push_back(argv[++k]);
-        } else {
-          fail("unknown option " + a);
-        }
-      } else {
-        positional_.push_back(a);
-      }
+      const std::string name = a.substr(0, a.find('='));
+      if (a.rfind("--", 0) == 0 && !valued_options.count(name) && !flags.count(name)) fail("unknown option " + a);
     }
+    CLI::App app;
+    app.set_help_flag();  // the usage text above instead of CLI11's
+    for (const std::string& name : valued_options)
+      app.add_option(name, values_[name])
+          ->expected(1)
+          ->allow_extra_args(false)
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    for (const std::string& name : flags) app.add_flag(name, flag_counts_[name]);
+    app.add_option("inputs", positional_);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      fail(e.what());
+    }
+    for (auto it = values_.begin(); it != values_.end();) it = it->second.empty() ? values_.erase(it) : std::next(it);
+    for (const auto& [name, count] : flag_counts_)
+      if (count > 0) flags_.insert(name);
   }
   bool has(const std::string& option) const { return values_.count(option) || flags_.count(option); }
   std::string get(const std::string& option) const {
@@ -77,6 +87,7 @@ class CommandLine {
   std::string usage_;
   std::map<std::string, std::vector<std::string>> values_;
   std::set<std::string> flags_;
+  std::map<std::string, int> flag_counts_;
   std::vector<std::string> positional_;
 };
 
