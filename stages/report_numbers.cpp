@@ -111,13 +111,13 @@ int macros(int argc, char** argv) {
   std::set<std::string> versions;
   for (const std::string& path : plot::inputManifests(in)) versions.insert(io::readVerifiedManifest(path).version);
   m.program_versions.assign(versions.begin(), versions.end());
-  m.num_bin_runs = runsText(in.bin_fields);
   m.num_incline_runs = runsText(in.incline_fields);
   // an incline without fields gives its model and protocol from its rheology
   const std::vector<std::string>& incline_files = in.incline_fields.empty() ? in.incline_rheology : in.incline_fields;
   for (const std::string& f : in.bin_fields) m.bin_cases.push_back(plot::readCaseParameters(f));
   for (const std::string& f : incline_files) m.incline_cases.push_back(plot::readCaseParameters(f));
   m.bin_runs = io::H5Reader(io::resolveH5(in.bin_fields.front())).readScalar("num_runs");
+  m.num_bin_runs = io::formatNumber(m.bin_runs);  // read once: readReportData required a bin field
   m.incline_runs = io::H5Reader(io::resolveH5(incline_files.front())).readScalar("num_runs");
   const io::H5Reader bin_rheology(io::resolveH5(in.bin_rheology.front()));
   if (bin_rheology.hasString("transform_config"))
