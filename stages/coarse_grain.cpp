@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cg/ensemble.hpp"
+#include "cg/ensemble_steadiness.hpp"
 #include "cg/moments.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
@@ -40,29 +41,25 @@ const char* kUsage =
     "one config apart from \"seed\", and at least 2 runs are needed. The run file is the\n"
     "manifest output ending in .h5.\n"
     "\n"
-    "Each member's manifest carries simulate's steadiness verdict (extra.steadiness: its own\n"
-    "sampling window and, for a branched member, its spin-up). A member that is not steady is\n"
-    "refused unless --keep-unsteady is given; then the case is labelled not steady (scalar\n"
-    "\"steady\" = 0 in FIELDS.h5, extra.steady = false in the manifest) and every later stage\n"
-    "says so.\n"
+    "Steadiness (issue 20): a member branched from a spin-up is admitted when its spin-up was\n"
+    "steady, a member from rest when its own window was (simulate's verdicts, extra.steadiness).\n"
+    "The case is steady when every member is admitted and the members' mean drift rate of each\n"
+    "series (kinetic energy, mean speed, bin discharge) is within the spin-up's limit beyond\n"
+    "significance x its standard error from the members' scatter (cg/ensemble_steadiness.hpp).\n"
+    "A case that is not steady is refused unless --keep-unsteady is given; then it is labelled\n"
+    "not steady (scalar \"steady\" = 0 in FIELDS.h5, extra.steady = false in the manifest) and\n"
+    "every later stage says so.\n"
     "\n"
     "Writes FIELDS.h5 (via FIELDS.h5.tmp, renamed when complete) and FIELDS.manifest.json.\n"
     "\n"
     "Options:\n"
     "  --out PATH   output fields file (.h5)\n"
-    "  --keep-unsteady  keep members that are not steady, and label the case so\n"
+    "  --keep-unsteady  keep a case that is not steady, and label it so\n"
     "  --help       this text\n";
 
 json caseConfig(json config) {
   if (config.is_object()) config.erase("seed");
   return config;
-}
-
-// A series' drift across the member's window (NaN where it could not be measured).
-double driftOverWindow(const json& steadiness, const std::string& series) {
-  const json& s = steadiness.at("series");
-  if (!s.contains(series) || !s[series].contains("drift_over_window")) return std::nan("");
-  return s[series]["drift_over_window"].get<double>();
 }
 
 // An axis of box centres as stored in cg/grid/<a>: lo = x_0 - h/2, h = x_1 - x_0.
@@ -162,19 +159,23 @@ int run(int argc, char** argv) {
   std::unique_ptr<cg::EnsembleBuilder> builder;
   std::unique_ptr<cg::BoxGrid> grid;
   std::vector<double> kinetic_energy_drift, mean_speed_drift;  // per run, across its window
-  std::vector<double> steady_runs;                              // 1: the member is steady
+  std::vector<double> steady_runs, own_window_steady_runs;       // 1: admitted / own window steady
+  std::vector<std::vector<cg::MemberSeriesDrift>> member_drifts;
+  dem::SteadyConfig criterion;
   json unsteady_members = json::array(), spin_ups = json::array();
   for (const std::string& manifest_path : manifests) {
     const io::Manifest m = io::readVerifiedManifest(manifest_path);
     const json config = caseConfig(m.config);
     const std::string run_path = io::outputEndingIn(m, ".h5", manifest_path);
-    const bool steady = io::isSteadyRun(m, manifest_path);
-    const json& verdict = m.extra.at("steadiness");
-    if (!steady && !keep_unsteady)
-      throw std::runtime_error("member " + manifest_path + " is not steady (" + verdict.dump() +
+    const io::MemberSteadiness member = io::readMemberSteadiness(m, manifest_path);
+    if (!member.admitted && !keep_unsteady)
+      throw std::runtime_error("member " + manifest_path + " is not steady (" + m.extra["steadiness"].dump() +
                                "): rerun it longer, or give --keep-unsteady to keep it labelled not steady");
-    if (!steady) unsteady_members.push_back(manifest_path);
-    steady_runs.push_back(steady ? 1.0 : 0.0);
+    if (!member.admitted) unsteady_members.push_back(manifest_path);
+    steady_runs.push_back(member.admitted ? 1.0 : 0.0);
+    own_window_steady_runs.push_back(member.own_window_steady ? 1.0 : 0.0);
+    member_drifts.push_back(member.drifts);
+    criterion = member.criterion;
     if (m.extra.contains("branched_from") && m.extra["branched_from"].is_string() &&
         std::find(spin_ups.begin(), spin_ups.end(), m.extra["branched_from"]) == spin_ups.end())
       spin_ups.push_back(m.extra["branched_from"]);
@@ -195,12 +196,18 @@ int run(int argc, char** argv) {
                                manifests.front() + "'s run");
     }
     builder->addRun(readRunSums(run, *grid, run_path));
-    kinetic_energy_drift.push_back(driftOverWindow(verdict, "kinetic_energy"));
-    mean_speed_drift.push_back(driftOverWindow(verdict, "mean_speed"));
+    kinetic_energy_drift.push_back(member.kinetic_energy_drift);
+    mean_speed_drift.push_back(member.mean_speed_drift);
     run_paths.push_back(run_path);
     result.inputs.push_back(io::recordFile(run_path));
     result.inputs.push_back(io::recordFile(manifest_path));
   }
+  const cg::EnsembleVerdict ensemble = cg::assessEnsembleSteadiness(member_drifts, criterion);
+  const json ensemble_json = io::toJson(ensemble, criterion);
+  if (!ensemble.steady && !keep_unsteady)
+    throw std::runtime_error("the members' drifts together are not steady (" + ensemble_json.dump() +
+                             "): run the spin-up longer, or give --keep-unsteady to keep the case labelled");
+  const bool steady = unsteady_members.empty() && ensemble.steady;
   const cg::CaseFields merged = builder->finish();
   const cg::BoxGrid flat = grid->zAveraged();
 
@@ -233,7 +240,9 @@ int run(int argc, char** argv) {
     out.writeDoubles("flow/kinetic_energy_drift_runs", kinetic_energy_drift, {merged.runs});
     out.writeDoubles("flow/mean_speed_drift_runs", mean_speed_drift, {merged.runs});
     out.writeDoubles("flow/steady_runs", steady_runs, {merged.runs});
-    out.writeScalar("steady", unsteady_members.empty() ? 1.0 : 0.0);
+    out.writeDoubles("flow/own_window_steady_runs", own_window_steady_runs, {merged.runs});
+    out.writeString("flow/ensemble_steadiness", ensemble_json.dump());
+    out.writeScalar("steady", steady ? 1.0 : 0.0);
     out.close();
   }
   io::commitFile(tmp, out_path);
@@ -246,12 +255,16 @@ int run(int argc, char** argv) {
                   {"mass_rate_stderr", merged.mass_rate.standard_error[0]},
                   {"kinetic_energy_drift_runs", kinetic_energy_drift},
                   {"mean_speed_drift_runs", mean_speed_drift},
-                  {"steady", unsteady_members.empty()},
+                  {"steady", steady},
                   {"unsteady_members", unsteady_members},
+                  {"ensemble_steadiness", ensemble_json},
                   {"spin_ups", spin_ups}};
   if (!unsteady_members.empty())
     std::cerr << "warning: " << out_path << " keeps " << unsteady_members.size() << " of " << merged.runs
               << " members that are not steady; the case is labelled not steady\n";
+  if (!ensemble.steady)
+    std::cerr << "warning: " << out_path << ": the members' drifts together are not steady; the case is "
+              << "labelled not steady\n";
   io::writeManifest(io::manifestPathBeside(out_path), result);
   std::cout << "coarse-grain: " << merged.runs << " runs -> " << out_path << "\n";
   return 0;

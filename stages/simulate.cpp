@@ -54,8 +54,9 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
                     overlaps > 0.05 d, particles where none can be
   --quiet           no progress line
 
-Every run's manifest holds extra.steadiness: the verdict over its sampling window
-(and, for a branched member, its spin-up's). Writes the per-run coarse-graining sums, the n(y) histogram, the time series (kinetic
+Every run's manifest holds extra.steadiness: the drifts and verdict over its sampling
+window (own_window_steady) and, for a branched member, its spin-up's verdict, which
+admits it ("steady"); coarse-grain judges the members' drifts together. Writes the per-run coarse-graining sums, the n(y) histogram, the time series (kinetic
 energy, discharged mass, free surface, contacts), particle frames every
 run.frame_interval_steps and the final state. Files appear only when complete.)";
 
@@ -209,9 +210,9 @@ int main(int argc, char** argv) {
                                                    config.steady, with_discharge),
                               config.steady);
       steadiness["own_window_steady"] = steadiness["steady"];
-      if (origin) {
+      if (origin) {  // admitted by its spin-up; coarse-grain judges the members' drifts together
         steadiness["spin_up_steady"] = origin->steady;
-        steadiness["steady"] = steadiness["steady"].get<bool>() && origin->steady;
+        steadiness["steady"] = origin->steady;
         for (const io::FileRecord& f : origin->files) m.inputs.push_back(f);
       }
     }

@@ -22,10 +22,11 @@ const char* kUsage = R"(steadiness-report: how steady each case is, from its man
 usage: steadiness-report FIELDS.manifest.json... --text T.txt --latex T.tex --windows W.dat --series S.dat
 
 Per case (a coarse-grain manifest): when its spin-up became steady, or that it did not
-within its cap (the spin-up's manifest, extra.steadiness); how many of its members are
-steady over their own sampling windows and their largest kinetic-energy and mean-speed
-drifts (simulate's verdicts, carried by coarse-grain). A case is steady when its spin-up
-and every member are. --series writes, per case (one gnuplot index each, in the order
+within its cap (the spin-up's manifest, extra.steadiness); how many members coarse-grain
+admitted, how many of their own windows judged alone are steady (a diagnostic: a member's
+window is too short to judge itself), their largest kinetic-energy and mean-speed drifts,
+the members' mean drift rate of each series with its standard error (% per 100 time
+units; "!" beyond the limit), and coarse-grain's verdict on the case. --series writes, per case (one gnuplot index each, in the order
 given), t, kinetic energy per particle and mean speed from rest: the spin-up's series,
 or the first member's when the members started from rest (PROTOCOL=literal);
 --windows writes each case's spin-up time and sampling window.)";
@@ -55,9 +56,16 @@ Case readCase(const std::string& fields_manifest_path) {
   Case c;
   plot::CaseSteadiness& s = c.steadiness;
   s.name = caseName(fields_manifest_path);
-  const std::vector<double> steady_runs = file.readDoubles("flow/steady_runs");
-  s.members = steady_runs.size();
-  for (double v : steady_runs) s.steady_members += v > 0.5 ? 1 : 0;
+  const std::vector<double> admitted = file.readDoubles("flow/steady_runs");
+  const std::vector<double> own_window = file.readDoubles("flow/own_window_steady_runs");
+  s.members = admitted.size();
+  for (double v : admitted) s.admitted_members += v > 0.5 ? 1 : 0;
+  for (double v : own_window) s.own_window_steady_members += v > 0.5 ? 1 : 0;
+  s.steady = file.readScalar("steady") > 0.5;
+  const json ensemble = json::parse(file.readString("flow/ensemble_steadiness"));
+  for (const auto& [name, v] : ensemble.at("series").items())
+    s.ensemble.push_back({name, v.value("mean_drift_rate", std::nan("")), v.value("mean_drift_rate_se", std::nan("")),
+                          v.at("steady").get<bool>()});
   s.max_kinetic_energy_drift = largestMagnitude(file.readDoubles("flow/kinetic_energy_drift_runs"));
   s.max_mean_speed_drift = largestMagnitude(file.readDoubles("flow/mean_speed_drift_runs"));
   const json runs = json::parse(file.readString("runs"));

@@ -1,5 +1,6 @@
 #include "io/steadiness_json.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace io {
@@ -26,10 +27,56 @@ nlohmann::json toJson(const cg::RunVerdict& v, const dem::SteadyConfig& c) {
           {"series", series}};
 }
 
+nlohmann::json toJson(const cg::EnsembleVerdict& v, const dem::SteadyConfig& c) {
+  nlohmann::json series = nlohmann::json::object();
+  for (const cg::EnsembleSeriesVerdict& s : v.series) {
+    if (!s.undetermined.empty()) {
+      series[s.name] = {{"steady", false}, {"undetermined", s.undetermined}};
+      continue;
+    }
+    series[s.name] = {{"mean_drift_rate", s.mean_rate},
+                      {"mean_drift_rate_se", s.standard_error},
+                      {"members", s.members},
+                      {"steady", s.steady}};
+  }
+  return {{"steady", v.steady},
+          {"criterion", {{"max_drift_rate", c.max_drift_rate}, {"significance", c.significance},
+                         {"rule", "|mean member drift_rate| <= max_drift_rate + significance * its se "
+                                  "(the members' scatter / sqrt(members))"}}},
+          {"series", series}};
+}
+
 bool isSteadyRun(const Manifest& m, const std::string& path) {
   if (!m.extra.contains("steadiness") || !m.extra["steadiness"].contains("steady"))
     throw std::runtime_error(path + " has no extra.steadiness verdict (made by an older simulate?): rerun it");
   return m.extra["steadiness"]["steady"].get<bool>();
+}
+
+MemberSteadiness readMemberSteadiness(const Manifest& m, const std::string& path) {
+  const bool steady = isSteadyRun(m, path);
+  const nlohmann::json& v = m.extra["steadiness"];
+  MemberSteadiness s;
+  const bool branched = v.contains("spin_up_steady");
+  s.admitted = branched ? v["spin_up_steady"].get<bool>() : steady;
+  s.own_window_steady = v.value("own_window_steady", steady);
+  const nlohmann::json series = v.value("series", nlohmann::json::object());
+  for (const auto& [name, entry] : series.items())
+    s.drifts.push_back({name, entry.contains("drift_rate") ? entry["drift_rate"].get<double>() : std::nan("")});
+  auto overWindow = [&](const char* name) {
+    return series.contains(name) && series[name].contains("drift_over_window")
+               ? series[name]["drift_over_window"].get<double>()
+               : std::nan("");
+  };
+  s.kinetic_energy_drift = overWindow("kinetic_energy");
+  s.mean_speed_drift = overWindow("mean_speed");
+  if (v.contains("criterion")) {
+    s.criterion.max_drift_rate = v["criterion"].value("max_drift_rate", s.criterion.max_drift_rate);
+    s.criterion.significance = v["criterion"].value("significance", s.criterion.significance);
+  } else if (m.config.contains("steady")) {
+    s.criterion.max_drift_rate = m.config["steady"].value("max_drift_rate", s.criterion.max_drift_rate);
+    s.criterion.significance = m.config["steady"].value("significance", s.criterion.significance);
+  }
+  return s;
 }
 
 }  // namespace io

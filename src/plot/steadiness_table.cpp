@@ -27,27 +27,52 @@ std::string latexName(std::string name) {
   return name;
 }
 
+// The members' mean drift of one series in % per 100 time units, "+1.23 +- 0.45"
+// (flagged "!" beyond the limit), "-" where the case has no such series.
+std::string ensembleDrift(const CaseSteadiness& c, const std::string& series, const std::string& plus_minus) {
+  for (const SeriesDrift& d : c.ensemble)
+    if (d.name == series) {
+      if (std::isnan(d.standard_error)) return "undetermined";
+      std::ostringstream s;
+      s << std::showpos << std::fixed << std::setprecision(2) << 1e4 * d.mean_rate << std::noshowpos << plus_minus
+        << 1e4 * d.standard_error << (d.steady ? "" : " !");
+      return s.str();
+    }
+  return "-";
+}
+
+const char* kSeries[] = {"kinetic_energy", "mean_speed", "discharge_rate"};
+
 }  // namespace
 
 std::string steadinessText(const std::vector<CaseSteadiness>& cases) {
   std::ostringstream s;
-  s << "# case | spin-up | steady members | max |kinetic energy drift| % | max |mean speed drift| % | window | steady\n";
-  for (const CaseSteadiness& c : cases)
-    s << c.name << " | " << spinUp(c) << " | " << c.steady_members << "/" << c.members << " | "
-      << percent(c.max_kinetic_energy_drift) << " | " << percent(c.max_mean_speed_drift) << " | "
-      << fixed(c.window_start, 1) << "-" << fixed(c.window_end, 1) << " | " << (c.steady() ? "yes" : "NO") << "\n";
+  s << "# case | spin-up | members admitted | own windows steady (alone) | max |kinetic energy drift| % | "
+       "max |mean speed drift| % | members' mean drift %/100 t.u. of kinetic energy | mean speed | discharge | "
+       "window | steady\n";
+  for (const CaseSteadiness& c : cases) {
+    s << c.name << " | " << spinUp(c) << " | " << c.admitted_members << "/" << c.members << " | "
+      << c.own_window_steady_members << "/" << c.members << " | " << percent(c.max_kinetic_energy_drift) << " | "
+      << percent(c.max_mean_speed_drift);
+    for (const char* series : kSeries) s << " | " << ensembleDrift(c, series, " +- ");
+    s << " | " << fixed(c.window_start, 1) << "-" << fixed(c.window_end, 1) << " | " << (c.steady ? "yes" : "NO")
+      << "\n";
+  }
   return s.str();
 }
 
 std::string steadinessLatex(const std::vector<CaseSteadiness>& cases) {
   std::ostringstream s;
-  s << "\\begin{tabular}{llcccc}\n\\toprule\n"
-    << "case & spin-up & steady members & $\\max|\\Delta E_k|/E_k$ & $\\max|\\Delta \\bar v|/\\bar v$ & steady \\\\\n"
+  s << "\\begin{tabular}{llccccccc}\n\\toprule\n"
+    << "case & spin-up & own windows & $\\max|\\Delta E_k|/E_k$ & $\\max|\\Delta \\bar v|/\\bar v$ & "
+    << "$\\langle r_{E_k}\\rangle$ & $\\langle r_{\\bar v}\\rangle$ & $\\langle r_{Q}\\rangle$ & steady \\\\\n"
     << "\\midrule\n";
-  for (const CaseSteadiness& c : cases)
-    s << latexName(c.name) << " & " << spinUp(c) << " & " << c.steady_members << "/" << c.members << " & "
-      << percent(c.max_kinetic_energy_drift) << "\\,\\% & " << percent(c.max_mean_speed_drift) << "\\,\\% & "
-      << (c.steady() ? "yes" : "\\textbf{no}") << " \\\\\n";
+  for (const CaseSteadiness& c : cases) {
+    s << latexName(c.name) << " & " << spinUp(c) << " & " << c.own_window_steady_members << "/" << c.members << " & "
+      << percent(c.max_kinetic_energy_drift) << "\\,\\% & " << percent(c.max_mean_speed_drift) << "\\,\\%";
+    for (const char* series : kSeries) s << " & " << ensembleDrift(c, series, " $\\pm$ ");
+    s << " & " << (c.steady ? "yes" : "\\textbf{no}") << " \\\\\n";
+  }
   s << "\\bottomrule\n\\end{tabular}\n";
   return s.str();
 }
@@ -57,7 +82,7 @@ std::string steadinessWindows(const std::vector<CaseSteadiness>& cases) {
   s << "# index case steady spin_up_steady_time spin_up_end_time window_start window_end\n";
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const CaseSteadiness& c = cases[k];
-    s << k << " " << c.name << " " << (c.steady() ? 1 : 0) << " " << c.spin_up_steady_time << " "
+    s << k << " " << c.name << " " << (c.steady ? 1 : 0) << " " << c.spin_up_steady_time << " "
       << c.spin_up_end_time << " " << c.window_start << " " << c.window_end << "\n";
   }
   return s.str();

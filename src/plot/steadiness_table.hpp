@@ -1,12 +1,20 @@
 // The report's steadiness table (issue 20): per case, when its spin-up became steady
-// (or that it never did within its cap), how many members are steady over their own
-// sampling windows, and their largest drifts; a case is steady when its spin-up and
-// every member are.
+// (or that it never did within its cap), how many members were admitted, how many
+// own windows judged alone were steady (a diagnostic), their largest drifts, the
+// members' mean drift rate of each series with its standard error, and coarse-grain's
+// verdict on the case (cg/ensemble_steadiness.hpp).
 #pragma once
 #include <string>
 #include <vector>
 
 namespace plot {
+
+struct SeriesDrift {
+  std::string name;              // kinetic_energy, mean_speed, discharge_rate
+  double mean_rate = 0.0;        // the members' mean drift, relative per unit time
+  double standard_error = 0.0;   // of mean_rate (NaN: undetermined)
+  bool steady = false;
+};
 
 struct CaseSteadiness {
   std::string name;                 // bin_D8, incline_A22.5
@@ -14,10 +22,11 @@ struct CaseSteadiness {
   bool spin_up_steady = false;
   double spin_up_steady_time = -1;  // when the spin-up became steady
   double spin_up_end_time = -1;     // where its state was taken (the cap if never steady)
-  std::size_t members = 0, steady_members = 0;
+  std::size_t members = 0, admitted_members = 0, own_window_steady_members = 0;
   double max_kinetic_energy_drift = 0, max_mean_speed_drift = 0;  // |drift| over a member's window
+  std::vector<SeriesDrift> ensemble;                              // the members' drifts together
   double window_start = 0, window_end = 0;                        // of the first member
-  bool steady() const { return (!branched || spin_up_steady) && members > 0 && steady_members == members; }
+  bool steady = false;                                            // coarse-grain's verdict
 };
 
 std::string steadinessText(const std::vector<CaseSteadiness>& cases);

@@ -28,7 +28,7 @@ cg::BoxGrid tinyGrid() {
 
 // One run: `samples` samples of one particle (R = 1/2) at rest in every box, mass rate `rate`.
 void writeRun(const fs::path& dir, const std::string& stem, int seed, int samples, double rate,
-              const json& config, bool steady = true) {
+              const json& config, bool steady = true, double drift_rate = 0.0, json branched = nullptr) {
   const cg::BoxGrid grid = tinyGrid();
   cg::MomentAccumulator acc(grid);
   std::vector<double> x, y, z, zero, radius, mass;
@@ -77,7 +77,9 @@ void writeRun(const fs::path& dir, const std::string& stem, int seed, int sample
   m.config = config;
   m.config["seed"] = seed;
   m.seed = seed;
-  m.extra["steadiness"] = {{"steady", steady}, {"series", json::object()}};
+  // simulate's verdict: a member from rest, or branched ({own_window_steady, spin_up_steady})
+  m.extra["steadiness"] = {{"steady", steady}, {"series", {{"kinetic_energy", {{"drift_rate", drift_rate}}}}}};
+  if (branched.is_object()) m.extra["steadiness"].update(branched);
   m.outputs.push_back(io::recordFile(h5));
   io::writeManifest((dir / (stem + ".manifest.json")).string(), m);
 }
@@ -187,4 +189,35 @@ TEST_F(CoarseGrainStage, RefusesAnUnsteadyMemberUnlessToldToKeepItAndThenLabelsT
   // two steady members: the case is steady
   ASSERT_EQ(runStage(manifest("run1") + " " + manifest("run2") + " --out " + out, dir_ / "log"), 0);
   EXPECT_TRUE(io::readVerifiedManifest((dir_ / "fields.manifest.json").string()).extra.at("steady").get<bool>());
+}
+
+TEST_F(CoarseGrainStage, ABranchedMemberIsAdmittedByItsSpinUpAndTheCaseJudgedByTheMembersDrifts) {
+  const std::string out = (dir_ / "fields.h5").string();
+  // own windows flagged, spin-ups steady, drifts 1e-3 and -1e-3: mean 0, the case steady
+  writeRun(dir_, "b1", 4, 2, 30.0, config_, false, 1e-3, {{"own_window_steady", false}, {"spin_up_steady", true}});
+  writeRun(dir_, "b2", 5, 2, 30.0, config_, false, -1e-3, {{"own_window_steady", false}, {"spin_up_steady", true}});
+  ASSERT_EQ(runStage(manifest("b1") + " " + manifest("b2") + " --out " + out, dir_ / "log"), 0) << readAll(dir_ / "log");
+  {
+    io::H5Reader r(out);
+    EXPECT_EQ(r.readScalar("steady"), 1.0);
+    EXPECT_EQ(r.readDoubles("flow/steady_runs"), (std::vector<double>{1.0, 1.0}));
+    EXPECT_EQ(r.readDoubles("flow/own_window_steady_runs"), (std::vector<double>{0.0, 0.0}));
+    const json e = json::parse(r.readString("flow/ensemble_steadiness"));
+    EXPECT_NEAR(e.at("series").at("kinetic_energy").at("mean_drift_rate").get<double>(), 0.0, 1e-15);
+    EXPECT_NEAR(e.at("series").at("kinetic_energy").at("mean_drift_rate_se").get<double>(), 1e-3, 1e-15);
+  }
+  // a common drift of 1e-2 +- 1e-4 per time unit is beyond 2e-4 + 3 se: refused, or kept and labelled
+  writeRun(dir_, "d1", 6, 2, 30.0, config_, true, 1.01e-2, {{"own_window_steady", true}, {"spin_up_steady", true}});
+  writeRun(dir_, "d2", 7, 2, 30.0, config_, true, 0.99e-2, {{"own_window_steady", true}, {"spin_up_steady", true}});
+  EXPECT_NE(runStage(manifest("d1") + " " + manifest("d2") + " --out " + out, dir_ / "log"), 0);
+  EXPECT_NE(readAll(dir_ / "log").find("drifts together are not steady"), std::string::npos) << readAll(dir_ / "log");
+  ASSERT_EQ(runStage(manifest("d1") + " " + manifest("d2") + " --keep-unsteady --out " + out, dir_ / "log"), 0);
+  const io::Manifest m = io::readVerifiedManifest((dir_ / "fields.manifest.json").string());
+  EXPECT_FALSE(m.extra.at("steady").get<bool>());
+  EXPECT_TRUE(m.extra.at("unsteady_members").empty());
+  EXPECT_FALSE(m.extra.at("ensemble_steadiness").at("steady").get<bool>());
+  // a branched member whose spin-up was not steady is refused
+  writeRun(dir_, "s1", 8, 2, 30.0, config_, false, 0.0, {{"own_window_steady", true}, {"spin_up_steady", false}});
+  EXPECT_NE(runStage(manifest("b1") + " " + manifest("s1") + " --out " + out, dir_ / "log"), 0);
+  EXPECT_NE(readAll(dir_ / "log").find("is not steady"), std::string::npos) << readAll(dir_ / "log");
 }

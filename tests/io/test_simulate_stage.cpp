@@ -125,6 +125,9 @@ TEST(SimulateStage, ASpinUpStopsSteadyAndMembersBranchFromItsState) {
   EXPECT_NEAR(m1.extra.at("window")[0].get<double>(), origin + 0.1, 1e-6);
   EXPECT_NEAR(m1.extra.at("window")[1].get<double>(), origin + 0.3, 1e-6);
   EXPECT_TRUE(m1.extra.at("steadiness").at("spin_up_steady").get<bool>());
+  // admitted by its spin-up, whatever its own short window says (kept as a diagnostic)
+  EXPECT_TRUE(m1.extra.at("steadiness").at("steady").get<bool>());
+  EXPECT_TRUE(m1.extra.at("steadiness").at("own_window_steady").is_boolean());
   bool lists_spin_up = false;
   for (const io::FileRecord& f : m1.inputs) lists_spin_up = lists_spin_up || f.path == dir + "/spin.h5";
   EXPECT_TRUE(lists_spin_up);
