@@ -5,7 +5,6 @@
 // run, jackknife errors) and writes the ensemble fields atomically.
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <memory>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -15,9 +14,9 @@
 
 #include "cg/ensemble.hpp"
 #include "cg/ensemble_steadiness.hpp"
-#include "cg/moments.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
+#include "io/ensemble_files.hpp"
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
 #include "io/steadiness_json.hpp"
@@ -62,85 +61,6 @@ json caseConfig(json config) {
   return config;
 }
 
-// An axis of box centres as stored in cg/grid/<a>: lo = x_0 - h/2, h = x_1 - x_0.
-cg::GridAxis axisFromCentres(const std::vector<double>& centres, double width, bool periodic,
-                             const std::string& what) {
-  if (centres.empty()) throw std::runtime_error(what + " is empty, need >= 1 box centre");
-  const double h = centres.size() > 1 ? centres[1] - centres[0] : width;
-  for (std::size_t k = 1; k < centres.size(); ++k)
-    if (std::abs(centres[k] - centres[k - 1] - h) > 1e-9 * std::max(1.0, std::abs(h)))
-      throw std::runtime_error(what + " is not uniformly spaced (step " +
-                               std::to_string(centres[k] - centres[k - 1]) + " at " +
-                               std::to_string(k) + ", first step " + std::to_string(h) + ")");
-  return {centres[0] - 0.5 * h, centres.size(), h, width, periodic};
-}
-
-// x and z are periodic in both systems, y is bounded by the base (agreed grid convention).
-cg::BoxGrid gridOf(const io::H5Reader& run, const std::string& path) {
-  const double w = run.readScalar("cg/width");
-  return cg::BoxGrid(axisFromCentres(run.readDoubles("cg/grid/x"), w, true, path + " cg/grid/x"),
-                     axisFromCentres(run.readDoubles("cg/grid/y"), w, false, path + " cg/grid/y"),
-                     axisFromCentres(run.readDoubles("cg/grid/z"), w, true, path + " cg/grid/z"));
-}
-
-bool sameGrid(const cg::BoxGrid& a, const cg::BoxGrid& b) {
-  for (int k = 0; k < 3; ++k) {
-    const cg::GridAxis &p = a.axis(k), &q = b.axis(k);
-    if (p.count != q.count || p.lo != q.lo || p.spacing != q.spacing || p.width != q.width)
-      return false;
-  }
-  return true;
-}
-
-cg::RunSums readRunSums(const io::H5Reader& run, const cg::BoxGrid& grid, const std::string& path) {
-  const std::string names = run.readString("cg_moment_names");
-  if (json::parse(names) != json(cg::momentNames()))
-    throw std::runtime_error(path + ": cg_moment_names " + names +
-                             " differ from this program's moment slots");
-  cg::RunSums sums;
-  io::Shape shape;
-  sums.moments = run.readDoubles("cg/moments", &shape);
-  const io::Shape expected = {grid.z().count, grid.y().count, grid.x().count, cg::moment::kPerBox};
-  if (shape != expected)
-    throw std::runtime_error(path + ": cg/moments has shape " + json(shape).dump() +
-                             ", the grid needs " + json(expected).dump());
-  sums.samples = run.readScalar("cg/samples");
-  sums.profile_edges = run.readDoubles("profile/y_edges");
-  sums.profile_counts = run.readDoubles("profile/counts");
-  sums.mass_rate = run.readScalar("flow/mass_rate");
-  sums.free_surface =
-      cg::windowAverage(run.readDoubles("flow/time"), run.readDoubles("flow/free_surface"),
-                        run.readScalar("flow/window_start"), run.readScalar("flow/window_end"));
-  return sums;
-}
-
-// Bin: the base is y = 0. Incline: the run's "base_height" scalar if it wrote one,
-// else the bumpy base's thickness from the config (its slice starts at y = 0).
-double baseHeightOf(const io::H5Reader& run, const std::string& system, const json& config,
-                    const std::string& path) {
-  if (run.has("base_height")) return run.readScalar("base_height");
-  if (system == "bin") return 0.0;
-  if (config.contains("incline") && config["incline"].contains("base_thickness"))
-    return config["incline"]["base_thickness"].get<double>();
-  throw std::runtime_error(path + ": system " + system +
-                           " without a base_height scalar or incline.base_thickness in its config");
-}
-
-void writeEnsembleField(io::H5Writer& out, const cg::EnsembleField& f, const std::string& name,
-                        std::size_t runs) {
-  out.writeDoubles("mean/" + name, f.mean, f.shape);
-  out.writeDoubles("stderr/" + name, f.standard_error, f.shape);
-  io::Shape replica_shape = {runs};
-  replica_shape.insert(replica_shape.end(), f.shape.begin(), f.shape.end());
-  out.writeDoubles("jackknife/" + name, f.replicas, replica_shape);
-}
-
-std::vector<double> centres(const cg::GridAxis& g) {
-  std::vector<double> x(g.count);
-  for (std::size_t k = 0; k < g.count; ++k) x[k] = g.centre(k);
-  return x;
-}
-
 int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   io::CommandLine cli(argc, argv, kUsage, {"--out"}, {"--keep-unsteady"});
@@ -181,21 +101,21 @@ int run(int argc, char** argv) {
       spin_ups.push_back(m.extra["branched_from"]);
     io::H5Reader run(run_path);
     const std::string run_system = run.readString("system");
-    const cg::BoxGrid run_grid = gridOf(run, run_path);
+    const cg::BoxGrid run_grid = io::runGrid(run, run_path);
     if (!builder) {
       result.config = config;
       system = run_system;
-      base_height = baseHeightOf(run, system, config, run_path);
+      base_height = io::runBaseHeight(run, system, config, run_path);
       grid = std::make_unique<cg::BoxGrid>(run_grid);
       builder = std::make_unique<cg::EnsembleBuilder>(run_grid);
     } else if (config != result.config) {
       throw std::runtime_error("manifest " + manifest_path + " has another config (minus seed) than " +
                                manifests.front() + ": runs of one case must share it");
-    } else if (run_system != system || !sameGrid(run_grid, *grid)) {
+    } else if (run_system != system || !io::sameGrid(run_grid, *grid)) {
       throw std::runtime_error(run_path + ": system or coarse-graining grid differs from " +
                                manifests.front() + "'s run");
     }
-    builder->addRun(readRunSums(run, *grid, run_path));
+    builder->addRun(io::readRunSums(run, *grid, run_path));
     kinetic_energy_drift.push_back(member.kinetic_energy_drift);
     mean_speed_drift.push_back(member.mean_speed_drift);
     run_paths.push_back(run_path);
@@ -219,10 +139,10 @@ int run(int argc, char** argv) {
     out.writeString("runs", run_paths.dump());
     out.writeScalar("base_height", base_height);
     out.writeScalar("num_runs", static_cast<double>(merged.runs));
-    out.writeDoubles("grid/x", centres(flat.x()), {flat.x().count});
-    out.writeDoubles("grid/y", centres(flat.y()), {flat.y().count});
-    out.writeDoubles("grid/z", centres(grid->z()), {grid->z().count});
-    for (const cg::EnsembleField& f : merged.fields) writeEnsembleField(out, f, f.name, merged.runs);
+    out.writeDoubles("grid/x", io::centres(flat.x()), {flat.x().count});
+    out.writeDoubles("grid/y", io::centres(flat.y()), {flat.y().count});
+    out.writeDoubles("grid/z", io::centres(grid->z()), {grid->z().count});
+    for (const cg::EnsembleField& f : merged.fields) io::writeEnsembleField(out, f, f.name, merged.runs);
     const io::Shape cube = {grid->z().count, grid->y().count, grid->x().count};
     out.writeDoubles("fields3d/velocity", merged.fields3d.velocity, {cube[0], cube[1], cube[2], 3});
     out.writeDoubles("fields3d/phi", merged.fields3d.phi, cube);

@@ -10,7 +10,8 @@ target_include_directories(gr_io PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_D
 target_link_libraries(gr_io PUBLIC nlohmann_json::nlohmann_json OpenSSL::Crypto CLI11::CLI11 ${HDF5_C_LIBRARIES})
 target_compile_definitions(gr_io PRIVATE GR_GIT_DESCRIBE="${GR_GIT_DESCRIBE}")
 
-add_library(gr_io_runs STATIC config_json.cpp run_file.cpp checkpoint.cpp branch_origin.cpp steadiness_json.cpp)
+add_library(gr_io_runs STATIC config_json.cpp run_file.cpp checkpoint.cpp branch_origin.cpp steadiness_json.cpp
+            ensemble_files.cpp)
 target_link_libraries(gr_io_runs PUBLIC gr_io gr_dem gr_cg)
 
 add_library(gr_io_fit STATIC fit_case.cpp fit_settings_json.cpp fits_json.cpp)
