@@ -70,103 +70,102 @@ std::string outletName(double outlet) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   io::CommandLine cli(argc, argv, kUsage, {"--settings", "--fits", "--out"});
-  try {
-    const std::string settings_path = cli.get("--settings");
-    const std::string out = cli.get("--out");
-    const std::string stem = io::pathStem(out);
-    const json settings = json::parse(io::readText(settings_path));
+  const std::string settings_path = cli.get("--settings");
+  const std::string out = cli.get("--out");
+  const std::string stem = io::pathStem(out);
+  const json settings = json::parse(io::readText(settings_path));
 
-    io::Manifest manifest;
-    manifest.stage = "continuum";
-    manifest.inputs.push_back(io::recordFile(settings_path));
-    io::Laws laws;
-    for (const std::string& f : cli.getAll("--fits")) {
-      io::applyFits(f, settings, &laws);
-      manifest.inputs.push_back(io::recordFile(f));
+  io::Manifest manifest;
+  manifest.stage = "continuum";
+  manifest.inputs.push_back(io::recordFile(settings_path));
+  io::Laws laws;
+  for (const std::string& f : cli.getAll("--fits")) {
+    io::applyFits(f, settings, &laws);
+    manifest.inputs.push_back(io::recordFile(f));
+  }
+  const json law_record = {{"incline", io::lawToJson(laws.incline)}, {"bin", io::lawToJson(laws.bin)},
+                           {"incline_jop", io::lawToJson(laws.incline_jop)}, {"bin_jop", io::lawToJson(laws.bin_jop)}};
+  manifest.config = {{"settings", settings}, {"law", law_record}};
+
+  std::vector<std::string> written;
+  const std::string tmp = io::temporaryPath(out);
+  io::H5Writer h5(tmp);
+  h5.writeString("config", settings.dump());
+  h5.writeString("law", law_record.dump());
+  json summary = json::object();
+
+  // Inclined flow: v_x(y) per angle.
+  const json& inc = settings.at("incline");
+  const std::vector<double> angles = inc.at("angles_deg").get<std::vector<double>>();
+  continuum::InclinedFlowSettings is;
+  is.layer_height = io::settings::requiredNumber(inc, "layer_height", "incline");
+  is.samples = static_cast<int>(io::settings::requiredNumber(inc, "samples", "incline"));
+  std::vector<continuum::InclinedFlowProfile> profiles;
+  if (!laws.incline.law) {  // not solved: the file says why, the data stay empty
+    h5.writeString("incline/undetermined", laws.incline.why);
+    const std::string file = stem + "_incline_profiles.dat";
+    io::writeTextAtomically(file, "# incline not solved: " + laws.incline.why + "\n");
+    written.push_back(file);
+    summary["incline"] = {{"solved", false}, {"why", laws.incline.why}};
+  }
+  const double settings_height = is.layer_height;
+  std::vector<double> heights;
+  json height_sources = json::array();
+  for (double a : angles) {  // each angle's layer at the DEM's measured height
+    if (!laws.incline.law) break;
+    is.angle_deg = a;
+    std::string source;
+    is.layer_height = io::measuredHeight(laws.incline, a, settings_height, &source);
+    heights.push_back(is.layer_height);
+    height_sources.push_back(source);
+    profiles.push_back(continuum::solveInclinedFlow(*laws.incline.law, is));
+  }
+  if (laws.incline.law) {
+    std::vector<double> vx, inertial, phi, surface, rate;
+    for (const auto& p : profiles) {
+      vx.insert(vx.end(), p.velocity.begin(), p.velocity.end());
+      inertial.push_back(p.inertial_number);
+      phi.push_back(p.solid_fraction);
+      surface.push_back(p.surface_velocity);
+      rate.push_back(p.mass_flow_rate_per_width);
     }
-    const json law_record = {{"incline", io::lawToJson(laws.incline)}, {"bin", io::lawToJson(laws.bin)},
-                             {"incline_jop", io::lawToJson(laws.incline_jop)}, {"bin_jop", io::lawToJson(laws.bin_jop)}};
-    manifest.config = {{"settings", settings}, {"law", law_record}};
+    h5.writeDoubles("incline/angles_deg", angles, {angles.size()});
+    std::vector<double> ys;
+    for (const auto& p : profiles) ys.insert(ys.end(), p.height.begin(), p.height.end());
+    h5.writeDoubles("incline/y", ys, {angles.size(), profiles.front().height.size()});
+    h5.writeDoubles("incline/layer_height", heights, {angles.size()});
+    h5.writeDoubles("incline/v_x", vx, {angles.size(), profiles.front().height.size()});
+    h5.writeDoubles("incline/inertial_number", inertial, {angles.size()});
+    h5.writeDoubles("incline/solid_fraction", phi, {angles.size()});
+    h5.writeDoubles("incline/surface_velocity", surface, {angles.size()});
+    h5.writeDoubles("incline/mass_flow_rate_per_width", rate, {angles.size()});
+    const std::string file = stem + "_incline_profiles.dat";
+    io::writeTextAtomically(file, io::inclineProfilesText(angles, profiles, is.samples));
+    written.push_back(file);
+    summary["incline"] = {{"angles_deg", angles}, {"layer_height", heights}, {"layer_height_source", height_sources},
+                          {"inertial_number", inertial}, {"surface_velocity", surface}};
+  }
 
-    std::vector<std::string> written;
-    const std::string tmp = io::temporaryPath(out);
-    io::H5Writer h5(tmp);
-    h5.writeString("config", settings.dump());
-    h5.writeString("law", law_record.dump());
-    json summary = json::object();
-
-    // Inclined flow: v_x(y) per angle.
-    const json& inc = settings.at("incline");
-    const std::vector<double> angles = inc.at("angles_deg").get<std::vector<double>>();
-    continuum::InclinedFlowSettings is;
-    is.layer_height = io::settings::requiredNumber(inc, "layer_height", "incline");
-    is.samples = static_cast<int>(io::settings::requiredNumber(inc, "samples", "incline"));
-    std::vector<continuum::InclinedFlowProfile> profiles;
-    if (!laws.incline.law) {  // not solved: the file says why, the data stay empty
-      h5.writeString("incline/undetermined", laws.incline.why);
-      const std::string file = stem + "_incline_profiles.dat";
-      io::writeTextAtomically(file, "# incline not solved: " + laws.incline.why + "\n");
+  // Bin flow per outlet (not solved without the bin's own law: the files say why).
+  const json& b = settings.at("bin");
+  const std::vector<double> outlets = b.at("outlets").get<std::vector<double>>();
+  if (!laws.bin.law) {
+    h5.writeString("bin/undetermined", laws.bin.why);
+    std::vector<std::string> files = {stem + "_mass_flow_rate.dat", stem + "_sensitivity.dat", stem + "_sensitivity.tex"};
+    for (double outlet : outlets)
+      for (const char* suffix : {"_field.dat", "_outlet.dat", "_centreline.dat"})
+        files.push_back(stem + "_bin_" + outletName(outlet) + suffix);
+    for (const std::string& file : files) {
+      io::writeTextAtomically(file, io::endsWith(file, ".tex")
+                                        ? "\\emph{The bin was not solved:} \\texttt{\\detokenize{" + laws.bin.why + "}}\n"
+                                        : "# bin not solved: " + laws.bin.why + "\n");
       written.push_back(file);
-      summary["incline"] = {{"solved", false}, {"why", laws.incline.why}};
     }
-    const double settings_height = is.layer_height;
-    std::vector<double> heights;
-    json height_sources = json::array();
-    for (double a : angles) {  // each angle's layer at the DEM's measured height
-      if (!laws.incline.law) break;
-      is.angle_deg = a;
-      std::string source;
-      is.layer_height = io::measuredHeight(laws.incline, a, settings_height, &source);
-      heights.push_back(is.layer_height);
-      height_sources.push_back(source);
-      profiles.push_back(continuum::solveInclinedFlow(*laws.incline.law, is));
-    }
-    if (laws.incline.law) {
-      std::vector<double> vx, inertial, phi, surface, rate;
-      for (const auto& p : profiles) {
-        vx.insert(vx.end(), p.velocity.begin(), p.velocity.end());
-        inertial.push_back(p.inertial_number);
-        phi.push_back(p.solid_fraction);
-        surface.push_back(p.surface_velocity);
-        rate.push_back(p.mass_flow_rate_per_width);
-      }
-      h5.writeDoubles("incline/angles_deg", angles, {angles.size()});
-      std::vector<double> ys;
-      for (const auto& p : profiles) ys.insert(ys.end(), p.height.begin(), p.height.end());
-      h5.writeDoubles("incline/y", ys, {angles.size(), profiles.front().height.size()});
-      h5.writeDoubles("incline/layer_height", heights, {angles.size()});
-      h5.writeDoubles("incline/v_x", vx, {angles.size(), profiles.front().height.size()});
-      h5.writeDoubles("incline/inertial_number", inertial, {angles.size()});
-      h5.writeDoubles("incline/solid_fraction", phi, {angles.size()});
-      h5.writeDoubles("incline/surface_velocity", surface, {angles.size()});
-      h5.writeDoubles("incline/mass_flow_rate_per_width", rate, {angles.size()});
-      const std::string file = stem + "_incline_profiles.dat";
-      io::writeTextAtomically(file, io::inclineProfilesText(angles, profiles, is.samples));
-      written.push_back(file);
-      summary["incline"] = {{"angles_deg", angles}, {"layer_height", heights}, {"layer_height_source", height_sources},
-                            {"inertial_number", inertial}, {"surface_velocity", surface}};
-    }
-
-    // Bin flow per outlet (not solved without the bin's own law: the files say why).
-    const json& b = settings.at("bin");
-    const std::vector<double> outlets = b.at("outlets").get<std::vector<double>>();
-    if (!laws.bin.law) {
-      h5.writeString("bin/undetermined", laws.bin.why);
-      std::vector<std::string> files = {stem + "_mass_flow_rate.dat", stem + "_sensitivity.dat", stem + "_sensitivity.tex"};
-      for (double outlet : outlets)
-        for (const char* suffix : {"_field.dat", "_outlet.dat", "_centreline.dat"})
-          files.push_back(stem + "_bin_" + outletName(outlet) + suffix);
-      for (const std::string& file : files) {
-        io::writeTextAtomically(file, io::endsWith(file, ".tex")
-                                          ? "\\emph{The bin was not solved:} \\texttt{\\detokenize{" + laws.bin.why + "}}\n"
-                                          : "# bin not solved: " + laws.bin.why + "\n");
-        written.push_back(file);
-      }
-      summary["bin"] = {{"solved", false}, {"why", laws.bin.why}};
-    } else {
+    summary["bin"] = {{"solved", false}, {"why", laws.bin.why}};
+  } else {
     std::vector<double> rates, rates_per_l, volume_rates;
     std::ostringstream rate_text;
     rate_text << "# D_o mass_flow_rate_per_thickness mass_flow_rate(x L) volume_rate iterations converged\n";
@@ -174,9 +173,7 @@ int main(int argc, char** argv) {
     std::vector<continuum::BinFlowResult> solved;  // kept: the checks reuse the check outlet's solve
     for (double outlet : outlets) {
       std::string fill_source;
-      json b_case = b;  // the fill at the DEM's measured free surface of this outlet
-      b_case["fill_height"] = io::measuredHeight(laws.bin, outlet, io::settings::requiredNumber(b, "fill_height", "bin"),
-                                                 &fill_source);
+      const json b_case = io::binAtMeasuredFill(laws.bin, b, outlet, &fill_source);
       solved.push_back(continuum::solveBinFlow(*laws.bin.law, io::binSettings(b_case, outlet)));
       const continuum::BinFlowResult& r = solved.back();
       io::writeBinSolution(h5, "bin/" + outletName(outlet) + "/", r);
@@ -220,10 +217,8 @@ int main(int argc, char** argv) {
     // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
     const json& checks = settings.at("checks");
     const double check_outlet = io::settings::requiredNumber(checks, "outlet", "checks");
-    json check_bin = b;
     std::string check_source;
-    check_bin["fill_height"] = io::measuredHeight(laws.bin, check_outlet, io::settings::requiredNumber(b, "fill_height", "bin"),
-                                                  &check_source);
+    const json check_bin = io::binAtMeasuredFill(laws.bin, b, check_outlet, &check_source);
     const continuum::BinFlowResult* check_solved = nullptr;
     for (std::size_t k = 0; k < outlets.size(); ++k) check_solved = outlets[k] == check_outlet ? &solved[k] : check_solved;
     const std::vector<continuum::SensitivityRow> rows =
@@ -234,19 +229,17 @@ int main(int argc, char** argv) {
       written.push_back(stem + suffix);
     }
     summary["sensitivity"] = io::sensitivityToJson(rows, check_outlet);
-    }
-    h5.close();
-    io::commitFile(tmp, out);
-
-    manifest.outputs.push_back(io::recordFile(out));
-    for (const std::string& path : written) manifest.outputs.push_back(io::recordFile(path));
-    manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    manifest.extra = summary;
-    io::writeManifest(stem + ".manifest.json", manifest);
-    std::cout << summary.dump(2) << "\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
   }
+  h5.close();
+  io::commitFile(tmp, out);
+
+  manifest.outputs.push_back(io::recordFile(out));
+  for (const std::string& path : written) manifest.outputs.push_back(io::recordFile(path));
+  manifest.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest.extra = summary;
+  io::writeManifest(stem + ".manifest.json", manifest);
+  std::cout << summary.dump(2) << "\n";
+  return 0;
 }
+
+int main(int argc, char** argv) { return io::runReportingErrors(argc, argv, run); }

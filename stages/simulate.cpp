@@ -62,191 +62,188 @@ run.frame_interval_steps and the final state. Files appear only when complete.)"
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   io::CommandLine cli(argc, argv, kUsage, {"--config", "--set", "--seed", "--out", "--threads", "--steps",
                        "--checkpoint-interval", "--guard-interval", "--from"},
                       {"--quiet", "--until-steady"});
-  try {
-    const std::string out = cli.get("--out");
-    const long long seed = cli.getInteger("--seed");
-    if (seed < 0) cli.fail("--seed = " + std::to_string(seed) + " must be >= 0");
-    const long long threads = cli.getInteger("--threads", 1);
-    if (threads < 1 || threads > 256) cli.fail("--threads = " + std::to_string(threads) + " must be in [1, 256]");
-    omp_set_num_threads(static_cast<int>(threads));
-    const std::filesystem::path out_dir = std::filesystem::path(out).parent_path();
-    if (!out_dir.empty() && !std::filesystem::is_directory(out_dir))
-      cli.fail("--out " + out + ": the folder " + out_dir.string() + " does not exist");
+  const std::string out = cli.get("--out");
+  const long long seed = cli.getInteger("--seed");
+  if (seed < 0) cli.fail("--seed = " + std::to_string(seed) + " must be >= 0");
+  const long long threads = cli.getInteger("--threads", 1);
+  if (threads < 1 || threads > 256) cli.fail("--threads = " + std::to_string(threads) + " must be in [1, 256]");
+  omp_set_num_threads(static_cast<int>(threads));
+  const std::filesystem::path out_dir = std::filesystem::path(out).parent_path();
+  if (!out_dir.empty() && !std::filesystem::is_directory(out_dir))
+    cli.fail("--out " + out + ": the folder " + out_dir.string() + " does not exist");
 
-    nlohmann::json config_json = io::loadConfigJson(cli.get("--config"));
-    for (const std::string& assignment : cli.getAll("--set")) io::applyOverride(config_json, assignment);
-    if (cli.has("--steps")) config_json["run"]["steps"] = cli.getInteger("--steps");
-    const dem::SimulationConfig config = io::simulationConfigFromJson(config_json);
-    const nlohmann::json resolved = io::toJson(config);
+  nlohmann::json config_json = io::loadConfigJson(cli.get("--config"));
+  for (const std::string& assignment : cli.getAll("--set")) io::applyOverride(config_json, assignment);
+  if (cli.has("--steps")) config_json["run"]["steps"] = cli.getInteger("--steps");
+  const dem::SimulationConfig config = io::simulationConfigFromJson(config_json);
+  const nlohmann::json resolved = io::toJson(config);
 
-    const long checkpoint_interval = cli.getInteger("--checkpoint-interval", 100000);
-    const long guard_interval = cli.getInteger("--guard-interval", 500);
-    const bool until_steady = cli.has("--until-steady");
-    if (until_steady && cli.has("--from")) cli.fail("--until-steady and --from exclude each other");
-    std::optional<io::BranchOrigin> origin;
-    if (cli.has("--from")) origin = io::readBranchOrigin(cli.get("--from"), resolved);
-    if (checkpoint_interval < 0) cli.fail("--checkpoint-interval must be >= 0");
-    if (guard_interval < 1) cli.fail("--guard-interval must be >= 1");
+  const long checkpoint_interval = cli.getInteger("--checkpoint-interval", 100000);
+  const long guard_interval = cli.getInteger("--guard-interval", 500);
+  const bool until_steady = cli.has("--until-steady");
+  if (until_steady && cli.has("--from")) cli.fail("--until-steady and --from exclude each other");
+  std::optional<io::BranchOrigin> origin;
+  if (cli.has("--from")) origin = io::readBranchOrigin(cli.get("--from"), resolved);
+  if (checkpoint_interval < 0) cli.fail("--checkpoint-interval must be >= 0");
+  if (guard_interval < 1) cli.fail("--guard-interval must be >= 1");
 
-    const auto start = std::chrono::steady_clock::now();
-    dem::BuiltSystem system = dem::buildSystem(config, static_cast<std::uint64_t>(seed));
-    const long origin_step = origin ? origin->state.steps : 0;
-    const long end_step = origin_step + config.run.steps;
-    const bool with_discharge = config.system == dem::SystemKind::Bin && config.bin.outlet_width > 0.0;
-    cg::RunSampler sampler(config, system.spec.domain, origin_step, !until_steady);
-    cg::SpinUpMonitor monitor(config.steady, with_discharge, origin ? origin->state.time : 0.0);
-    const std::string checkpoint_path = out + ".checkpoint.h5";
-    std::vector<io::Frame> frames;
-    std::optional<io::Checkpoint> checkpoint = io::readCheckpoint(checkpoint_path, resolved, seed);
-    std::optional<dem::Simulation> sim_holder;
-    if (checkpoint) {
-      std::cerr << "simulate: resuming from " << checkpoint_path << " at step " << checkpoint->state.steps << "\n";
-      sampler.restore(checkpoint->progress, std::move(checkpoint->moment_sums), checkpoint->moment_samples,
-                      std::move(checkpoint->profile_counts), checkpoint->profile_samples);
-      frames = std::move(checkpoint->frames);
-      sim_holder.emplace(system.spec, std::move(checkpoint->state));
-      if (until_steady)  // the checks the run made before it stopped, again
-        for (double t : sampler.series().time)
-          if (monitor.check(sampler.series(), t)) break;
-    } else if (origin) {
-      dem::perturbVelocities(origin->state.particles, origin->state.active, static_cast<std::uint64_t>(seed),
-                             config.run.branch_velocity_noise);
-      sim_holder.emplace(system.spec, std::move(origin->state));
-      sampler.observe(*sim_holder);
-    } else {
-      sim_holder.emplace(system.spec, std::move(system.particles));
-      sampler.observe(*sim_holder);
-    }
-    dem::Simulation& sim = *sim_holder;
-    const long last_checkpoint_at_resume = sim.stepCount();
-    const double mean_diameter = 0.5 * (config.particles.diameter_min + config.particles.diameter_max);
-
-    const std::size_t mobile = sim.particles().countMobile();
-    io::Progress progress(config.run.steps, mobile, !cli.has("--quiet"));
-    long last_checkpoint = sim.stepCount();
-    // A spin-up ends right after a rebuild, where its state is exact.
-    const long max_wait_steps = 1000000;
-    auto finished = [&] {
-      const long step = sim.stepCount();
-      if (!until_steady) return step >= end_step;
-      if (!(monitor.steady() || step >= end_step) || !sim.justRebuilt()) return false;
-      return true;
-    };
-    // Steps with nothing to look at between them run as one advance().
-    auto nextMultiple = [](long step, long every) { return (step / every + 1) * every; };
-    long stop_step = -1;
-    while (!finished()) {
-      const long now = sim.stepCount();
-      long target = std::min({end_step, sampler.nextObservation(now), nextMultiple(now, guard_interval)});
-      if (until_steady && (monitor.steady() || now >= end_step)) {
-        if (stop_step < 0) stop_step = now;
-        if (now - stop_step > max_wait_steps)
-          throw std::runtime_error("no neighbour rebuild within " + std::to_string(max_wait_steps) +
-                                   " steps of the spin-up's end: its state cannot be saved exactly");
-        target = now + 1;
-      }
-      if (config.run.frame_interval_steps > 0) target = std::min(target, nextMultiple(now, config.run.frame_interval_steps));
-      if (checkpoint_interval > 0)  // once due, every step is looked at until one follows a rebuild
-        target = std::min(target, std::max(now + 1, last_checkpoint + checkpoint_interval));
-      sim.advance(target - now);
-      sampler.observe(sim);
-      const long step = sim.stepCount();
-      if (until_steady && step % config.run.timeseries_interval_steps == 0) monitor.check(sampler.series(), sim.time());
-      if (config.run.frame_interval_steps > 0 && step % config.run.frame_interval_steps == 0)
-        frames.push_back(io::captureFrame(sim));
-      if (step % guard_interval == 0) dem::checkSanity(sim, dem::GuardLimits{}, mean_diameter);
-      if (checkpoint_interval > 0 && step - last_checkpoint >= checkpoint_interval && sim.justRebuilt() &&
-          step < end_step && !(until_steady && monitor.steady())) {
-        io::writeCheckpoint(checkpoint_path, resolved, seed, sim, sampler, frames);
-        last_checkpoint = step;
-      }
-      progress.update(std::min(step, end_step) - origin_step, sim.time(), sim.dischargedMass());
-    }
-    progress.finish();
-
-    const std::string tmp = io::temporaryPath(out);
-    std::vector<std::string> frame_groups;
-    std::vector<double> frame_times;
-    {
-      io::H5Writer file(tmp);
-      for (const io::Frame& f : frames) {
-        frame_groups.push_back("frames/" + std::to_string(frame_groups.size()));
-        frame_times.push_back(f.time);
-        io::writeFrame(file, frame_groups.back(), f);
-      }
-      io::writeFrame(file, "final", io::captureFrame(sim));
-      io::writeRunSummary(file, resolved, system.base_height, sampler);
-      if (until_steady) io::writeSimulationState(file, sim.state());
-      file.close();
-    }
-    io::commitFile(tmp, out);
-
-    const std::filesystem::path out_path(out);
-    const std::string stem = (out_path.parent_path() / out_path.stem()).string();
-    std::vector<io::FileRecord> outputs{io::recordFile(out)};
-    if (!frame_groups.empty()) {
-      io::writeTextAtomically(stem + ".xdmf",
-                              io::xdmfForFrames(out_path.filename().string(), frame_groups, frame_times,
-                                                sim.particles().size()));
-      outputs.push_back(io::recordFile(stem + ".xdmf"));
-    }
-    io::Manifest m;
-    m.stage = "simulate";
-    m.config = resolved;
-    m.inputs = {io::recordFile(cli.get("--config"))};
-    nlohmann::json steadiness;
-    if (until_steady) {
-      const cg::RunVerdict verdict = monitor.steady() ? monitor.lastVerdict() : monitor.judge(sampler.series(), sim.time());
-      steadiness = io::toJson(verdict, config.steady);
-      steadiness["steady"] = monitor.steady();
-      steadiness["steady_time"] = monitor.steady() ? nlohmann::json(monitor.steadyTime()) : nlohmann::json(nullptr);
-      steadiness["cap_time"] = config.run.steps * config.run.dt;
-    } else {
-      steadiness = io::toJson(cg::assessSteadiness(sampler.series(), sampler.windowStart(), sampler.windowEnd(),
-                                                   config.steady, with_discharge),
-                              config.steady);
-      steadiness["own_window_steady"] = steadiness["steady"];
-      if (origin) {  // admitted by its spin-up; coarse-grain judges the members' drifts together
-        steadiness["spin_up_steady"] = origin->steady;
-        steadiness["steady"] = origin->steady;
-        for (const io::FileRecord& f : origin->files) m.inputs.push_back(f);
-      }
-    }
-    m.outputs = outputs;
-    m.seed = seed;
-    m.threads = threads;
-    m.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const dem::PhaseTimers& t = sim.timers();
-    m.extra = {{"timers_seconds",
-                {{"neighbour", t.neighbour}, {"forces", t.forces}, {"integrate", t.integrate},
-                 {"outlet", t.outlet}, {"coarse_graining", sampler.samplingSeconds()}}},
-               {"particle_steps_per_second",
-                mobile * static_cast<double>(sim.stepCount() - std::max(origin_step, last_checkpoint_at_resume)) /
-                    m.wall_seconds},
-               {"mass_rate", sampler.massRate()},
-               {"window", {sampler.windowStart(), sampler.windowEnd()}},
-               {"reinsertions", sim.reinsertionCount()},
-               {"resumed_from_step", checkpoint ? last_checkpoint_at_resume : -1},
-               {"steadiness", steadiness},
-               {"branched_from", origin ? nlohmann::json(origin->run_file) : nlohmann::json(nullptr)},
-               {"origin_time", origin ? origin->time : 0.0},
-               {"neighbour_rebuilds", sim.rebuildCount()},
-               {"overrides", cli.getAll("--set")}};
-    io::writeManifest(stem + ".manifest.json", m);
-    std::filesystem::remove(checkpoint_path);  // the run is complete
-    if (until_steady)
-      std::cerr << "simulate: spin-up " << (monitor.steady() ? "steady at t = " + std::to_string(monitor.steadyTime())
-                                                             : std::string("NOT steady by the cap"))
-                << "\n";
-    std::cerr << "simulate: wrote " << out << " (mass rate " << sampler.massRate() << ", "
-              << m.extra["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
+  const auto start = std::chrono::steady_clock::now();
+  dem::BuiltSystem system = dem::buildSystem(config, static_cast<std::uint64_t>(seed));
+  const long origin_step = origin ? origin->state.steps : 0;
+  const long end_step = origin_step + config.run.steps;
+  const bool with_discharge = config.system == dem::SystemKind::Bin && config.bin.outlet_width > 0.0;
+  cg::RunSampler sampler(config, system.spec.domain, origin_step, !until_steady);
+  cg::SpinUpMonitor monitor(config.steady, with_discharge, origin ? origin->state.time : 0.0);
+  const std::string checkpoint_path = out + ".checkpoint.h5";
+  std::vector<io::Frame> frames;
+  std::optional<io::Checkpoint> checkpoint = io::readCheckpoint(checkpoint_path, resolved, seed);
+  std::optional<dem::Simulation> sim_holder;
+  if (checkpoint) {
+    std::cerr << "simulate: resuming from " << checkpoint_path << " at step " << checkpoint->state.steps << "\n";
+    sampler.restore(checkpoint->progress, std::move(checkpoint->moment_sums), checkpoint->moment_samples,
+                    std::move(checkpoint->profile_counts), checkpoint->profile_samples);
+    frames = std::move(checkpoint->frames);
+    sim_holder.emplace(system.spec, std::move(checkpoint->state));
+    if (until_steady)  // the checks the run made before it stopped, again
+      for (double t : sampler.series().time)
+        if (monitor.check(sampler.series(), t)) break;
+  } else if (origin) {
+    dem::perturbVelocities(origin->state.particles, origin->state.active, static_cast<std::uint64_t>(seed),
+                           config.run.branch_velocity_noise);
+    sim_holder.emplace(system.spec, std::move(origin->state));
+    sampler.observe(*sim_holder);
+  } else {
+    sim_holder.emplace(system.spec, std::move(system.particles));
+    sampler.observe(*sim_holder);
   }
+  dem::Simulation& sim = *sim_holder;
+  const long last_checkpoint_at_resume = sim.stepCount();
+  const double mean_diameter = 0.5 * (config.particles.diameter_min + config.particles.diameter_max);
+
+  const std::size_t mobile = sim.particles().countMobile();
+  io::Progress progress(config.run.steps, mobile, !cli.has("--quiet"));
+  long last_checkpoint = sim.stepCount();
+  // A spin-up ends right after a rebuild, where its state is exact.
+  const long max_wait_steps = 1000000;
+  auto finished = [&] {
+    const long step = sim.stepCount();
+    if (!until_steady) return step >= end_step;
+    if (!(monitor.steady() || step >= end_step) || !sim.justRebuilt()) return false;
+    return true;
+  };
+  // Steps with nothing to look at between them run as one advance().
+  auto nextMultiple = [](long step, long every) { return (step / every + 1) * every; };
+  long stop_step = -1;
+  while (!finished()) {
+    const long now = sim.stepCount();
+    long target = std::min({end_step, sampler.nextObservation(now), nextMultiple(now, guard_interval)});
+    if (until_steady && (monitor.steady() || now >= end_step)) {
+      if (stop_step < 0) stop_step = now;
+      if (now - stop_step > max_wait_steps)
+        throw std::runtime_error("no neighbour rebuild within " + std::to_string(max_wait_steps) +
+                                 " steps of the spin-up's end: its state cannot be saved exactly");
+      target = now + 1;
+    }
+    if (config.run.frame_interval_steps > 0) target = std::min(target, nextMultiple(now, config.run.frame_interval_steps));
+    if (checkpoint_interval > 0)  // once due, every step is looked at until one follows a rebuild
+      target = std::min(target, std::max(now + 1, last_checkpoint + checkpoint_interval));
+    sim.advance(target - now);
+    sampler.observe(sim);
+    const long step = sim.stepCount();
+    if (until_steady && step % config.run.timeseries_interval_steps == 0) monitor.check(sampler.series(), sim.time());
+    if (config.run.frame_interval_steps > 0 && step % config.run.frame_interval_steps == 0)
+      frames.push_back(io::captureFrame(sim));
+    if (step % guard_interval == 0) dem::checkSanity(sim, dem::GuardLimits{}, mean_diameter);
+    if (checkpoint_interval > 0 && step - last_checkpoint >= checkpoint_interval && sim.justRebuilt() &&
+        step < end_step && !(until_steady && monitor.steady())) {
+      io::writeCheckpoint(checkpoint_path, resolved, seed, sim, sampler, frames);
+      last_checkpoint = step;
+    }
+    progress.update(std::min(step, end_step) - origin_step, sim.time(), sim.dischargedMass());
+  }
+  progress.finish();
+
+  const std::string tmp = io::temporaryPath(out);
+  std::vector<std::string> frame_groups;
+  std::vector<double> frame_times;
+  {
+    io::H5Writer file(tmp);
+    for (const io::Frame& f : frames) {
+      frame_groups.push_back("frames/" + std::to_string(frame_groups.size()));
+      frame_times.push_back(f.time);
+      io::writeFrame(file, frame_groups.back(), f);
+    }
+    io::writeFrame(file, "final", io::captureFrame(sim));
+    io::writeRunSummary(file, resolved, system.base_height, sampler);
+    if (until_steady) io::writeSimulationState(file, sim.state());
+    file.close();
+  }
+  io::commitFile(tmp, out);
+
+  const std::filesystem::path out_path(out);
+  const std::string stem = (out_path.parent_path() / out_path.stem()).string();
+  std::vector<io::FileRecord> outputs{io::recordFile(out)};
+  if (!frame_groups.empty()) {
+    io::writeTextAtomically(stem + ".xdmf",
+                            io::xdmfForFrames(out_path.filename().string(), frame_groups, frame_times,
+                                              sim.particles().size()));
+    outputs.push_back(io::recordFile(stem + ".xdmf"));
+  }
+  io::Manifest m;
+  m.stage = "simulate";
+  m.config = resolved;
+  m.inputs = {io::recordFile(cli.get("--config"))};
+  nlohmann::json steadiness;
+  if (until_steady) {
+    const cg::RunVerdict verdict = monitor.steady() ? monitor.lastVerdict() : monitor.judge(sampler.series(), sim.time());
+    steadiness = io::toJson(verdict, config.steady);
+    steadiness["steady"] = monitor.steady();
+    steadiness["steady_time"] = monitor.steady() ? nlohmann::json(monitor.steadyTime()) : nlohmann::json(nullptr);
+    steadiness["cap_time"] = config.run.steps * config.run.dt;
+  } else {
+    steadiness = io::toJson(cg::assessSteadiness(sampler.series(), sampler.windowStart(), sampler.windowEnd(),
+                                                 config.steady, with_discharge),
+                            config.steady);
+    steadiness["own_window_steady"] = steadiness["steady"];
+    if (origin) {  // admitted by its spin-up; coarse-grain judges the members' drifts together
+      steadiness["spin_up_steady"] = origin->steady;
+      steadiness["steady"] = origin->steady;
+      for (const io::FileRecord& f : origin->files) m.inputs.push_back(f);
+    }
+  }
+  m.outputs = outputs;
+  m.seed = seed;
+  m.threads = threads;
+  m.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const dem::PhaseTimers& t = sim.timers();
+  m.extra = {{"timers_seconds",
+              {{"neighbour", t.neighbour}, {"forces", t.forces}, {"integrate", t.integrate},
+               {"outlet", t.outlet}, {"coarse_graining", sampler.samplingSeconds()}}},
+             {"particle_steps_per_second",
+              mobile * static_cast<double>(sim.stepCount() - std::max(origin_step, last_checkpoint_at_resume)) /
+                  m.wall_seconds},
+             {"mass_rate", sampler.massRate()},
+             {"window", {sampler.windowStart(), sampler.windowEnd()}},
+             {"reinsertions", sim.reinsertionCount()},
+             {"resumed_from_step", checkpoint ? last_checkpoint_at_resume : -1},
+             {"steadiness", steadiness},
+             {"branched_from", origin ? nlohmann::json(origin->run_file) : nlohmann::json(nullptr)},
+             {"origin_time", origin ? origin->time : 0.0},
+             {"neighbour_rebuilds", sim.rebuildCount()},
+             {"overrides", cli.getAll("--set")}};
+  io::writeManifest(stem + ".manifest.json", m);
+  std::filesystem::remove(checkpoint_path);  // the run is complete
+  if (until_steady)
+    std::cerr << "simulate: spin-up " << (monitor.steady() ? "steady at t = " + std::to_string(monitor.steadyTime())
+                                                           : std::string("NOT steady by the cap"))
+              << "\n";
+  std::cerr << "simulate: wrote " << out << " (mass rate " << sampler.massRate() << ", "
+            << m.extra["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
   return 0;
 }
+
+int main(int argc, char** argv) { return io::runReportingErrors(argc, argv, run); }

@@ -107,23 +107,20 @@ std::string seriesBlocks(const std::vector<Case>& cases) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   io::CommandLine cli(argc, argv, kUsage, {"--text", "--latex", "--windows", "--series"});
-  try {
-    if (cli.positional().empty()) cli.fail("give at least one fields manifest");
-    std::vector<Case> cases;
-    std::vector<plot::CaseSteadiness> rows;
-    for (const std::string& path : cli.positional()) {
-      cases.push_back(readCase(path));
-      rows.push_back(cases.back().steadiness);
-    }
-    io::writeTextAtomically(cli.get("--text"), plot::steadinessText(rows));
-    io::writeTextAtomically(cli.get("--latex"), plot::steadinessLatex(rows));
-    io::writeTextAtomically(cli.get("--windows"), plot::steadinessWindows(rows));
-    io::writeTextAtomically(cli.get("--series"), seriesBlocks(cases));
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
+  if (cli.positional().empty()) cli.fail("give at least one fields manifest");
+  std::vector<Case> cases;
+  std::vector<plot::CaseSteadiness> rows;
+  for (const std::string& path : cli.positional()) {
+    cases.push_back(readCase(path));
+    rows.push_back(cases.back().steadiness);
   }
+  io::writeTextAtomically(cli.get("--text"), plot::steadinessText(rows));
+  io::writeTextAtomically(cli.get("--latex"), plot::steadinessLatex(rows));
+  io::writeTextAtomically(cli.get("--windows"), plot::steadinessWindows(rows));
+  io::writeTextAtomically(cli.get("--series"), seriesBlocks(cases));
   return 0;
 }
+
+int main(int argc, char** argv) { return io::runReportingErrors(argc, argv, run); }

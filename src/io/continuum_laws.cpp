@@ -152,6 +152,12 @@ double measuredHeight(const SystemLaw& s, double control, double fallback, std::
   return fallback;
 }
 
+nlohmann::json binAtMeasuredFill(const SystemLaw& bin, const nlohmann::json& b, double outlet, std::string* source) {
+  nlohmann::json b_case = b;
+  b_case["fill_height"] = measuredHeight(bin, outlet, settings::requiredNumber(b, "fill_height", "bin"), source);
+  return b_case;
+}
+
 nlohmann::json lawToJson(const SystemLaw& s) {
   if (!s.law) return json{{"solved", false}, {"why", s.why}, {"sources", s.sources}};
   const continuum::ContinuumLaw& l = *s.law;

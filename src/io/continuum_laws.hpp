@@ -39,6 +39,9 @@ void applyFits(const std::string& fits_path, const nlohmann::json& settings, Law
 // The DEM's height for a case (`control`: D_o or theta) when its fits recorded one, else
 // `fallback` (the settings'); `source` says which.
 double measuredHeight(const SystemLaw& s, double control, double fallback, std::string* source);
+// The bin settings `b` with its fill_height at the DEM's measured free surface of
+// outlet D_o when the fits recorded one (else the settings'); `source` says which.
+nlohmann::json binAtMeasuredFill(const SystemLaw& bin, const nlohmann::json& b, double outlet, std::string* source);
 
 // {"solved": ..., "m", "n", "phi_low", "phi_high", "phi_split_I", "sources"} or the why.
 nlohmann::json lawToJson(const SystemLaw& s);

@@ -9,12 +9,6 @@
 
 namespace io {
 
-std::string continuumNumber(double x) {
-  std::ostringstream s;
-  s << std::setprecision(10) << x;
-  return s.str();
-}
-
 double binSpeed(const continuum::BinFlowResult& r, std::size_t k) {
   return std::hypot(r.velocity[2 * k], r.velocity[2 * k + 1]);
 }
@@ -140,8 +134,7 @@ nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, 
   for (double outlet : outlets) {
     if (!bin.law) break;
     std::string source;
-    nlohmann::json b_case = b;
-    b_case["fill_height"] = measuredHeight(bin, outlet, settings::requiredNumber(b, "fill_height", "bin"), &source);
+    const nlohmann::json b_case = binAtMeasuredFill(bin, b, outlet, &source);
     nlohmann::json row = {{"outlet", outlet}};
     try {
       const continuum::BinFlowResult r = continuum::solveBinFlow(*bin.law, binSettings(b_case, outlet));

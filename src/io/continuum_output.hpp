@@ -11,6 +11,8 @@
 #include "continuum/sensitivity.hpp"
 #include "io/h5_file.hpp"
 
+#include "io/number_text.hpp"
+
 namespace io {
 
 // One gnuplot index per angle: "# theta = ..., H = ..." then rows y v_x(y).
@@ -32,8 +34,8 @@ struct SystemLaw;
 nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, const nlohmann::json& bin_settings,
                                 const nlohmann::json& incline_settings, const std::vector<double>& outlets,
                                 const std::vector<double>& angles, H5Writer* h5);
-// 10 significant digits, as every continuum text file writes numbers.
-std::string continuumNumber(double x);
+// 10 significant digits ("NaN" when not finite), as every continuum text file writes numbers.
+inline std::string continuumNumber(double x) { return formatNumber(x, 10); }
 double binSpeed(const continuum::BinFlowResult& r, std::size_t k);  // |v| of cell k
 
 }  // namespace io

@@ -15,10 +15,7 @@ bool endsWith(const std::string& text, const std::string& suffix) {
 std::string resolveOutput(const std::string& path, const std::string& suffix) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("input " + path + " does not exist");
   if (!endsWith(path, ".manifest.json")) return path;
-  const Manifest m = readVerifiedManifest(path);
-  for (const FileRecord& f : m.outputs)
-    if (endsWith(f.path, suffix) && !endsWith(f.path, ".manifest.json")) return f.path;
-  throw std::runtime_error("manifest " + path + " lists no " + suffix + " output");
+  return outputEndingIn(readVerifiedManifest(path), suffix, path);
 }
 
 nlohmann::json readJsonFile(const std::string& path) {
