@@ -3,7 +3,7 @@
 set(STAGE_LIBRARIES_simulate gr_io_runs gr_dem gr_cg)
 set(STAGE_LIBRARIES_coarse_grain gr_io_runs gr_cg)
 set(STAGE_LIBRARIES_coarse_grain_frames gr_io_runs gr_dem gr_cg)
-set(STAGE_LIBRARIES_transform gr_io gr_rheology)
+set(STAGE_LIBRARIES_transform gr_io_rheology gr_rheology)
 set(STAGE_LIBRARIES_fit gr_io_fit gr_fit)
 set(STAGE_LIBRARIES_continuum gr_io_continuum gr_continuum)
 set(STAGE_LIBRARIES_steadiness_report gr_io_runs gr_plot)

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
 #include "io/number_text.hpp"
+#include "io/rheology_fields.hpp"
 #include "io/stage_inputs.hpp"
 #include "rheology/error_propagation.hpp"
 #include "rheology/local_rheology.hpp"
@@ -65,68 +65,6 @@ double clearanceOption(const io::CommandLine& cli, const std::string& option, do
   return value;
 }
 
-std::string shapeText(const io::Shape& shape) {
-  std::string s = "[";
-  for (std::size_t k = 0; k < shape.size(); ++k) s += (k ? ", " : "") + std::to_string(shape[k]);
-  return s + "]";
-}
-
-// Reads mean/<name> (shape [ny, nx, per...]) and jackknife/<name> ([R, ny, nx, per...]).
-struct FieldArrays {
-  std::vector<double> mean;
-  std::vector<double> replicas;
-};
-
-FieldArrays readField(const io::H5Reader& in, const std::string& path, const std::string& name,
-                      io::Shape point_shape, std::size_t runs) {
-  FieldArrays f;
-  io::Shape shape;
-  f.mean = in.readDoubles("mean/" + name, &shape);
-  if (shape != point_shape)
-    throw std::runtime_error(path + ": mean/" + name + " has shape " + shapeText(shape) + ", expected " +
-                             shapeText(point_shape));
-  f.replicas = in.readDoubles("jackknife/" + name, &shape);
-  point_shape.insert(point_shape.begin(), runs);
-  if (shape != point_shape)
-    throw std::runtime_error(path + ": jackknife/" + name + " has shape " + shapeText(shape) + ", expected " +
-                             shapeText(point_shape) + " (num_runs first)");
-  return f;
-}
-
-std::vector<double> slice(const std::vector<double>& all, std::size_t replica, std::size_t per_replica) {
-  return {all.begin() + replica * per_replica, all.begin() + (replica + 1) * per_replica};
-}
-
-struct CaseFields {
-  rheology::FieldMaps mean;
-  std::vector<rheology::FieldMaps> replicas;
-};
-
-CaseFields readCaseFields(const io::H5Reader& in, const std::string& path, std::size_t ny, std::size_t nx,
-                          std::size_t runs) {
-  const FieldArrays velocity = readField(in, path, "velocity", {ny, nx, 3}, runs);
-  const FieldArrays grad_v = readField(in, path, "grad_v", {ny, nx, 3, 3}, runs);
-  const FieldArrays phi = readField(in, path, "phi", {ny, nx}, runs);
-  const FieldArrays stress = readField(in, path, "stress", {ny, nx, 3, 3}, runs);
-  const FieldArrays fluctuation = readField(in, path, "fluctuation", {ny, nx, 3, 3}, runs);
-  CaseFields c;
-  c.mean = {ny, nx, velocity.mean, grad_v.mean, phi.mean, stress.mean, fluctuation.mean};
-  const std::size_t points = ny * nx;
-  for (std::size_t r = 0; r < runs; ++r) {
-    c.replicas.push_back({ny, nx, slice(velocity.replicas, r, 3 * points), slice(grad_v.replicas, r, 9 * points),
-                          slice(phi.replicas, r, points), slice(stress.replicas, r, 9 * points),
-                          slice(fluctuation.replicas, r, 9 * points)});
-  }
-  return c;
-}
-
-std::string number(double value) {
-  if (std::isnan(value)) return "NaN";  // gnuplot skips it
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
-}
-
 std::string rheologyTable(const std::vector<double>& x, const std::vector<double>& y,
                           const std::vector<std::int64_t>& roi, const rheology::QuantityMaps& q) {
   std::ostringstream out;
@@ -136,9 +74,9 @@ std::string rheologyTable(const std::vector<double>& x, const std::vector<double
   for (std::size_t j = 0; j < y.size(); ++j) {
     for (std::size_t i = 0; i < x.size(); ++i) {
       const std::size_t p = j * x.size() + i;
-      out << number(x[i]) << " " << number(y[j]) << " " << roi[p];
+      out << io::formatNumber(x[i], 10) << " " << io::formatNumber(y[j], 10) << " " << roi[p];
       for (std::size_t k = 0; k < rheology::kQuantityNames.size(); ++k)
-        out << " " << number(q.mean[k][p]) << " " << number(q.standard_error[k][p]);
+        out << " " << io::formatNumber(q.mean[k][p], 10) << " " << io::formatNumber(q.standard_error[k][p], 10);
       out << "\n";
     }
     out << "\n";
@@ -161,7 +99,7 @@ FreeSurface freeSurfaceOf(const io::H5Reader& in, const std::string& path, const
     if (!in.has("flow/free_surface_mean")) throw;
     const double height = in.readScalar("flow/free_surface_mean");
     if (!std::isfinite(height)) throw;
-    std::cerr << "warning: " << e.what() << "; using " << path << "'s flow/free_surface_mean = " << number(height)
+    std::cerr << "warning: " << e.what() << "; using " << path << "'s flow/free_surface_mean = " << io::formatNumber(height, 10)
               << "\n";
     return {height, "flow/free_surface_mean"};
   }
@@ -193,11 +131,11 @@ int run(int argc, char** argv) {
   const double base_height = in.readScalar("base_height");
   const double runs_value = in.readScalar("num_runs");
   if (!(runs_value >= 2.0) || runs_value != std::floor(runs_value))
-    throw std::runtime_error(fields_path + ": num_runs = " + number(runs_value) + ", must be an integer >= 2");
+    throw std::runtime_error(fields_path + ": num_runs = " + io::formatNumber(runs_value, 10) + ", must be an integer >= 2");
   const auto runs = static_cast<std::size_t>(runs_value);
   const std::vector<double> x = in.readDoubles("grid/x");
   const std::vector<double> y = in.readDoubles("grid/y");
-  const CaseFields fields = readCaseFields(in, fields_path, y.size(), x.size(), runs);
+  const io::EnsembleFieldMaps fields = io::readEnsembleFieldMaps(in, fields_path, y.size(), x.size(), runs);
 
   const rheology::QuantityMaps quantities =
       rheology::propagateJackknifeErrors(fields.mean, fields.replicas, constants);
@@ -250,7 +188,7 @@ int run(int argc, char** argv) {
                   {"roi_points", roi_points}};
   io::writeManifest(io::manifestPathBeside(out_path), result);
   std::cout << "transform: " << fields_path << " (" << runs << " runs) -> " << out_path << ", free surface "
-            << number(free_surface) << ", " << roi_points << " points in the region of interest\n";
+            << io::formatNumber(free_surface, 10) << ", " << roi_points << " points in the region of interest\n";
   return 0;
 }
 

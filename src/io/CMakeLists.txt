@@ -1,8 +1,9 @@
-# io in four libraries, so that a stage links only what it reads and writes, and an
+# io in five libraries, so that a stage links only what it reads and writes, and an
 # edit of one physics folder relinks (and so reruns) only the stages that use it.
 #   gr_io            files, HDF5, manifests, numbers as text, settings, the stages' inputs
 #   gr_io_runs       configs, run files, checkpoints, branch origins (dem + cg)
 #   gr_io_fit        the fit stage's settings, inputs and results (fit)
+#   gr_io_rheology   the transform's reading of fields files (rheology)
 #   gr_io_continuum  the continuum stage's laws and outputs (continuum)
 add_library(gr_io STATIC atomic_file.cpp h5_file.cpp manifest.cpp sha256.cpp number_text.cpp
             stage_inputs.cpp settings_reader.cpp)
@@ -16,6 +17,9 @@ target_link_libraries(gr_io_runs PUBLIC gr_io gr_dem gr_cg)
 
 add_library(gr_io_fit STATIC fit_case.cpp fit_settings_json.cpp fits_json.cpp)
 target_link_libraries(gr_io_fit PUBLIC gr_io gr_fit)
+
+add_library(gr_io_rheology STATIC rheology_fields.cpp)
+target_link_libraries(gr_io_rheology PUBLIC gr_io gr_rheology)
 
 add_library(gr_io_continuum STATIC continuum_laws.cpp continuum_output.cpp)
 target_link_libraries(gr_io_continuum PUBLIC gr_io gr_continuum)
