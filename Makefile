@@ -139,12 +139,15 @@ INCLINE_RHEOLOGY := $(foreach C,$(INCLINE_CASES),$(B)/rheology/$(C).manifest.jso
 rheology: $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY)
 
 # ---------------------------------------------------------------- 4. fit
+# PROTOCOL=literal exists to be compared with the steady state: its cases, none steady,
+# are fitted and every number from them is labelled so (fits.json included_unsteady).
+FIT_FLAGS := $(if $(filter literal,$(PROTOCOL)),--include-unsteady)
 $(B)/fits/bin.manifest.json: $(CONFIG_DIR)/fit.json $(BIN_RHEOLOGY) $(FIT)
 	@mkdir -p $(@D)
-	$(FIT) --settings $(CONFIG_DIR)/fit.json --family bin $(BIN_RHEOLOGY) --out $(B)/fits/bin.json
+	$(FIT) --settings $(CONFIG_DIR)/fit.json --family bin $(FIT_FLAGS) $(BIN_RHEOLOGY) --out $(B)/fits/bin.json
 $(B)/fits/incline.manifest.json: $(CONFIG_DIR)/fit.json $(INCLINE_RHEOLOGY) $(FIT)
 	@mkdir -p $(@D)
-	$(FIT) --settings $(CONFIG_DIR)/fit.json --family incline $(INCLINE_RHEOLOGY) --out $(B)/fits/incline.json
+	$(FIT) --settings $(CONFIG_DIR)/fit.json --family incline $(FIT_FLAGS) $(INCLINE_RHEOLOGY) --out $(B)/fits/incline.json
 FITS := $(B)/fits/bin.manifest.json $(B)/fits/incline.manifest.json
 fits: $(FITS)
 

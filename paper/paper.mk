@@ -3,6 +3,7 @@
 #   fits + rheology + fields --plot-data--> $(B)/plots/*.dat (gnuplot-ready text)
 #   plots --gnuplot paper/figures/*.gp-->    $(B)/figures/<what it shows>.pdf|png
 #   fits --report-numbers phi-table-->       $(B)/tables/phi_fit_parameters.tex|txt  (Table 1)
+#   incline fits of both protocols -->       $(B)/tables/protocols.tex|txt          (Table S2)
 #   everything + data/published.json -->     $(B)/verify.txt, $(B)/tables/verify.tex (make verify)
 #                                            $(B)/paper/numbers.tex (every number of the report)
 #   report.tex + numbers + tables + figures --pdflatex x2--> $(B)/paper/report.pdf
@@ -158,6 +159,16 @@ $(TABLE1) &: $(FITS) $(PUBLISHED) $(REPORT_NUMBERS)
 	  --latex $(TABLES)/phi_fit_parameters.tex --text $(TABLES)/phi_fit_parameters.txt
 table1: $(TABLE1)
 
+# The incline's correlations from the steady state beside the paper's protocol (issue 20):
+# each column from its own build, shown as not run until that build has made its fits.
+PROTOCOLS := $(TABLES)/protocols.tex $(TABLES)/protocols.txt
+STEADY_INCLINE_FITS := $(if $(filter literal,$(PROTOCOL)),$(wildcard build/$(PROFILE)/fits/incline.manifest.json),$(FITS_INCLINE))
+LITERAL_INCLINE_FITS := $(if $(filter literal,$(PROTOCOL)),$(FITS_INCLINE),$(wildcard build/$(PROFILE)-literal/fits/incline.manifest.json))
+$(PROTOCOLS) &: $(STEADY_INCLINE_FITS) $(LITERAL_INCLINE_FITS) $(PUBLISHED) $(REPORT_NUMBERS)
+	@mkdir -p $(TABLES)
+	$(REPORT_NUMBERS) protocols $(addprefix --steady ,$(STEADY_INCLINE_FITS)) $(addprefix --literal ,$(LITERAL_INCLINE_FITS)) \
+	  --published $(PUBLISHED) --latex $(TABLES)/protocols.tex --text $(TABLES)/protocols.txt
+
 # Steadiness per case (issue 20): the spin-up's verdict, the members' verdicts and drifts,
 # and each case's approach from rest for the figure.
 STEADINESS := $(TABLES)/steadiness.tex $(TABLES)/steadiness.txt
@@ -243,7 +254,7 @@ figures: $(FIGURE_FILES)
 # ---------------------------------------------------------------- the report
 # pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
 REPORT := $(REPORT_DIR)/report.pdf
-$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(TARGETS_TABLE) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(filter %.pdf,$(FIGURE_FILES))
+$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(TARGETS_TABLE) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(filter %.pdf,$(FIGURE_FILES))
 	@mkdir -p $(REPORT_DIR)
 	cd $(REPORT_DIR) && for pass in 1 2; do \
 	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES):$(CURDIR)/$(B)/continuum: \
@@ -252,11 +263,11 @@ $(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(
 	mv $(REPORT_DIR)/report-build.pdf $@
 paper: $(REPORT)
 
-ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
+ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
 
 .PHONY: figures table1 paper verify
 
 # The one list of what a profile must produce; tools/check-outputs.sh reads it from here.
 print-outputs:
-	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
+	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
 .PHONY: print-outputs

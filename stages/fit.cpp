@@ -57,7 +57,8 @@ const char* kUsage =
     "The incline profile fits take m from the incline's own eta_hat fit; when that fit failed\n"
     "or gave m <= 0 or n >= 2 they are undetermined (status failed, \"undetermined: why\").\n"
     "A rheology manifest labelled not steady (extra.steady = false) is left out of every fit\n"
-    "unless --include-unsteady is given, and listed under excluded_unsteady.\n"
+    "unless --include-unsteady is given, and listed under excluded_unsteady (or, fitted with\n"
+    "--include-unsteady, under included_unsteady: every number of those fits is labelled).\n"
     "Exit status 1: bad settings, bad or missing inputs, I/O errors, or (with --strict)\n"
     "any failed fit.\n"
     "\n"
@@ -87,7 +88,7 @@ int run(int argc, char** argv) {
   manifest.config = {{"family", fit::toString(family)}, {"settings", settings_json}};
   manifest.inputs.push_back(io::recordFile(settings_path));
   std::vector<fit::CaseData> cases;
-  json inputs = json::array(), excluded_unsteady = json::array();
+  json inputs = json::array(), excluded_unsteady = json::array(), included_unsteady = json::array();
   for (const std::string& manifest_path : cli.positional()) {
     const io::Manifest rheology_manifest = io::readVerifiedManifest(manifest_path);
     const std::string h5 = io::outputEndingIn(rheology_manifest, ".h5", manifest_path);
@@ -100,8 +101,10 @@ int run(int argc, char** argv) {
       std::cerr << "warning: " << manifest_path << " is not steady: left out of the fits\n";
       continue;
     }
+    const bool steady = rheology_manifest.extra["steady"].get<bool>();
+    if (!steady) included_unsteady.push_back(manifest_path);  // --include-unsteady: fitted, and labelled
     cases.push_back(io::readFitCase(h5, family));
-    inputs.push_back({{"manifest", manifest_path}, {"rheology", h5},
+    inputs.push_back({{"manifest", manifest_path}, {"rheology", h5}, {"steady", steady},
                       {"label", cases.back().label}, {"control", cases.back().control},
                       {"layer_height", cases.back().layer_height},
                       {"roi_points", cases.back().points.size()}});
@@ -177,7 +180,7 @@ int run(int argc, char** argv) {
     derived["mu_from_profile"] = {{"n", d.n_profile}, {"curve_file", file}};
   }
   const json result = {{"family", fit::toString(family)}, {"inputs", inputs},
-                       {"excluded_unsteady", excluded_unsteady},
+                       {"excluded_unsteady", excluded_unsteady}, {"included_unsteady", included_unsteady},
                        {"settings", settings_json}, {"fit_status", status_lists},
                        {"fit_goodness", goodness_lists},
                        {"fits", fits}, {"derived", derived}};
@@ -188,7 +191,7 @@ int run(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.extra = {{"fits", set.fits.size()}, {"fits_failed", n_failed},
                     {"fits_without_covariance", n_no_covariance}, {"cases", cases.size()},
-                    {"excluded_unsteady", excluded_unsteady},
+                    {"excluded_unsteady", excluded_unsteady}, {"included_unsteady", included_unsteady},
                     {"fits_poor", goodness_lists["poor"].size()}};
   io::writeManifest(stem + ".manifest.json", manifest);
   if (n_failed > 0 && cli.has("--strict")) {

@@ -32,6 +32,7 @@ const char* const kUsage =
     "  macros     the report's \\newcommand file and a gnuplot variable file\n"
     "  verify     reproduced against published numbers: text + LaTeX table\n"
     "  phi-table  Table 1: phi = phi_m - r I^s fit parameters (LaTeX + text)\n"
+    "  protocols  the incline's correlations, steady state beside the paper's protocol\n"
     "  targets    the project's own targets (data/targets.json) against the continuum comparison\n";
 
 const char* const kNumbersOptions =
@@ -145,6 +146,26 @@ int phiTable(int argc, char** argv) {
   return 0;
 }
 
+int protocols(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      "report-numbers protocols [--steady FITS] [--literal FITS] --published data/published.json\n"
+      "                         --latex TABLE.tex --text TABLE.txt\n"
+      "The incline's correlations from the steady state (--steady: build/<profile>/fits/incline.json)\n"
+      "beside those from the paper's protocol (--literal: build/<profile>-literal/fits/incline.json,\n"
+      "when make PROTOCOL=literal has made it), value +- se (chi2/dof), and the published values;\n"
+      "a protocol not given is shown as not run (at least one is needed).",
+      {"--steady", "--literal", "--published", "--latex", "--text"});
+  auto fitsOf = [&](const std::string& option) {
+    return cli.has(option) ? io::readJsonFile(io::resolveJson(cli.get(option))) : nlohmann::json(nullptr);
+  };
+  if (!cli.has("--steady") && !cli.has("--literal")) cli.fail("give --steady FITS, --literal FITS or both");
+  const plot::TextAndLatex table = plot::protocolTable(fitsOf("--steady"), fitsOf("--literal"),
+                                                       plot::publishedClaims(io::readJsonFile(cli.get("--published"))));
+  io::writeTextAtomically(cli.get("--text"), table.text);
+  io::writeTextAtomically(cli.get("--latex"), table.latex);
+  return 0;
+}
+
 int targets(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       "report-numbers targets --targets data/targets.json --numbers CONTINUUM_NUMBERS.json --profile NAME\n"
@@ -171,6 +192,7 @@ int targets(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(int, char**)>> commands = {
-      {"macros", macros}, {"verify", verify}, {"phi-table", phiTable}, {"targets", targets}};
+      {"macros", macros}, {"verify", verify}, {"phi-table", phiTable}, {"protocols", protocols},
+      {"targets", targets}};
   return io::runSubCommand("report-numbers", kUsage, commands, argc, argv);
 }

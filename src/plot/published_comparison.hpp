@@ -29,6 +29,7 @@ struct ReproducedNumber {
   double min = 0.0, max = 0.0;  // range kind
   std::string bound{};          // "lower" or "upper": a fit held this parameter on that bound
   std::string fit_quality{};    // the fit's goodness verdict when it is poor ("poor: ..."), else empty
+  bool from_unsteady = false;   // a fit that used cases labelled not steady (fit --include-unsteady)
 };
 
 struct Verdict {

@@ -45,8 +45,10 @@ ReproducedNumber fitParameter(const json& fits, const std::string& fit, const st
   const json good = child(goodness, "good");
   const std::string quality =
       good.is_boolean() && !good.get<bool>() ? child(goodness, "verdict").get<std::string>() : std::string();
+  const json unsteady = child(fits, "included_unsteady");
   return {io::numberOrNaN(child(entry, "value")), io::numberOrNaN(child(entry, "se")), kNaN, kNaN,
-          bound.is_string() ? bound.get<std::string>() : std::string(), quality};
+          bound.is_string() ? bound.get<std::string>() : std::string(), quality,
+          unsteady.is_array() && !unsteady.empty()};
 }
 
 std::vector<std::string> binRoiQuantities() {

@@ -1,5 +1,6 @@
 #include "plot/report_tables.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -30,7 +31,7 @@ TextAndLatex verifyTable(const std::vector<Comparison>& rows, const std::string&
          << reproducedText(c) << std::setw(14) << toleranceText(c.claim.claim) << statusText(c) << "\n";
     tex << latexEscape(c.claim.description) << " & " << latexEscape(publishedText(c.claim.claim)) << " & "
         << replaceAll(latexEscape(reproducedText(c)), "+-", "$\\pm$") << " & " << latexEscape(toleranceText(c.claim.claim))
-        << " & " << (c.verdict.passed && c.reproduced.fit_quality.empty() ? "pass" : "\\textbf{" + statusText(c) + "}")
+        << " & " << (c.verdict.passed && c.reproduced.fit_quality.empty() && !c.reproduced.from_unsteady ? "pass" : "\\textbf{" + statusText(c) + "}")
         << " & " << latexEscape(c.claim.cite) << " \\\\\n";
   }
   text << "# " << passed << " of " << rows.size() << " claims within tolerance; " << rows.size() - passed
@@ -74,6 +75,75 @@ TextAndLatex phiTable(const nlohmann::json& fits_bin, const nlohmann::json& fits
     }
     text << "\n";
     tex << " \\\\\n";
+  }
+  tex << "\\bottomrule\n\\end{tabular}\n";
+  return {text.str(), tex.str()};
+}
+
+namespace {
+
+// The incline parameters compared across protocols: fit, parameter, LaTeX label.
+struct ProtocolRow {
+  const char *fit, *param, *latex;
+};
+const ProtocolRow kProtocolRows[] = {
+    {"eta_hat", "m", "$1/\\hat\\eta = m I^n$: $m$"}, {"eta_hat", "n", "$n$"},
+    {"profile_joint", "n", "$v_x(y)$ profile: $n$"},     {"phi", "phi_m", "$\\phi = \\phi_m - r I^s$: $\\phi_m$"},
+    {"phi", "r", "$r$"},                                 {"phi", "s", "$s$"},
+    {"u_bar", "g", "$\\bar u^2$: $g$"},                {"u_bar", "h", "$h$"},
+    {"eta_bar", "a", "$1/\\bar\\eta$: $a$"},         {"eta_bar", "b", "$b$"},
+    {"jop", "mu_s", "$\\mu(I)$: $\\mu_s$"},          {"jop", "mu_m", "$\\mu_m$"},
+    {"jop", "I0", "$I_0$"}};
+
+std::string reducedChiSquared(const nlohmann::json& fits, const std::string& fit) {
+  if (!fits.is_object() || !fits.contains("fits") || !fits["fits"].contains(fit)) return "n/a";
+  const nlohmann::json& f = fits["fits"][fit];
+  if (!f.contains("chi2") || !f.contains("dof") || !f["dof"].is_number() || f["dof"].get<double>() <= 0) return "n/a";
+  return significant(f["chi2"].get<double>() / f["dof"].get<double>(), 3);
+}
+
+// "value +- se", the bound it is held on, or "n/a".
+std::string protocolCell(const nlohmann::json& fits, const std::string& fit, const std::string& param,
+                         const std::string& plus_minus) {
+  const ReproducedNumber r = fitParameter(fits, fit, param);
+  if (std::isnan(r.value)) return "n/a";
+  if (!r.bound.empty()) return significant(r.value, 4) + " (" + r.bound + " bound)";
+  return significant(r.value, 4) + plus_minus + significant(r.standard_error, 2);
+}
+
+// What a column's fits rest on: "steady", or how many of their cases were not.
+std::string protocolLabel(const nlohmann::json& fits) {
+  if (!fits.is_object()) return "not run";
+  const std::size_t cases = fits.value("inputs", nlohmann::json::array()).size();
+  const std::size_t unsteady = fits.value("included_unsteady", nlohmann::json::array()).size();
+  if (unsteady == 0) return std::to_string(cases) + " cases, steady";
+  return std::to_string(unsteady) + " of " + std::to_string(cases) + " cases NOT steady";
+}
+
+}  // namespace
+
+TextAndLatex protocolTable(const nlohmann::json& steady, const nlohmann::json& literal,
+                           const std::vector<Claim>& claims) {
+  std::map<std::string, double> pub;
+  for (const Claim& c : claims) pub[c.source] = c.claim.value;
+  std::ostringstream text, tex;
+  text << "# The incline's correlations: steady state (" << protocolLabel(steady) << ") | paper's protocol ("
+       << protocolLabel(literal) << ")\n"
+       << "# fit parameter | steady value +- se (chi2/dof) | paper's protocol value +- se (chi2/dof) | published\n";
+  tex << "\\begin{tabular}{lccc}\n\\toprule\n & steady state & paper's protocol & published \\\\\n"
+      << " & {\\small " << protocolLabel(steady) << "} & {\\small " << protocolLabel(literal)
+      << "} & \\\\\n\\midrule\n";
+  for (const ProtocolRow& row : kProtocolRows) {
+    const auto it = pub.find(std::string("incline.") + row.fit + "." + row.param);
+    const std::string published = it == pub.end() ? "n/a" : significant(it->second, 4);
+    auto column = [&](const nlohmann::json& fits, const std::string& pm) {
+      if (!fits.is_object()) return std::string("n/a");
+      return protocolCell(fits, row.fit, row.param, pm) + " (" + reducedChiSquared(fits, row.fit) + ")";
+    };
+    text << row.fit << " " << row.param << " | " << column(steady, " +- ") << " | " << column(literal, " +- ")
+         << " | " << published << "\n";
+    tex << row.latex << " & " << column(steady, " $\\pm$ ") << " & " << column(literal, " $\\pm$ ") << " & "
+        << published << " \\\\\n";
   }
   tex << "\\bottomrule\n\\end{tabular}\n";
   return {text.str(), tex.str()};

@@ -1,5 +1,6 @@
 // The report's tables as text and LaTeX: the verify table (every claim beside its
-// reproduced number, DESIGN Sec. 7) and Table 1 (phi = phi_m - r I^s per system).
+// reproduced number, DESIGN Sec. 7), Table 1 (phi = phi_m - r I^s per system) and the
+// incline's correlations under the two protocols.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -22,5 +23,12 @@ TextAndLatex verifyTable(const std::vector<Comparison>& rows, const std::string&
 // the bound a parameter is held on) beside the published value of each.
 TextAndLatex phiTable(const nlohmann::json& fits_bin, const nlohmann::json& fits_incline,
                       const std::vector<Claim>& claims);
+
+// The incline's correlations from its steady state beside those from the paper's
+// protocol (PROTOCOL=literal: members from rest, sampled from t = 50), each value +- se
+// with its fit's chi2/dof, and the published value (issue 20). Either is null when that
+// protocol was not run; a column whose fit used cases not steady says how many.
+TextAndLatex protocolTable(const nlohmann::json& steady, const nlohmann::json& literal,
+                           const std::vector<Claim>& claims);
 
 }  // namespace plot

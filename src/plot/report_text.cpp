@@ -95,7 +95,8 @@ std::string toleranceText(const PublishedClaim& c) {
 std::string statusText(const Comparison& c) {
   if (!c.verdict.available) return "MISSING";
   const std::string poor = c.reproduced.fit_quality.empty() ? "" : " (poor fit)";
-  return (c.verdict.passed ? "pass" : "DEVIATION") + poor;
+  const std::string unsteady = c.reproduced.from_unsteady ? " (not steady)" : "";
+  return (c.verdict.passed ? "pass" : "DEVIATION") + poor + unsteady;
 }
 
 }  // namespace plot

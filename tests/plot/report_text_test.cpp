@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "plot/published_claims.hpp"
+#include "plot/report_numbers.hpp"
 #include "plot/report_tables.hpp"
 #include "plot/report_text.hpp"
 
@@ -90,6 +91,35 @@ TEST(PhiTable, ACellGivesValueAndSeOrTheBoundItIsHeldOn) {
   EXPECT_NE(t.text.find("1 (upper bound) [n/a]"), std::string::npos) << t.text;
   EXPECT_NE(t.text.find("n/a +- n/a [n/a]"), std::string::npos) << t.text;  // the incline has no phi fit
   EXPECT_NE(t.latex.find("$0.62 \\pm 0.001$ (n/a)"), std::string::npos) << t.latex;
+}
+
+TEST(ProtocolTable, TheSteadyAndTheLiteralColumnsWithChiSquaredAndTheirSteadiness) {
+  const auto steady = nlohmann::json::parse(R"({"inputs": [1, 2, 3, 4], "included_unsteady": [], "fits": {
+    "eta_hat": {"chi2": 20.0, "dof": 10, "params": {"m": {"value": 2.009, "se": 0.014}, "n": {"value": 1.919, "se": 0.0035}}}}})");
+  const auto literal = nlohmann::json::parse(R"({"inputs": [1, 2], "included_unsteady": ["a", "b"], "fits": {
+    "eta_hat": {"chi2": 30.0, "dof": 10, "params": {"m": {"value": 2.5, "se": 0.1}, "n": {"value": 2.05, "se": 0.01}}}}})");
+  plot::Claim n = claim("eta_hat_n", 1.922, 0.03);
+  n.source = "incline.eta_hat.n";
+  const plot::TextAndLatex t = plot::protocolTable(steady, literal, {n});
+  EXPECT_NE(t.text.find("steady state (4 cases, steady) | paper's protocol (2 of 2 cases NOT steady)"), std::string::npos)
+      << t.text;
+  EXPECT_NE(t.text.find("eta_hat n | 1.919 +- 0.0035 (2) | 2.05 +- 0.01 (3) | 1.922"), std::string::npos) << t.text;
+  EXPECT_NE(t.text.find("eta_hat m | 2.009 +- 0.014 (2) | 2.5 +- 0.1 (3) | n/a"), std::string::npos) << t.text;
+  EXPECT_NE(t.text.find("profile_joint n | n/a (n/a) | n/a (n/a)"), std::string::npos) << t.text;  // no such fit
+  const plot::TextAndLatex not_run = plot::protocolTable(steady, nullptr, {n});
+  EXPECT_NE(not_run.text.find("paper's protocol (not run)"), std::string::npos) << not_run.text;
+  EXPECT_NE(not_run.latex.find("1.919 $\\pm$ 0.0035 (2) & n/a & 1.922"), std::string::npos) << not_run.latex;
+}
+
+TEST(VerifyTable, ANumberFromFitsOfCasesNotSteadyIsLabelledSo) {
+  const auto fits = nlohmann::json::parse(R"({"included_unsteady": ["x"], "fits": {
+    "eta_hat": {"params": {"n": {"value": 1.92, "se": 0.01}}}}})");
+  std::map<std::string, plot::ReproducedNumber> numbers;
+  numbers["n"] = plot::fitParameter(fits, "eta_hat", "n");
+  EXPECT_TRUE(numbers["n"].from_unsteady);
+  const std::vector<plot::Comparison> rows = plot::compareAll(numbers, {claim("n", 1.922, 0.1)});
+  EXPECT_EQ(plot::statusText(rows[0]), "pass (not steady)");
+  EXPECT_NE(plot::verifyTable(rows, "test").latex.find("\\textbf{pass (not steady)}"), std::string::npos);
 }
 
 }  // namespace
