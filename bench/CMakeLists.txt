@@ -13,3 +13,9 @@ set_target_properties(lammps-input PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 add_executable(weighting-study weighting_study.cpp)
 target_link_libraries(weighting-study PRIVATE gr_fit)
 set_target_properties(weighting-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# Branched members against independent runs of one case (issue 20): prints how their
+# scatter and means compare, field by field.
+add_executable(member-independence member_independence.cpp)
+target_link_libraries(member-independence PRIVATE gr_io gr_cg)
+set_target_properties(member-independence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
