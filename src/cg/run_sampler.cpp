@@ -66,14 +66,9 @@ void addSample(const dem::Simulation& sim, MomentAccumulator& moments, HeightHis
   for (std::size_t i = 0; i < p.size(); ++i) mobile[i] = sim.active()[i] && !p.fixed[i];
   moments.addParticles(p.size(), p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                        p.radius.data(), p.mass.data(), mobile.data());
-  if (omp_get_max_threads() > 1) {
-    // made in parallel over the engine's chunks, then binned in parallel by rows of boxes
-    sim.contactsByChunk(scratch.chunk_contacts);
-    moments.addContactLists(scratch.chunk_contacts);
-  } else {
-    // binned a batch at a time as the engine hands them over, never as a whole list
-    sim.forEachContactBatch([&](const dem::ContactSample* first, std::size_t count) { moments.addContacts(first, count); });
-  }
+  // made over the engine's chunks, then binned by rows of boxes, each in parallel
+  sim.contactsByChunk(scratch.chunk_contacts);
+  moments.addContactLists(scratch.chunk_contacts);
   moments.endSample();
   profile.addHeights(p.size(), p.y.data(), mobile.data());
   profile.endSample();

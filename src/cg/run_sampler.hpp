@@ -25,7 +25,7 @@ BoxGrid gridForConfig(const dem::SimulationConfig& config, const dem::Domain& do
 // the bin) would pay their first touch of new pages each time.
 struct SampleScratch {
   std::vector<std::uint8_t> mobile;              // per particle: active and not fixed
-  std::vector<dem::ContactList> chunk_contacts;  // with more than one thread
+  std::vector<dem::ContactList> chunk_contacts;  // per chunk of the engine
 };
 
 // One sample: the mobile particles and every contact of the current state into the

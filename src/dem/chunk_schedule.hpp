@@ -34,7 +34,8 @@ class ChunkSchedule {
   }
 
   // Before a pass, outside its parallel region: cost holds the prefix sums of the
-  // chunks' work (cost.size() = chunks + 1), threads the number that will call work().
+  // chunks' work (cost.size() = chunks + 1), threads the number that will work on it;
+  // the home runs are set. A pass is a run of one step (startSteps).
   void start(const std::vector<std::size_t>& cost, int threads) {
     const std::size_t chunks = cost.size() - 1;
     if (chunks > capacity_) {
@@ -71,18 +72,6 @@ class ChunkSchedule {
   std::size_t homeBegin(int t) const { return home_[t]; }
   std::size_t homeEnd(int t) const { return home_[t + 1]; }
 
-  // Thread t's part of the pass, inside the parallel region: run(c) for every chunk it
-  // takes. When fewer threads than planned turn up, the ones there sweep up the rest.
-  template <typename Run>
-  void work(int t, int threads_here, Run&& run) {
-    workSteps(t, threads_here, [&](std::size_t c, long) { run(c); }, [](long) { return true; });
-  }
-
-  // After the pass, outside its parallel region: the statistics, and each share
-  // moved a fraction of the way to the thread's part of the summed speed (counted
-  // work per second working): slow enough to ride over the noise of a shared machine.
-  void finish() { finishSteps(); }
-
   // Before a run of at most `steps` steps, outside its parallel region: one pass per
   // step, with the home runs of start(). Step 0's gate is taken as open (the caller
   // checked it); the gate of step k > 0 is gate(k), called once by one thread.
@@ -94,6 +83,7 @@ class ChunkSchedule {
   // Thread t's part of the run, inside the parallel region: run(c, k) for each chunk c
   // of step k it takes; gate(k) for the step after the last odd chunk it finishes, if
   // that was the step's last. Returns when every step is done or a gate has closed.
+  // When fewer threads than planned turn up, the ones there sweep up the rest.
   template <typename Run, typename Gate>
   void workSteps(int t, int threads_here, Run&& run, Gate&& gate) {
     PerThread& me = per_thread_[t];
@@ -152,7 +142,10 @@ class ChunkSchedule {
     return stopped_.load(std::memory_order_relaxed) &&
            flags_[c].done.load(std::memory_order_relaxed) == first_ + static_cast<std::uint32_t>(completedSteps());
   }
-  // The statistics, and each share moved as finish() says, once per step completed.
+  // After the run, outside its parallel region: the statistics, and each share moved
+  // a fraction of the way to the thread's part of the summed speed (counted work per
+  // second working), once per step completed: slow enough to ride over the noise of a
+  // shared machine.
   void finishSteps() {
     const long steps = completedSteps();
     account(1.0 - std::pow(1.0 - kGain, static_cast<double>(std::max(1L, steps))), steps);

@@ -20,8 +20,6 @@ void NeighbourList::build(const Particles& p, const std::vector<std::uint8_t>& a
   neighbours_.clear();
   owners_.clear();
   touching_.assign(n, 0);
-  x0_ = p.x; y0_ = p.y; z0_ = p.z;
-  half_skin_sq_ = 0.25 * skin * skin;
   if (y_min > y_max) {
     buildChunks(p);
     return;
@@ -229,19 +227,6 @@ void NeighbourList::buildChunks(const Particles& p) {
     chunk_begin_.push_back(std::min(n, next));
   }
   while (chunk_begin_.size() < 3) chunk_begin_.push_back(n);
-}
-
-bool NeighbourList::needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const {
-  const std::size_t n = p.size();
-  if (x0_.size() != n) return true;
-  bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i] || p.fixed[i]) continue;
-    const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
-    if (dx * dx + dy * dy + dz * dz > half_skin_sq_) moved = true;
-  }
-  return moved;
 }
 
 }  // namespace dem

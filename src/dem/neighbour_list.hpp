@@ -13,7 +13,8 @@
 // one layer of particles each when the particles are sorted by height.
 //
 // A pair (i, j) is listed when |r_ij| < R_i + R_j + skin. The list stays valid while no
-// particle has moved more than skin/2 since it was built.
+// particle has moved more than skin/2 since it was built (Simulation bounds that by the
+// summed largest speed).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -49,9 +50,6 @@ class NeighbourList {
   std::size_t chunkCount() const { return chunk_begin_.size() - 1; }
   std::size_t chunkBegin(std::size_t c) const { return chunk_begin_[c]; }
 
-  // True once some particle has moved more than skin/2 since build().
-  bool needsRebuild(const Particles& p, const std::vector<std::uint8_t>& active) const;
-
  private:
   void buildChunks(const Particles& p);
 
@@ -60,8 +58,6 @@ class NeighbourList {
   std::vector<std::int32_t> owners_;
   std::vector<std::int32_t> touching_;
   std::vector<std::size_t> chunk_begin_;
-  std::vector<double> x0_, y0_, z0_;  // positions at build time
-  double half_skin_sq_ = 0.0;
   // cell list scratch
   std::vector<std::int32_t> cell_start_, cell_particles_, particle_cell_, row_scratch_;
   std::vector<std::uint8_t> cell_fixed_;  // per cell: holds a fixed particle

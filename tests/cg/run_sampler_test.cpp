@@ -1,11 +1,13 @@
 // The simulate stage advances from one step the sampler looks at to the next
 // (RunSampler::nextObservation); that must record and sample exactly what looking at
-// every step does.
+// every step does. The samples are the same on any thread count.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 
 #include "cg/run_sampler.hpp"
+#include "dem/initial_fill.hpp"
 #include "dem/simulation.hpp"
 #include "dem/systems.hpp"
 
@@ -55,4 +57,36 @@ TEST(RunSampler, AdvancingBetweenObservationsSeesWhatEveryStepSees) {
   EXPECT_EQ(at_events.series().kinetic_energy, each_step.series().kinetic_energy);
   EXPECT_EQ(at_events.moments().sums(), each_step.moments().sums());
   EXPECT_EQ(at_events.windowStart(), each_step.windowStart());
+}
+
+// The contacts reach the moments one way, made per chunk of the engine and binned by
+// rows of boxes, each in parallel: one sample of a dense, overlapping pack of 2000
+// spheres (spacing below one diameter: contacts enough for the parallel binning) must
+// give the same sums bit for bit on one, two and three threads.
+TEST(RunSampler, ASampleIsTheSameOnOneTwoAndThreeThreads) {
+  const dem::SimulationConfig c;  // its grid: boxes of h = w = 1, the tiled path
+  dem::SystemSpec spec;
+  spec.domain = dem::Domain{0.0, 12.0, 0.0, 12.0};
+  spec.base = dem::FlatBase{0.0, 0.0, 0.0};
+  dem::ParticleConfig pc;
+  pc.count = 2000;
+  dem::Particles p;
+  dem::addRandomFill(p, dem::FillRegion{spec.domain, 0.0}, pc, 0.95, 3);
+  auto sums = [&](int threads) {
+    omp_set_num_threads(threads);
+    const dem::Simulation sim(spec, p);
+    cg::MomentAccumulator moments(cg::gridForConfig(c, spec.domain));
+    cg::HeightHistogram profile(0.0, c.coarse_grain.y_max, c.coarse_grain.profile_bin);
+    cg::SampleScratch scratch;
+    cg::addSample(sim, moments, profile, scratch);
+    return moments.sums();
+  };
+  const std::vector<double> one = sums(1), two = sums(2), three = sums(3);
+  omp_set_num_threads(1);
+  double contacts = 0.0;
+  for (std::size_t k = cg::moment::kContacts; k < one.size(); k += cg::moment::kPerBox) contacts += one[k];
+  EXPECT_GT(contacts, 2048.0);  // above the moments' threshold for the parallel binning
+  for (const std::vector<double>* other : {&two, &three})
+    for (std::size_t k = 0; k < one.size(); ++k)
+      ASSERT_EQ((*other)[k], one[k]) << "slot " << k % cg::moment::kPerBox << " of box " << k / cg::moment::kPerBox;
 }

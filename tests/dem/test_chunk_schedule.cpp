@@ -53,6 +53,9 @@ struct Meeting {
   }
 };
 
+// The gate of a pass started by start(), a run of one step: never asked.
+bool singlePass(long) { return true; }
+
 std::vector<std::size_t> randomCost(std::size_t chunks, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<std::size_t> work(1, 20);
@@ -81,7 +84,7 @@ void runPass(ChunkSchedule& schedule, const std::vector<std::size_t>& cost, int 
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     if (t == 0) rec.team = team;
     bool first = true;
-    schedule.work(t, team, [&](std::size_t c) {
+    schedule.workSteps(t, team, [&](std::size_t c, long) {
       if (meet && first) rec.meeting.arrive(team);
       first = false;
       // an odd chunk writes to spheres the even chunks beside it write to: they must be done
@@ -92,9 +95,9 @@ void runPass(ChunkSchedule& schedule, const std::vector<std::size_t>& cost, int 
       spin(2e-6 * units);
       virtual_seconds += units;
       rec.done[c].store(1);
-    });
+    }, singlePass);
   }
-  schedule.finish();
+  schedule.finishSteps();
 }
 
 }  // namespace
@@ -160,7 +163,7 @@ TEST(ChunkSchedule, TheRunOfAThreadHeldUpIsTakenOver) {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     if (t == 0) rec.team = team;
     bool first = true;
-    schedule.work(t, team, [&](std::size_t c) {
+    schedule.workSteps(t, team, [&](std::size_t c, long) {
       if (t == 0 && first && team == 2 && !waitFor([&] { return taken_from_0.load() > 0; })) gave_up = true;
       first = false;
       if (c % 2 == 1 && (!rec.done[c - 1].load() || (c + 1 < 40 && !rec.done[c + 1].load()))) ++rec.order_violations;
@@ -168,9 +171,9 @@ TEST(ChunkSchedule, TheRunOfAThreadHeldUpIsTakenOver) {
       ran_by[c] = t;
       rec.done[c].store(1);
       if (t == 1 && c < end0) ++taken_from_0;
-    });
+    }, singlePass);
   }
-  schedule.finish();
+  schedule.finishSteps();
   ASSERT_EQ(rec.team, 2);
   EXPECT_FALSE(gave_up.load()) << "thread 1 took nothing of thread 0's run";
   for (std::size_t c = 0; c < 40; ++c) EXPECT_EQ(rec.runs[c].load(), 1) << c;
@@ -188,13 +191,13 @@ TEST(ChunkSchedule, FewerThreadsThanPlannedStillRunEveryChunk) {
   PassRecord rec(17);
 #pragma omp parallel num_threads(2)
   {
-    schedule.work(omp_get_thread_num(), omp_get_num_threads(), [&](std::size_t c) {
+    schedule.workSteps(omp_get_thread_num(), omp_get_num_threads(), [&](std::size_t c, long) {
       if (c % 2 == 1 && (!rec.done[c - 1].load() || (c + 1 < 17 && !rec.done[c + 1].load()))) ++rec.order_violations;
       ++rec.runs[c];
       rec.done[c].store(1);
-    });
+    }, singlePass);
   }
-  schedule.finish();
+  schedule.finishSteps();
   for (std::size_t c = 0; c < 17; ++c) EXPECT_EQ(rec.runs[c].load(), 1) << c;
   EXPECT_EQ(rec.order_violations.load(), 0);
 }

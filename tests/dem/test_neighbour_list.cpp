@@ -114,16 +114,3 @@ TEST(NeighbourList, ChunksOfASortedPackingAreThinAndKeepWritesApart) {
   expectChunksKeepWritesApart(p, list);
   EXPECT_GE(list.chunkCount(), 10u);  // 40 high, a chunk about 2 layers of 1.3
 }
-
-TEST(NeighbourList, RebuildNeededOnlyAfterHalfTheSkin) {
-  const Domain domain{0.0, 10.0, 0.0, 10.0};
-  Particles p;
-  for (int k = 0; k < 5; ++k) p.add({1.0 + 2 * k, 1.0, 5.0}, 1.0, 1.0);
-  const std::vector<std::uint8_t> active(p.size(), 1);
-  NeighbourList list;
-  list.build(p, active, domain, 0.4);
-  p.x[2] += 0.19;  // below skin/2 = 0.2
-  EXPECT_FALSE(list.needsRebuild(p, active));
-  p.x[2] += 0.02;  // now 0.21
-  EXPECT_TRUE(list.needsRebuild(p, active));
-}

@@ -70,6 +70,31 @@ void expectIdenticalStates(const Simulation& a, const Simulation& b) {
   }
 }
 
+// Every contact of the state, the engine's chunks' lists joined in chunk order.
+ContactList allContacts(const Simulation& sim) {
+  std::vector<ContactList> lists;
+  sim.contactsByChunk(lists);
+  ContactList all;
+  for (const ContactList& l : lists) all.insert(all.end(), l.begin(), l.end());
+  return all;
+}
+
+// Sum of k_n delta^2 / 2 over the touching pairs and the base contacts, by brute force.
+double elasticEnergy(const Simulation& sim) {
+  const Particles& q = sim.particles();
+  const SystemSpec& s = sim.spec();
+  double e = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    for (std::size_t j = i + 1; j < q.size(); ++j) {
+      const double overlap = q.radius[i] + q.radius[j] - norm(s.domain.separation(q.position(i), q.position(j)));
+      if (overlap > 0.0) e += 0.5 * s.contact.stiffness * overlap * overlap;
+    }
+    const double overlap = q.radius[i] - norm(s.base->nearestSolidPoint(q.position(i)) - q.position(i));
+    if (overlap > 0.0) e += 0.5 * s.contact.stiffness * overlap * overlap;
+  }
+  return e;
+}
+
 // An elastic frictionless gas (e = 1, mu = 0) between a floor and free space.
 double maxEnergyDrift(double dt) {
   SystemSpec s;
@@ -89,12 +114,12 @@ double maxEnergyDrift(double dt) {
     p.vz[i] *= 10.0;
   }
   Simulation sim(s, p);
-  const double e0 = sim.kineticEnergy() + sim.elasticEnergy();
+  const double e0 = sim.kineticEnergy() + elasticEnergy(sim);
   double drift = 0.0;
   const long steps = static_cast<long>(0.5 / dt);
   for (long k = 0; k < steps; ++k) {
     sim.step();
-    drift = std::max(drift, std::fabs(sim.kineticEnergy() + sim.elasticEnergy() - e0) / e0);
+    drift = std::max(drift, std::fabs(sim.kineticEnergy() + elasticEnergy(sim) - e0) / e0);
   }
   return drift;
 }
@@ -130,7 +155,7 @@ TEST(ClosedBin, ComesToRestWithTheBaseCarryingTheWeight) {
   double base_force = 0.0, kinetic = 0.0;
   const int samples = 20;
   for (int s = 0; s < samples; ++s) {
-    for (const ContactSample& c : sim.contacts())
+    for (const ContactSample& c : allContacts(sim))
       if (c.point.y == 0.0) base_force += c.force_on_i.y / samples;  // wall contacts sit at y = 0
     kinetic += sim.kineticEnergy() / samples;
     sim.advance(2500);
@@ -330,7 +355,7 @@ TEST(NeighbourList, HoldsEveryContactUntilItExpires) {
       touching += norm(w) < q.radius[i] ? 1 : 0;
     }
     ASSERT_EQ(sim.contactCount(), touching) << "step " << sim.stepCount();
-    ASSERT_EQ(sim.contacts().size(), touching) << "the contact list from the near pairs, step " << sim.stepCount();
+    ASSERT_EQ(allContacts(sim).size(), touching) << "the contact list from the near pairs, step " << sim.stepCount();
     ++checks;
   }
   EXPECT_GT(sim.rebuildCount() - rebuilds, 10) << "the checks span many rebuilds";
@@ -347,7 +372,7 @@ TEST(Contacts, ListFromTheNearPairsEqualsTheOneFromEveryListedPair) {
   const Simulation passed(d.spec, d.particles);  // forces computed at construction: the near pairs
   ASSERT_TRUE(passed.justRebuilt());
   const Simulation unpassed(d.spec, passed.state());  // no force pass yet: every listed pair
-  const ContactList slow = unpassed.contacts(), fast = passed.contacts();
+  const ContactList slow = allContacts(unpassed), fast = allContacts(passed);
   ASSERT_GT(slow.size(), 300u);
   ASSERT_EQ(fast.size(), slow.size());
   std::size_t base_contacts = 0;
@@ -362,41 +387,33 @@ TEST(Contacts, ListFromTheNearPairsEqualsTheOneFromEveryListedPair) {
 }
 
 // The contacts made in parallel chunk by chunk, on the threads' home runs (2) or an
-// even split (3, which no force pass has used), or as the batches of
-// forEachContactBatch, are contacts(), bit for bit and in its order.
-TEST(Contacts, ByChunkAndInBatchesEqualTheListOnAnyThreadCount) {
+// even split (3, which no force pass has used), are those made on one thread, bit for
+// bit and in their order.
+TEST(Contacts, ByChunkEqualOnAnyThreadCount) {
   omp_set_num_threads(2);
   const DensePack d = densePack();
   const Simulation passed(d.spec, d.particles);        // the near pairs, a block at a time
   const Simulation unpassed(d.spec, passed.state());  // every listed pair, one at a time
   for (const Simulation* s : {static_cast<const Simulation*>(&passed), &unpassed}) {
-    const ContactList whole = s->contacts();
+    omp_set_num_threads(1);
+    const ContactList whole = allContacts(*s);
     ASSERT_GT(whole.size(), 300u);
     ASSERT_GE(s->neighbourList().chunkCount(), 4u);
-    ContactList batched;
-    std::size_t calls = 0;
-    s->forEachContactBatch([&](const ContactSample* first, std::size_t count) {
-      batched.insert(batched.end(), first, first + count);
-      ++calls;
-    });
-    EXPECT_GE(calls, s == &passed ? s->neighbourList().chunkCount() : 1u);  // a batch per block
-    for (int threads : {1, 2, 3}) {
+    for (int threads : {2, 3}) {
       omp_set_num_threads(threads);
       std::vector<ContactList> lists;
       s->contactsByChunk(lists);
       ASSERT_EQ(lists.size(), s->neighbourList().chunkCount());
       ContactList joined;
       for (const ContactList& l : lists) joined.insert(joined.end(), l.begin(), l.end());
-      for (const ContactList* got : {&joined, &batched}) {
-        ASSERT_EQ(got->size(), whole.size()) << threads << " threads";
-        for (std::size_t k = 0; k < whole.size(); ++k) {
-          const ContactSample &g = (*got)[k], &w = whole[k];
-          ASSERT_TRUE(g.point.x == w.point.x && g.point.y == w.point.y && g.point.z == w.point.z &&
-                      g.force_on_i.x == w.force_on_i.x && g.force_on_i.y == w.force_on_i.y &&
-                      g.force_on_i.z == w.force_on_i.z && g.branch.x == w.branch.x && g.branch.y == w.branch.y &&
-                      g.branch.z == w.branch.z)
-              << "contact " << k << ", " << threads << " threads";
-        }
+      ASSERT_EQ(joined.size(), whole.size()) << threads << " threads";
+      for (std::size_t k = 0; k < whole.size(); ++k) {
+        const ContactSample &g = joined[k], &w = whole[k];
+        ASSERT_TRUE(g.point.x == w.point.x && g.point.y == w.point.y && g.point.z == w.point.z &&
+                    g.force_on_i.x == w.force_on_i.x && g.force_on_i.y == w.force_on_i.y &&
+                    g.force_on_i.z == w.force_on_i.z && g.branch.x == w.branch.x && g.branch.y == w.branch.y &&
+                    g.branch.z == w.branch.z)
+            << "contact " << k << ", " << threads << " threads";
       }
     }
   }

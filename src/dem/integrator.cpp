@@ -1,0 +1,69 @@
+#include "dem/integrator.hpp"
+
+#include <algorithm>
+
+namespace dem {
+
+void Integrator::pull(const Particles& p) {
+  motion_.resize(p.size());
+  load_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    motion_[i].setLinear(p.velocity(i));
+    motion_[i].setAngular(p.angularVelocity(i));
+    load_[i].setLinear({p.fx[i], p.fy[i], p.fz[i]});
+    load_[i].setAngular({p.tx[i], p.ty[i], p.tz[i]});
+  }
+}
+
+void Integrator::publish(Particles& p) const {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Lanes8 &m = motion_[i], &l = load_[i];
+    p.vx[i] = m.v[0]; p.vy[i] = m.v[1]; p.vz[i] = m.v[2];
+    p.wx[i] = m.v[4]; p.wy[i] = m.v[5]; p.wz[i] = m.v[6];
+    p.fx[i] = l.v[0]; p.fy[i] = l.v[1]; p.fz[i] = l.v[2];
+    p.tx[i] = l.v[4]; p.ty[i] = l.v[5]; p.tz[i] = l.v[6];
+  }
+}
+
+void Integrator::startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active) {
+  mobile_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) mobile_[i] = active[i] && !p.fixed[i] ? 1.0 : 0.0;
+  chunk_speed_sq_.assign(list.chunkCount(), 0.0);
+  chunk_lowest_.assign(list.chunkCount(), 1e300);
+  for (std::size_t c = 0; c < list.chunkCount(); ++c)
+    for (std::size_t i = list.chunkBegin(c); i < list.chunkBegin(c + 1); ++i)
+      if (mobile_[i] != 0.0) chunk_lowest_[c] = std::min(chunk_lowest_[c], p.y[i]);
+}
+
+VerletArrays Integrator::arrays(Particles& p) {
+  return VerletArrays{p.x.data(),        p.y.data(),           p.z.data(),    motion_.data(), load_.data(),
+                      p.inv_mass.data(), p.inv_inertia.data(), mobile_.data()};
+}
+
+void Integrator::kickAndDrift(Particles& p, const NeighbourList& list, std::size_t c) {
+  const DriftResult r = dem::kickAndDrift(arrays(p), constants_, 1, list.chunkBegin(c), list.chunkBegin(c + 1));
+  chunk_speed_sq_[c] = r.max_speed_sq;
+  chunk_lowest_[c] = r.lowest_y;
+}
+
+void Integrator::finish(Particles& p, const NeighbourList& list, std::size_t c, bool drift_ahead) {
+  const std::size_t b = list.chunkBegin(c), e = list.chunkBegin(c + 1);
+  if (!drift_ahead) return halfKicks(arrays(p), constants_, b, e);
+  const DriftResult r = dem::kickAndDrift(arrays(p), constants_, 2, b, e);
+  chunk_speed_sq_[c] = r.max_speed_sq;  // each chunk is finished once per pass
+  chunk_lowest_[c] = r.lowest_y;
+}
+
+void Integrator::clearLoads(std::size_t b, std::size_t e) {
+  std::fill(load_.begin() + static_cast<std::ptrdiff_t>(b), load_.begin() + static_cast<std::ptrdiff_t>(e), Lanes8{});
+}
+
+double Integrator::largestSpeedSq() const {
+  double s = 0.0;
+  for (const double c : chunk_speed_sq_) s = std::max(s, c);
+  return s;
+}
+
+double Integrator::lowestCentre() const { return *std::min_element(chunk_lowest_.begin(), chunk_lowest_.end()); }
+
+}  // namespace dem

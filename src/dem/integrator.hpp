@@ -1,0 +1,59 @@
+// Velocity Verlet over the neighbour list's chunks (dem/verlet.hpp per sphere): each
+// sphere's motion (v, w) and load (f, T) as one line each (dem/lanes8.hpp), its mask
+// (1: active and free), and per chunk what its last drift saw, the largest speed and the
+// lowest mobile centre. The positions stay in the particles' arrays; their velocity,
+// force and torque arrays are the copy for the outside (publish()).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dem/lanes8.hpp"
+#include "dem/neighbour_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/verlet.hpp"
+
+namespace dem {
+
+class Integrator {
+ public:
+  Integrator(double dt, Vec3 gravity) : constants_{dt, gravity} {}
+
+  // The motion and load from the particles' arrays, and back.
+  void pull(const Particles& p);
+  void publish(Particles& p) const;
+  // After a list build: the masks; per chunk no speed yet and its lowest mobile centre.
+  void startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active);
+
+  // Chunk c's first half kick and drift: v += (dt/2) (f/m + g), f = 0, r += dt v.
+  void kickAndDrift(Particles& p, const NeighbourList& list, std::size_t c);
+  // Chunk c once its forces are complete: the second half kick; with drift_ahead, the
+  // next step's first half kick and drift too.
+  void finish(Particles& p, const NeighbourList& list, std::size_t c, bool drift_ahead);
+
+  // Particle i has left: at rest, no load, masked.
+  void park(std::size_t i) {
+    motion_[i] = Lanes8{};
+    load_[i] = Lanes8{};
+    mobile_[i] = 0.0;
+  }
+  // The loads of spheres [b, e) zeroed, as a drift leaves them.
+  void clearLoads(std::size_t b, std::size_t e);
+
+  const Lanes8* motion() const { return motion_.data(); }
+  Lanes8* load() { return load_.data(); }
+  double chunkSpeedSq(std::size_t c) const { return chunk_speed_sq_[c]; }
+  double chunkLowest(std::size_t c) const { return chunk_lowest_[c]; }
+  // Over the chunks, of the last drift (or the build after it).
+  double largestSpeedSq() const;
+  double lowestCentre() const;
+
+ private:
+  VerletArrays arrays(Particles& p);
+  VerletConstants constants_;
+  std::vector<Lanes8> motion_, load_;
+  std::vector<double> mobile_;
+  std::vector<double> chunk_speed_sq_, chunk_lowest_;
+};
+
+}  // namespace dem
