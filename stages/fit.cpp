@@ -96,12 +96,12 @@ int run(int argc, char** argv) {
     manifest.inputs.push_back(io::recordFile(h5));
     if (!rheology_manifest.extra.contains("steady") || !rheology_manifest.extra["steady"].is_boolean())
       throw std::runtime_error(manifest_path + " has no extra.steady label (made by an older transform?)");
-    if (!rheology_manifest.extra["steady"].get<bool>() && !cli.has("--include-unsteady")) {
+    const bool steady = rheology_manifest.extra["steady"].get<bool>();
+    if (!steady && !cli.has("--include-unsteady")) {
       excluded_unsteady.push_back(manifest_path);
       std::cerr << "warning: " << manifest_path << " is not steady: left out of the fits\n";
       continue;
     }
-    const bool steady = rheology_manifest.extra["steady"].get<bool>();
     if (!steady) included_unsteady.push_back(manifest_path);  // --include-unsteady: fitted, and labelled
     cases.push_back(io::readFitCase(h5, family));
     inputs.push_back({{"manifest", manifest_path}, {"rheology", h5}, {"steady", steady},

@@ -1,7 +1,6 @@
 // steadiness-report: fields manifests -> the steadiness table (text and LaTeX), the
 // windows of each case and the time series of its approach from rest (issue 20).
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
 #include "io/run_file.hpp"
+#include "io/stage_inputs.hpp"
 #include "plot/steadiness_table.hpp"
 
 namespace {
@@ -26,18 +26,11 @@ within its cap (the spin-up's manifest, extra.steadiness); how many members coar
 admitted, how many of their own windows judged alone are steady (a diagnostic: a member's
 window is too short to judge itself), their largest kinetic-energy and mean-speed drifts,
 the members' mean drift rate of each series with its standard error (% per 100 time
-units; "!" beyond the limit), and coarse-grain's verdict on the case. --series writes, per case (one gnuplot index each, in the order
-given), t, kinetic energy per particle and mean speed from rest: the spin-up's series,
+units; "!" beyond the limit), and coarse-grain's verdict on the case. --series writes,
+per case (one gnuplot index each, in the order given), t, kinetic energy per particle
+and mean speed from rest: the spin-up's series,
 or the first member's when the members started from rest (PROTOCOL=literal);
 --windows writes each case's spin-up time and sampling window.)";
-
-std::string caseName(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  const std::string suffix = ".manifest.json";
-  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-    name.resize(name.size() - suffix.size());
-  return name;
-}
 
 double largestMagnitude(const std::vector<double>& v) {
   double worst = 0.0;
@@ -55,7 +48,7 @@ Case readCase(const std::string& fields_manifest_path) {
   const io::H5Reader file(io::outputEndingIn(fields, ".h5", fields_manifest_path));
   Case c;
   plot::CaseSteadiness& s = c.steadiness;
-  s.name = caseName(fields_manifest_path);
+  s.name = io::caseName(fields_manifest_path);
   const std::vector<double> admitted = file.readDoubles("flow/steady_runs");
   const std::vector<double> own_window = file.readDoubles("flow/own_window_steady_runs");
   s.members = admitted.size();

@@ -95,11 +95,10 @@ const ProtocolRow kProtocolRows[] = {
     {"jop", "mu_s", "$\\mu(I)$: $\\mu_s$"},          {"jop", "mu_m", "$\\mu_m$"},
     {"jop", "I0", "$I_0$"}};
 
+// The fit stage's goodness.reduced_chi2, as the report's macros give it.
 std::string reducedChiSquared(const nlohmann::json& fits, const std::string& fit) {
-  if (!fits.is_object() || !fits.contains("fits") || !fits["fits"].contains(fit)) return "n/a";
-  const nlohmann::json& f = fits["fits"][fit];
-  if (!f.contains("chi2") || !f.contains("dof") || !f["dof"].is_number() || f["dof"].get<double>() <= 0) return "n/a";
-  return significant(f["chi2"].get<double>() / f["dof"].get<double>(), 3);
+  const nlohmann::json reduced = io::atPath(fits, "fits." + fit + ".goodness.reduced_chi2");
+  return reduced.is_number() ? significant(reduced.get<double>(), 3) : "n/a";
 }
 
 // "value +- se", the bound it is held on, or "n/a".

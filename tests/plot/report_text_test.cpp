@@ -95,9 +95,9 @@ TEST(PhiTable, ACellGivesValueAndSeOrTheBoundItIsHeldOn) {
 
 TEST(ProtocolTable, TheSteadyAndTheLiteralColumnsWithChiSquaredAndTheirSteadiness) {
   const auto steady = nlohmann::json::parse(R"({"inputs": [1, 2, 3, 4], "included_unsteady": [], "fits": {
-    "eta_hat": {"chi2": 20.0, "dof": 10, "params": {"m": {"value": 2.009, "se": 0.014}, "n": {"value": 1.919, "se": 0.0035}}}}})");
+    "eta_hat": {"goodness": {"reduced_chi2": 2.0}, "params": {"m": {"value": 2.009, "se": 0.014}, "n": {"value": 1.919, "se": 0.0035}}}}})");
   const auto literal = nlohmann::json::parse(R"({"inputs": [1, 2], "included_unsteady": ["a", "b"], "fits": {
-    "eta_hat": {"chi2": 30.0, "dof": 10, "params": {"m": {"value": 2.5, "se": 0.1}, "n": {"value": 2.05, "se": 0.01}}}}})");
+    "eta_hat": {"goodness": {"reduced_chi2": 3.0}, "params": {"m": {"value": 2.5, "se": 0.1}, "n": {"value": 2.05, "se": 0.01}}}}})");
   plot::Claim n = claim("eta_hat_n", 1.922, 0.03);
   n.source = "incline.eta_hat.n";
   const plot::TextAndLatex t = plot::protocolTable(steady, literal, {n});
