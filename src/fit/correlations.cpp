@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "fit/incline_velocity_profile.hpp"
-#include "fit/jop_friction.hpp"
+#include "fit/saturating_law.hpp"
 #include "fit/power_law.hpp"
 #include "fit/solid_fraction_law.hpp"
 
@@ -309,13 +309,14 @@ FlowFamily parseFlowFamily(const std::string& name) {
 }
 
 std::vector<std::string> correlationParameterNames(const std::string& correlation) {
-  if (correlation == "jop") return JopFriction{}.parameterNames();
+  if (correlation == "jop") return jopFriction().parameterNames();
   if (correlation == "eta_bar") return PowerLaw{"a", "b"}.parameterNames();
   if (correlation == "u_bar") return PowerLaw{"g", "h"}.parameterNames();
   if (correlation == "eta_hat") return PowerLaw{"m", "n"}.parameterNames();
   if (correlation == "phi") return SolidFractionLaw{}.parameterNames();
+  if (correlation == "normal_stress") return normalStressRatio().parameterNames();
   throw std::invalid_argument("correlation '" + correlation +
-                              "' is not one of: jop, eta_bar, u_bar, eta_hat, phi");
+                              "' is not one of: jop, eta_bar, u_bar, eta_hat, phi, normal_stress");
 }
 
 std::string toString(FlowFamily family) { return family == FlowFamily::kBin ? "bin" : "incline"; }
@@ -372,7 +373,7 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
   set.family = family;
   std::vector<FitOutcome>& fits = set.fits;
   if (settings.jop.enabled) {
-    fits.push_back(fitPointCorrelation(JopFriction{}, settings.jop,
+    fits.push_back(fitPointCorrelation(jopFriction(), settings.jop,
                                        "mu = mu_s + (mu_m - mu_s)/(1 + I0/I)", "mu", cases,
                                        [](const RheologyPoint& p) { return p.friction; }, settings));
   }
@@ -398,6 +399,17 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
     fits.push_back(fitPointCorrelation(SolidFractionLaw{}, phi, "phi = phi_m - r I^s", "phi", cases,
                                        [](const RheologyPoint& p) { return p.solid_fraction; },
                                        settings));
+  }
+  const std::string ratio_formula = " = k_0 + (k_inf - k_0)/(1 + I_k/I)";
+  if (settings.normal_stress_y.enabled) {
+    fits.push_back(fitPointCorrelation(normalStressRatio(), settings.normal_stress_y, "P_y'/P" + ratio_formula,
+                                       "P_y'/P", cases,
+                                       [](const RheologyPoint& p) { return p.normal_stress_y; }, settings));
+  }
+  if (settings.normal_stress_z.enabled) {
+    fits.push_back(fitPointCorrelation(normalStressRatio(), settings.normal_stress_z, "P_z/P" + ratio_formula,
+                                       "P_z/P", cases,
+                                       [](const RheologyPoint& p) { return p.normal_stress_z; }, settings));
   }
   if (family == FlowFamily::kIncline && settings.profile.enabled) {
     // m comes from this family's own eta_hat fit, or the profile is undetermined.

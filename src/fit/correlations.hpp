@@ -6,6 +6,8 @@
 //   u_bar    u_bar^2 = g I^h                                (Eq. PI)
 //   eta_hat  1/eta_hat = m I^n                              (Eq. eta_I_1)
 //   phi_*    phi = phi_m - r I^s, one fit per I range        (Eq. phi, Table 1)
+//   normal_stress_y, _z  P_y'/P, P_z/P = k_0 + (k_inf - k_0)/(1 + I_k/I): the normal
+//            stresses beside mu that the continuum needs (issue 23; not in the paper)
 //   profile  v_x(y) of the appendix, m fixed, n fitted, per angle and jointly (Eq. xvel_fit)
 // and the predictions the paper draws from them: mu = I^(2-n)/m (Eq. mu_I_2),
 // the range of Re_G = 1/eta_hat and the bound on Re = rho v L / eta.
@@ -49,6 +51,8 @@ struct RheologyPoint {
   Measured solid_fraction;   // phi
   Measured speed;            // |v|
   Measured viscosity;        // eta
+  Measured normal_stress_y;  // P_y'/P
+  Measured normal_stress_z;  // P_z/P
 };
 
 // v_x(y) averaged over x at each height; y measured from the top of the base.
@@ -73,6 +77,13 @@ struct ModelFitSettings {
   std::vector<ParameterBound> bounds;  // empty: unbounded
 };
 
+inline ModelFitSettings disabledFit(const std::string& name) {
+  ModelFitSettings s;
+  s.name = name;
+  s.enabled = false;
+  return s;
+}
+
 struct ProfileFitSettings {
   bool enabled = true;
   std::vector<double> angles_deg;  // empty: every case of the family
@@ -93,6 +104,9 @@ struct PhysicalConstants {
 struct CorrelationSettings {
   ModelFitSettings jop, eta_bar, u_bar, eta_hat;
   std::vector<ModelFitSettings> phi;  // one per I range (incline: one; bin: I <= 0.03, I > 0.03)
+  // optional: fitted only when the settings give them
+  ModelFitSettings normal_stress_y = disabledFit("normal_stress_y");
+  ModelFitSettings normal_stress_z = disabledFit("normal_stress_z");
   ProfileFitSettings profile;         // used for the incline family only
   PhysicalConstants constants;
   LeastSquaresOptions solver;
@@ -161,7 +175,7 @@ struct CorrelationSet {
 
 // Parameter names of a correlation's model, in the order of initial_guess and bounds:
 // "jop" (mu_s, mu_m, I0), "eta_bar" (a, b), "u_bar" (g, h), "eta_hat" (m, n), "phi"
-// (phi_m, r, s). Throws std::invalid_argument for any other name.
+// (phi_m, r, s), "normal_stress" (k_0, k_inf, I_k). Throws std::invalid_argument for any other name.
 std::vector<std::string> correlationParameterNames(const std::string& correlation);
 
 // Fits every enabled correlation. A fit that cannot be done is recorded as failed (see

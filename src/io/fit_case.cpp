@@ -41,14 +41,15 @@ fit::CaseData readFitCase(const std::string& h5_path, fit::FlowFamily family) {
   };
   const auto i = quantity("I"), mu = quantity("mu"), eta_bar = quantity("eta_bar"), u_bar2 = quantity("u_bar2"),
              eta_hat = quantity("eta_hat"), phi = quantity("phi"), speed = quantity("speed"), eta = quantity("eta"),
-             v_x = quantity("v_x");
+             v_x = quantity("v_x"), p_y = quantity("P_y_by_P"), p_z = quantity("P_z_by_P");
   auto at = [](const std::pair<std::vector<double>, std::vector<double>>& q, std::size_t k) {
     return fit::Measured{q.first[k], q.second[k]};
   };
   for (std::size_t k = 0; k < ny * nx; ++k) {
     if (roi[k] != 1) continue;
     c.points.push_back(
-        {at(i, k), at(mu, k), at(eta_bar, k), at(u_bar2, k), at(eta_hat, k), at(phi, k), at(speed, k), at(eta, k)});
+        {at(i, k), at(mu, k), at(eta_bar, k), at(u_bar2, k), at(eta_hat, k), at(phi, k), at(speed, k), at(eta, k),
+         at(p_y, k), at(p_z, k)});
   }
   // v_x(y): the x-average over the grid row. The rows' errors come from the same runs,
   // so the standard error of the average is bounded by the mean of the rows' errors

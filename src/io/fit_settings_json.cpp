@@ -85,7 +85,8 @@ fit::CorrelationSettings fitSettingsFromJson(const json& root, fit::FlowFamily f
   const std::string key = fit::toString(family);
   if (!root.contains(key)) throw std::runtime_error("settings lack the block '" + key + "'");
   const json& f = root.at(key);
-  settings::requireKnownKeys(f, key, {"jop", "eta_bar", "u_bar", "eta_hat", "phi", "profile"});
+  settings::requireKnownKeys(f, key,
+                             {"jop", "eta_bar", "u_bar", "eta_hat", "phi", "profile", "normal_stress_y", "normal_stress_z"});
   for (const char* name : {"jop", "eta_bar", "u_bar", "eta_hat", "phi"}) {
     if (!f.contains(name)) throw std::runtime_error("settings " + key + " lack '" + name + "'");
   }
@@ -99,6 +100,12 @@ fit::CorrelationSettings fitSettingsFromJson(const json& root, fit::FlowFamily f
     const std::string where = key + ".phi[" + std::to_string(k) + "]";
     if (!p.contains("name")) throw std::runtime_error("settings " + where + " lacks 'name'");
     s.phi.push_back(parseModelFit(p, "phi", p.at("name").get<std::string>(), where));
+  }
+  // optional: absent, the normal-stress ratio is not fitted (and the continuum not solved)
+  for (const char* name : {"normal_stress_y", "normal_stress_z"}) {
+    if (!f.contains(name)) continue;
+    fit::ModelFitSettings& target = std::string(name) == "normal_stress_y" ? s.normal_stress_y : s.normal_stress_z;
+    target = parseModelFit(f.at(name), "normal_stress", name, key + "." + name);
   }
   s.profile.enabled = false;
   if (f.contains("profile")) s.profile = parseProfile(f.at("profile"), key + ".profile");

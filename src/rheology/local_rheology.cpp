@@ -91,6 +91,7 @@ LocalRheology computeLocalRheology(const LocalFields& fields, const MaterialCons
     r.pressure_by_shear_rate[i] = p_i / (rho * r.shear_rate * r.shear_rate * d * d);
     r.fluctuation_by_shear_rate[i] = r.fluctuation_components[i] / (r.shear_rate * d);
     r.pressure_by_fluctuation[i] = p_i / (rho * fluct_diagonal[i]);
+    r.pressure_ratios[i] = p_i / r.pressure;
   }
   return r;
 }
@@ -135,6 +136,9 @@ double quantityValue(const LocalRheology& r, std::size_t index) {
     case 35: return r.lab_shear_stress_xy;
     case 36: return r.lab_shear_stress_yx;
     case 37: return r.shear_reynolds_number;
+    case 38: return r.pressure_ratios[0];
+    case 39: return r.pressure_ratios[1];
+    case 40: return r.pressure_ratios[2];
     default:
       throw std::invalid_argument("quantity index " + std::to_string(index) + " out of range [0, " +
                                   std::to_string(kQuantityNames.size()) + ")");

@@ -9,6 +9,7 @@
 //   u^2 = tr<CC>,  u_bar2 = u^2/(P/rho),  eta_bar = eta/(rho u d)
 //   eta_hat = eta/(rho gdot d^2),  Re_G = 1/eta_hat
 //   N1 = (sigma_x'x' - sigma_y'y')/P,  N2 = (sigma_y'y' - sigma_zz)/P
+//   P_i/P: the normal-stress ratios the continuum needs beside mu (issue 23)
 //   u_x' = sqrt(k1.<CC>.k1), u_y' = sqrt(k2.<CC>.k2), u_z = sqrt(<CC>_zz)
 //   Pbar_i = P_i/(rho gdot^2 d^2), ubar_i = u_i/(gdot d), Phat_i = P_i/(rho u_i^2)
 //   alpha: angle between the principal directions of tau and D (in-plane), deg
@@ -68,6 +69,7 @@ struct LocalRheology {
   std::array<double, 3> fluctuation_components{};        // u_x', u_y', u_z
   std::array<double, 3> fluctuation_by_shear_rate{};     // ubar_i
   std::array<double, 3> pressure_by_fluctuation{};       // Phat_i
+  std::array<double, 3> pressure_ratios{};               // P_x'/P, P_y'/P, P_z/P
   double alignment_angle = 0.0;          // alpha, degrees in [0, 90]
   double lab_shear_stress_xy = 0.0;      // tau_xy
   double lab_shear_stress_yx = 0.0;      // tau_yx
@@ -86,11 +88,12 @@ double principalAxisAngleDegrees(const Eigen::Matrix2d& deviatoric_stress,
 
 // The derived quantities by their rheology.h5 names, each tied to its member.
 double quantityValue(const LocalRheology& r, std::size_t index);
-inline constexpr std::array<std::string_view, 38> kQuantityNames = {
+inline constexpr std::array<std::string_view, 41> kQuantityNames = {
     "speed",   "v_x",     "v_y",     "phi",     "gdot",    "div_v",  "eps",     "psi",
     "P",       "P_x",     "P_y",     "P_z",     "tau_xy_prime",      "eta",     "mu",
     "I",       "u",       "u_bar2",  "eta_bar", "eta_hat", "N1",     "N2",      "Pbar_x",
     "Pbar_y",  "Pbar_z",  "u_x",     "u_y",     "u_z",     "ubar_x", "ubar_y",  "ubar_z",
-    "Phat_x",  "Phat_y",  "Phat_z",  "alpha",   "tau_xy",  "tau_yx", "Re_G"};
+    "Phat_x",  "Phat_y",  "Phat_z",  "alpha",   "tau_xy",  "tau_yx", "Re_G",
+    "P_x_by_P", "P_y_by_P", "P_z_by_P"};
 
 }  // namespace rheology

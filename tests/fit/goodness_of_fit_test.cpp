@@ -7,7 +7,7 @@
 #include <random>
 
 #include "fit/goodness_of_fit.hpp"
-#include "fit/jop_friction.hpp"
+#include "fit/saturating_law.hpp"
 #include "fit/power_law.hpp"
 #include "synthetic_data.hpp"
 
@@ -65,7 +65,7 @@ TEST(GoodnessOfFit, TheRightModelWithRightErrorsIsGoodAndItsErrorsCoverTheTruth)
 TEST(GoodnessOfFit, AModelOfTheWrongShapeIsFlaggedPoor) {
   // mu(I) of Jop's saturating law, fitted with a power law: the residuals run in long
   // stretches of one sign along I and chi2/dof is far above its limit
-  const fit::JopFriction jop;
+  const fit::SaturatingLaw jop = fit::jopFriction();
   const std::vector<double> truth = {0.36, 0.62, 0.08};
   const std::vector<double> xs = fit_test::linspace(0.005, 0.4, 80);
   std::mt19937_64 rng(12);

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "fit/jop_friction.hpp"
+#include "fit/saturating_law.hpp"
 #include "fit/power_law.hpp"
 
 namespace {
@@ -25,7 +25,7 @@ TEST(LeastSquares, TooFewPointsGivesClearError) {
   const std::vector<fit::DataPoint> points = {{0.03, 0.35, 0.01, 0}, {0.05, 0.4, 0.01, 0},
                                               {0.08, 0.45, 0.01, 0}};
   try {
-    fit::fitWeightedLeastSquares(fit::JopFriction{}, points, spec);
+    fit::fitWeightedLeastSquares(fit::jopFriction(), points, spec);
     FAIL() << "3 points for 3 parameters must throw";
   } catch (const fit::InsufficientDataError& e) {
     const std::string what = e.what();

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "fit/incline_velocity_profile.hpp"
-#include "fit/jop_friction.hpp"
+#include "fit/saturating_law.hpp"
 #include "fit/least_squares.hpp"
 #include "fit/power_law.hpp"
 #include "fit/solid_fraction_law.hpp"
@@ -64,8 +64,17 @@ void checkRecovery(const Model& model, const RecoveryCase& c) {
 
 TEST(ModelRecovery, JopFriction) {
   // I spans 0.01..0.5 around I0 = 0.1 so that mu_s, mu_m and I0 are all determined.
-  checkRecovery(fit::JopFriction{}, {{0.35, 0.65, 0.1}, {0.3, 0.7, 0.2},
+  checkRecovery(fit::jopFriction(), {{0.35, 0.65, 0.1}, {0.3, 0.7, 0.2},
                                      fit_test::linspace(0.01, 0.5, 40), {}, 0.005, 11});
+}
+
+TEST(ModelRecovery, NormalStressRatioFallingAndRising) {
+  // P_z/P falls and P_y'/P rises with I in the DEM (issue 23); the same form fits both,
+  // here over I = 0.003..1 (k_inf is set only well above I_k = 0.03) with 0.3 % noise.
+  checkRecovery(fit::normalStressRatio(), {{0.95, 0.90, 0.03}, {1.0, 0.85, 0.1},
+                                           fit_test::logspace(0.003, 1.0, 40), {}, 0.003, 21});
+  checkRecovery(fit::normalStressRatio(), {{1.02, 1.05, 0.03}, {1.0, 1.1, 0.1},
+                                           fit_test::logspace(0.003, 1.0, 40), {}, 0.003, 22});
 }
 
 TEST(ModelRecovery, PowerLawInverseEtaHat) {

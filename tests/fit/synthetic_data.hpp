@@ -31,4 +31,11 @@ inline std::vector<double> linspace(double lo, double hi, int n) {
   return xs;
 }
 
+// n points spaced evenly in log x, lo..hi (lo > 0).
+inline std::vector<double> logspace(double lo, double hi, int n) {
+  std::vector<double> xs;
+  for (int k = 0; k < n; ++k) xs.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (n - 1)));
+  return xs;
+}
+
 }  // namespace fit_test

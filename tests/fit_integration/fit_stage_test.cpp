@@ -26,6 +26,7 @@ struct Truth {
   double g = 1.2, h = 0.5;                     // u_bar^2 = g I^h
   double m = 2.0, n = 1.9;                     // 1/eta_hat = m I^n
   double phi_m = 0.64, r = 0.077, s = 0.163;   // phi = phi_m - r I^s
+  double ky_0 = 1.01, ky_inf = 1.05, ky_i = 0.03;  // P_y'/P = k_0 + (k_inf - k_0)/(1 + I_k/I)
 };
 
 constexpr std::size_t kNy = 10, kNx = 8;
@@ -41,8 +42,9 @@ std::string writeCase(const fs::path& dir, const std::string& system, double con
   std::normal_distribution<double> unit(0.0, 1.0);
   const double noise = 0.002;
   std::map<std::string, std::vector<double>> mean, se;
-  auto put = [&](const std::string& q, double exact) {
-    mean[q].push_back(exact * (1.0 + noise * unit(rng)));
+  std::mt19937_64 ratio_rng(seed + 1000);  // the stress ratios' own stream: the others' draws stay as they were
+  auto put = [&](const std::string& q, double exact, std::mt19937_64* source = nullptr) {
+    mean[q].push_back(exact * (1.0 + noise * unit(source ? *source : rng)));
     se[q].push_back(noise * std::fabs(exact));
   };
   std::vector<std::int64_t> roi;
@@ -56,6 +58,8 @@ std::string writeCase(const fs::path& dir, const std::string& system, double con
       put("u_bar2", t.g * std::pow(inertial, t.h));
       put("eta_hat", 1.0 / (t.m * std::pow(inertial, t.n)));
       put("phi", t.phi_m - t.r * std::pow(inertial, t.s));
+      put("P_y_by_P", t.ky_0 + (t.ky_inf - t.ky_0) / (1.0 + t.ky_i / inertial), &ratio_rng);
+      put("P_z_by_P", 0.95, &ratio_rng);
       put("speed", 0.5);
       put("eta", 2.0);
       const double depth = 36.0 - (0.5 + j);  // H - y, free surface 36, base 0
@@ -156,6 +160,14 @@ TEST_F(FitStage, RecoversJopParametersFromTwoCases) {
   for (int k = 0; k < 3; ++k) {
     const json& p = jop.at("params").at(names[k]);
     EXPECT_NEAR(p.at("value").get<double>(), truth[k], 3.0 * p.at("se").get<double>()) << names[k];
+  }
+  // the normal-stress ratio the continuum needs, by the same form
+  const json& ratio = fits.at("fits").at("normal_stress_y");
+  const double ratio_truth[] = {t.ky_0, t.ky_inf, t.ky_i};
+  const char* ratio_names[] = {"k_0", "k_inf", "I_k"};
+  for (int k = 0; k < 3; ++k) {
+    const json& p = ratio.at("params").at(ratio_names[k]);
+    EXPECT_NEAR(p.at("value").get<double>(), ratio_truth[k], 3.0 * p.at("se").get<double>()) << ratio_names[k];
   }
   // ROI: 2 cases x 8 rows x 8 columns = 128 points; I > 0.02 drops those with
   // I = 0.005 + 0.145 k/79 <= 0.02, i.e. k <= 8, of which k = 8 lies in the ROI (row 1).
@@ -270,7 +282,7 @@ TEST_F(FitStage, AFilterLeavingNoPointsFailsThatFitAndTheStageGoesOn) {
             1);
   EXPECT_TRUE(fs::exists(out));
   const std::string strict_err = io::readText(log.string());
-  EXPECT_NE(strict_err.find("error: 1 of 6 fits failed (--strict)"), std::string::npos) << strict_err;
+  EXPECT_NE(strict_err.find("error: 1 of 8 fits failed (--strict)"), std::string::npos) << strict_err;
 }
 
 TEST_F(FitStage, StrictPassesWhenEveryFitSucceeds) {

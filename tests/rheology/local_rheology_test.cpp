@@ -78,6 +78,9 @@ TEST(LocalRheology, NewtonianFluidInRotatedFrameRecoversEtaPressuresAndMu) {
       EXPECT_NEAR(r.viscosity_by_shear_rate, r.friction / (inertial * inertial), 1e-10);  // mu/I^2
       EXPECT_NEAR(r.shear_reynolds_number, 2.0 * gdot * 1.1 * 1.1 / c.eta, 1e-10);
       EXPECT_NEAR(r.first_normal_stress_difference, (c.pressures(0) - c.pressures(1)) / p, 1e-10);
+      EXPECT_NEAR(r.pressure_ratios[1], c.pressures(1) / p, 1e-10);  // P_y'/P = 38/37
+      EXPECT_NEAR(r.pressure_ratios[2], c.pressures(2) / p, 1e-10);
+      EXPECT_NEAR(r.pressure_ratios[0] + r.pressure_ratios[1] + r.pressure_ratios[2], 3.0, 1e-10);
       EXPECT_NEAR(r.second_normal_stress_difference, (c.pressures(1) - c.pressures(2)) / p, 1e-10);
       EXPECT_NEAR(r.pressure_by_shear_rate[1], c.pressures(1) / (2.0 * gdot * gdot * 1.21), 1e-10);
       // In the k-frame D's major axis is at 45 deg; tau = diag(P - P_x', P - P_y') + 2 eta D has
@@ -170,6 +173,7 @@ TEST(QuantityTable, NamesAreUniqueAndMapToTheirMembers) {
   r.pressure_components = {1.0, 2.0, 3.0};
   r.pressure_by_fluctuation = {4.0, 5.0, 6.0};
   r.shear_reynolds_number = 0.05;
+  r.pressure_ratios = {7.0, 8.0, 9.0};
   r.flow_type = -0.25;
   auto value = [&](std::string_view name) {
     for (std::size_t q = 0; q < rheology::kQuantityNames.size(); ++q) {
@@ -183,6 +187,8 @@ TEST(QuantityTable, NamesAreUniqueAndMapToTheirMembers) {
   EXPECT_EQ(value("Phat_z"), 6.0);
   EXPECT_EQ(value("Re_G"), 0.05);
   EXPECT_EQ(value("psi"), -0.25);
+  EXPECT_EQ(value("P_y_by_P"), 8.0);
+  EXPECT_EQ(value("P_z_by_P"), 9.0);
   EXPECT_THROW(rheology::quantityValue(r, rheology::kQuantityNames.size()), std::invalid_argument);
 }
 

@@ -1,0 +1,26 @@
+// A quantity that rises (or falls) from y_0 at I -> 0 to y_inf at I -> inf:
+//   y(I) = y_0 + (y_inf - y_0) / (1 + I_0 / I),   p = (y_0, y_inf, I_0), x = I.
+// Jop et al.'s mu(I) (paper Eq. jop, DESIGN Sec. 6) is this form with the names
+// (mu_s, mu_m, I0); the normal-stress ratios P_y'/P and P_z/P the continuum needs
+// (issue 23) take it with (k_0, k_inf, I_k).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace fit {
+
+struct SaturatingLaw {
+  static constexpr int kNumParameters = 3;
+  std::vector<std::string> names = {"mu_s", "mu_m", "I0"};
+  std::vector<std::string> parameterNames() const { return names; }
+  template <class T>
+  T operator()(const T* p, double inertial_number, int /*group*/) const {
+    const T y_0 = p[0], y_inf = p[1], i0 = p[2];
+    return y_0 + (y_inf - y_0) / (T(1.0) + i0 / T(inertial_number));
+  }
+};
+
+inline SaturatingLaw jopFriction() { return {}; }
+inline SaturatingLaw normalStressRatio() { return {{"k_0", "k_inf", "I_k"}}; }
+
+}  // namespace fit
