@@ -2,6 +2,7 @@
 // gnuplot-ready text files. Solves the power-law continuum (src/continuum) for the inclined
 // flow at every angle of the settings and for the bin at every outlet, plus the discharge's
 // sensitivity to the grid, the regularisation and the base.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -112,7 +113,7 @@ int run(int argc, char** argv) {
     summary["incline"] = {{"solved", false}, {"why", laws.incline.why}};
   }
   const double settings_height = is.layer_height;
-  std::vector<double> heights;
+  std::vector<double> heights, surface_se;  // surface_se: the law's own error (delta method on the fits)
   json height_sources = json::array();
   for (double a : angles) {  // each angle's layer at the DEM's measured height
     if (!laws.incline.law) break;
@@ -122,12 +123,16 @@ int run(int argc, char** argv) {
     heights.push_back(is.layer_height);
     height_sources.push_back(source);
     profiles.push_back(continuum::solveInclinedFlow(*laws.incline.law, is));
+    surface_se.push_back(continuum::propagatedStandardError(
+        *laws.incline.law, laws.incline.covariance,
+        [&](const continuum::ContinuumLaw& l) { return continuum::solveInclinedFlow(l, is).surface_velocity; }));
   }
   if (laws.incline.law) {
-    std::vector<double> vx, inertial, phi, surface, rate;
+    std::vector<double> vx, inertial, ratio, phi, surface, rate;
     for (const auto& p : profiles) {
       vx.insert(vx.end(), p.velocity.begin(), p.velocity.end());
       inertial.push_back(p.inertial_number);
+      ratio.push_back(p.normal_stress_ratio);
       phi.push_back(p.solid_fraction);
       surface.push_back(p.surface_velocity);
       rate.push_back(p.mass_flow_rate_per_width);
@@ -139,14 +144,17 @@ int run(int argc, char** argv) {
     h5.writeDoubles("incline/layer_height", heights, {angles.size()});
     h5.writeDoubles("incline/v_x", vx, {angles.size(), profiles.front().height.size()});
     h5.writeDoubles("incline/inertial_number", inertial, {angles.size()});
+    h5.writeDoubles("incline/normal_stress_ratio", ratio, {angles.size()});
     h5.writeDoubles("incline/solid_fraction", phi, {angles.size()});
     h5.writeDoubles("incline/surface_velocity", surface, {angles.size()});
+    h5.writeDoubles("incline/surface_velocity_law_se", surface_se, {angles.size()});
     h5.writeDoubles("incline/mass_flow_rate_per_width", rate, {angles.size()});
     const std::string file = stem + "_incline_profiles.dat";
     io::writeTextAtomically(file, io::inclineProfilesText(angles, profiles, is.samples));
     written.push_back(file);
     summary["incline"] = {{"angles_deg", angles}, {"layer_height", heights}, {"layer_height_source", height_sources},
-                          {"inertial_number", inertial}, {"surface_velocity", surface}};
+                          {"inertial_number", inertial}, {"normal_stress_ratio_P_y_by_P", ratio},
+                          {"surface_velocity", surface}, {"surface_velocity_law_se", surface_se}};
   }
 
   // Bin flow per outlet (not solved without the bin's own law: the files say why).
@@ -171,11 +179,20 @@ int run(int argc, char** argv) {
     rate_text << "# D_o mass_flow_rate_per_thickness mass_flow_rate(x L) volume_rate iterations converged\n";
     json bins = json::array();
     std::vector<continuum::BinFlowResult> solved;  // kept: the checks reuse the check outlet's solve
+    const json& checks = settings.at("checks");
+    const double check_outlet = io::settings::requiredNumber(checks, "outlet", "checks");
+    std::string check_source;
+    const json check_bin = io::binAtMeasuredFill(laws.bin, b, check_outlet, &check_source);
+    const std::vector<continuum::SensitivityVariant> variants = io::sensitivityVariants(checks, check_bin);
+    const bool check_outlet_solved = std::find(outlets.begin(), outlets.end(), check_outlet) != outlets.end();
+    io::SolveProgress progress(static_cast<int>(outlets.size() * (laws.bin_jop.law ? 2 : 1) + variants.size() -
+                                                (check_outlet_solved ? 1 : 0)));
     for (double outlet : outlets) {
       std::string fill_source;
       const json b_case = io::binAtMeasuredFill(laws.bin, b, outlet, &fill_source);
       solved.push_back(continuum::solveBinFlow(*laws.bin.law, io::binSettings(b_case, outlet)));
       const continuum::BinFlowResult& r = solved.back();
+      progress.done("bin D_o = " + outletName(outlet).substr(1) + ", power law", r);
       io::writeBinSolution(h5, "bin/" + outletName(outlet) + "/", r);
       for (const auto& [suffix, text] : io::binSolutionTexts(r, outlet)) {
         const std::string file = stem + "_bin_" + outletName(outlet) + suffix;
@@ -212,17 +229,16 @@ int run(int argc, char** argv) {
     summary["bin"] = bins;
 
     // The alternative law (the fitted Jop mu(I), same phi(I)) on every outlet and angle.
-    summary["jop"] = io::solveAlternative(laws.bin_jop, laws.incline_jop, b, inc, outlets, angles, &h5);
+    summary["jop"] = io::solveAlternative(laws.bin_jop, laws.incline_jop, b, inc, outlets, angles, &h5, &progress);
 
     // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
-    const json& checks = settings.at("checks");
-    const double check_outlet = io::settings::requiredNumber(checks, "outlet", "checks");
-    std::string check_source;
-    const json check_bin = io::binAtMeasuredFill(laws.bin, b, check_outlet, &check_source);
     const continuum::BinFlowResult* check_solved = nullptr;
     for (std::size_t k = 0; k < outlets.size(); ++k) check_solved = outlets[k] == check_outlet ? &solved[k] : check_solved;
-    const std::vector<continuum::SensitivityRow> rows =
-        continuum::runSensitivity(*laws.bin.law, io::sensitivityVariants(checks, check_bin), check_solved);
+    const std::vector<continuum::SensitivityRow> rows = continuum::runSensitivity(
+        *laws.bin.law, variants, check_solved,
+        [&](const continuum::SensitivityVariant& v, const continuum::BinFlowResult& r) {
+          progress.done("sensitivity " + v.parameter + " " + v.value, r);
+        });
     io::writeSensitivity(h5, rows);
     for (const auto& [suffix, text] : io::sensitivityTexts(rows, check_outlet)) {
       io::writeTextAtomically(stem + suffix, text);

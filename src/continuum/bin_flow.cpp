@@ -73,6 +73,13 @@ double baseNodeViscosity(const StokesProblem& p, int i) {
   const MacGrid& g = p.domain.grid;
   return 2.0 / (1.0 / p.viscosity[g.cell(g.west(i), 0)] + 1.0 / p.viscosity[g.cell(i, 0)]);
 }
+// The law's P = tr(sigma)/3 from the solver's in-plane mean normal stress p (D is
+// traceless in the plane): 3P = 2p + P_z with P_z = k_z(I) P, so P = 2p/(3 - k_z) (issue 23),
+// k_z taken at the last iterate's I.
+double lawPressure(const ContinuumLaw& law, double in_plane_pressure, double inertial_number) {
+  return 2.0 * in_plane_pressure / (3.0 - stressRatio(law.normal_stress_z, inertial_number));
+}
+
 double baseNodePressure(const MacGrid& g, const std::vector<double>& pressure, int i) {
   return 0.5 * (pressure[g.cell(g.west(i), 0)] + pressure[g.cell(i, 0)]);
 }
@@ -138,7 +145,7 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
     sol = solveStokes(problem);
     shear = cellShearRate(problem.domain, sol.u, sol.v);
     for (std::size_t k = 0; k < g.cellCount(); ++k) {
-      const double p_eff = std::max(sol.pressure[k], s.pressure_floor);
+      const double p_eff = lawPressure(law, std::max(sol.pressure[k], s.pressure_floor), inertial[k]);
       const double shear_reg = std::hypot(shear[k], s.regularisation_shear_rate);
       const double eta_new = viscosityOf(law, shear_reg, p_eff);
       problem.viscosity[k] = std::exp((1.0 - s.relaxation) * std::log(problem.viscosity[k]) +
@@ -167,7 +174,8 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
 
   r.u = sol.u;
   r.v = sol.v;
-  r.pressure = sol.pressure;
+  r.pressure.resize(g.cellCount());
+  for (std::size_t k = 0; k < g.cellCount(); ++k) r.pressure[k] = lawPressure(law, sol.pressure[k], inertial[k]);
   r.viscosity = problem.viscosity;
   r.shear_rate = shear;
   r.inertial_number = inertial;

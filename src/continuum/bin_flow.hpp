@@ -2,7 +2,9 @@
 // constitutive law of its conclusions, power_law_fluid.hpp; DESIGN Sec. 2 geometry):
 //   div v = 0,   rho phi v . grad v = -div sigma + rho phi g,   sigma = P I - 2 eta D,
 //   eta = rho d^2 gdot_reg / (m I^n),  I = gdot_reg d / sqrt(P_eff/rho),
-//   gdot_reg = sqrt(gdot^2 + gdot_0^2),  P_eff = max(P, P_floor),  phi = phi(I(gdot, P_eff)).
+//   gdot_reg = sqrt(gdot^2 + gdot_0^2),  P_eff = max(P, P_floor),  phi = phi(I(gdot, P_eff)),
+// where P in the law is tr(sigma)/3 = 2 p / (3 - P_z/P(I)) of the solver's in-plane p (the
+// fitted normal-stress ratio; issue 23); the result's pressure is that P.
 // Domain x in one period of width W (periodic), y in [0, H], H the DEM's mean free-surface
 // height. Base y = 0: the slot |x| < D_o/2 is open (sigma . n = 0), the rest a wall, no-slip
 // free-slip or Coulomb (the wall's slip lagged in the Picard loop). Top y = H: the re-inserted flux enters as v_y = -Q/W with tau_xy = 0, and Q is
@@ -50,7 +52,7 @@ struct BinFlowResult {
   std::vector<double> u;               // MAC faces [ny * nx]
   std::vector<double> v;               // MAC faces [(ny + 1) * nx]
   std::vector<double> velocity;        // cell centres [ny, nx, 2] (v_x, v_y)
-  std::vector<double> pressure;        // P at cell centres [ny, nx]
+  std::vector<double> pressure;        // the law's P = tr(sigma)/3 at cell centres [ny, nx]
   std::vector<double> viscosity;       // eta [ny, nx]
   std::vector<double> shear_rate;      // gdot (unregularised) [ny, nx]
   std::vector<double> inertial_number; // I [ny, nx]

@@ -39,6 +39,30 @@ void require(bool ok, const std::string& field, double value, const std::string&
   throw std::invalid_argument(message.str());
 }
 
+// The I of the steady layer: the lowest sign change of mu(I) - tan(theta) k_y(I) on a
+// log grid over [1e-10, 10], refined by bisection in log I.
+double steadyInertialNumber(const ContinuumLaw& law, double tan_theta, double angle_deg) {
+  auto excess = [&](double log_i) {
+    const double i = std::exp(log_i);
+    return frictionOf(law, i) - tan_theta * stressRatio(law.normal_stress_y, i);
+  };
+  const double lo = std::log(1e-10), hi = std::log(10.0);
+  constexpr int kScan = 400;
+  for (int k = 0; k < kScan; ++k) {
+    double a = lo + (hi - lo) * k / kScan, b = lo + (hi - lo) * (k + 1) / kScan;
+    if (!(excess(a) <= 0.0 && excess(b) > 0.0)) continue;
+    for (int it = 0; it < 200 && b - a > 1e-14; ++it) {
+      const double mid = 0.5 * (a + b);
+      (excess(mid) <= 0.0 ? a : b) = mid;
+    }
+    return std::exp(0.5 * (a + b));
+  }
+  std::ostringstream message;
+  message << "inclined flow: angle_deg = " << angle_deg
+          << " gives no steady layer: mu(I) = tan(theta) P_y'/P(I) has no root for I in [1e-10, 10]";
+  throw std::invalid_argument(message.str());
+}
+
 }  // namespace
 
 InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlowSettings& settings) {
@@ -56,9 +80,10 @@ InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlo
   InclinedFlowProfile out;
   out.angle_deg = settings.angle_deg;
   out.layer_height = height;
-  out.friction = std::tan(theta);
-  out.inertial_number = inertialNumberAtFriction(law, out.friction);
+  out.inertial_number = steadyInertialNumber(law, std::tan(theta), settings.angle_deg);
   const double inertial = out.inertial_number;
+  out.normal_stress_ratio = stressRatio(law.normal_stress_y, inertial);
+  out.friction = std::tan(theta) * out.normal_stress_ratio;
   // phi(z) at depth z = H - y; it depends on y only through I, which the balance fixes.
   auto phi_at_depth = [&](double /*depth*/) { return solidFraction(law.solid_fraction, inertial); };
   out.solid_fraction = phi_at_depth(0.0);
@@ -67,8 +92,9 @@ InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlo
   auto overburden = [&](double depth) {  // int_0^z phi dz' : the weight above depth z per rho g
     return integrate(phi_at_depth, 0.0, depth, cells);
   };
+  const double k_y = out.normal_stress_ratio;
   auto shear_rate_at_depth = [&](double depth) {
-    const double pressure = c.density * c.gravity * std::cos(theta) * overburden(depth);
+    const double pressure = c.density * c.gravity * std::cos(theta) * overburden(depth) / k_y;
     return inertial * std::sqrt(pressure / c.density) / c.diameter;
   };
   // v_x(y) = int_{H-y}^{H} gdot(z) dz; with z = s^2 the sqrt(z) behaviour of gdot
@@ -83,12 +109,12 @@ InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlo
   for (int k = 0; k < n; ++k) {
     const double y = height * k / (n - 1);
     const double depth = height - y;
-    const double pressure = c.density * c.gravity * std::cos(theta) * overburden(depth);
+    const double normal_stress = c.density * c.gravity * std::cos(theta) * overburden(depth);  // sigma_yy
     out.height.push_back(y);
     out.velocity.push_back(velocity_at(y));
     out.shear_rate.push_back(shear_rate_at_depth(depth));
-    out.pressure.push_back(pressure);
-    out.shear_stress.push_back(out.friction * pressure);
+    out.pressure.push_back(normal_stress / k_y);
+    out.shear_stress.push_back(std::tan(theta) * normal_stress);
   }
   out.surface_velocity = out.velocity.back();
   // Mass flux per unit width: int_0^H rho phi v dy, by the trapezoidal rule on the samples.

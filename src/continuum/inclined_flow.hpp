@@ -1,12 +1,14 @@
 // Steady, fully developed flow of the power-law fluid down a rough incline
 // (paper Appendix; DESIGN Sec. 6 "profile", typo 4). x down-slope, y normal to the base,
 // free surface at y = H. The momentum balance gives, for any phi(y),
-//   tau_xy(y) = rho g sin(theta) int_y^H phi dy',   P(y) = rho g cos(theta) int_y^H phi dy',
-// so mu = tau/P = tan(theta) everywhere and, from mu = I^(2-n)/m,
-//   I = (m tan theta)^(1/(2-n)),  phi = phi(I)  (both constant across the layer),
+//   tau_xy(y) = rho g sin(theta) int_y^H phi dy',   sigma_yy(y) = rho g cos(theta) int_y^H phi dy'.
+// The law's pressure is P = tr(sigma)/3 = sigma_yy / k_y(I), k_y = P_y'/P the fitted
+// normal-stress ratio (the shear plane's normal is k2 = e_y), so (issue 23)
+//   mu = tau/P = tan(theta) k_y(I),   mu(I) = I^(2-n)/m  (or Jop's),
+// fix one I and phi = phi(I), both constant across the layer, and
 //   gdot(y) = I sqrt(P(y)/rho)/d,  v_x(y) = int_0^y gdot dy'.
 // The integrals are done numerically (phi is evaluated from its law, never assumed);
-// with phi constant they reduce to the appendix's closed form
+// with phi constant and k_y = 1 (the appendix's P = sigma_yy) they reduce to its closed form
 //   v_x = 2/(3d) (m tan theta)^(1/(2-n)) (g phi cos theta)^(1/2) (H^(3/2) - (H-y)^(3/2)).
 #pragma once
 #include <vector>
@@ -25,20 +27,23 @@ struct InclinedFlowSettings {
 struct InclinedFlowProfile {
   double angle_deg = 0.0;
   double layer_height = 0.0;
-  double friction = 0.0;         // mu = tan(theta)
-  double inertial_number = 0.0;  // I = (m tan theta)^(1/(2-n))
+  double friction = 0.0;         // mu = tan(theta) k_y(I)
+  double normal_stress_ratio = 0.0;  // k_y(I) = P_y'/P
+  double inertial_number = 0.0;  // I where mu(I) = tan(theta) k_y(I)
   double solid_fraction = 0.0;   // phi(I)
   std::vector<double> height;        // y_k
   std::vector<double> velocity;      // v_x(y_k)
   std::vector<double> shear_rate;    // gdot(y_k)
-  std::vector<double> pressure;      // P(y_k)
+  std::vector<double> pressure;      // P(y_k) = sigma_yy / k_y
   std::vector<double> shear_stress;  // |tau_xy|(y_k)
   double surface_velocity = 0.0;     // v_x(H)
   double mass_flow_rate_per_width = 0.0;  // int_0^H rho phi v_x dy (per unit width in z)
 };
 
 // Throws std::invalid_argument naming the field if 0 < theta < 90 deg, H > 0,
-// samples >= 2 or quadrature_cells >= 1 is violated, or the law is invalid.
+// samples >= 2 or quadrature_cells >= 1 is violated, or the law is invalid; and when
+// the law has no steady layer at theta (no I in [1e-10, 10] with mu(I) = tan(theta) k_y(I)).
+// Where mu(I) - tan(theta) k_y(I) changes sign more than once, the lowest such I is taken.
 InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlowSettings& settings);
 
 // The appendix's closed form (corrected, DESIGN typo 4), for a constant phi.

@@ -52,9 +52,19 @@ void validate(const ContinuumLaw& law) {
   const bool split = !(law.solid_fraction.low.phi_m == law.solid_fraction.high.phi_m &&
                        law.solid_fraction.low.r == law.solid_fraction.high.r &&
                        law.solid_fraction.low.s == law.solid_fraction.high.s);
-  validateBranch(law.solid_fraction.low, "solid_fraction.low",
-                 split ? std::min(law.solid_fraction.split, kLargestCheckedI) : kLargestCheckedI);
-  validateBranch(law.solid_fraction.high, "solid_fraction.high", kLargestCheckedI);
+  require(law.solid_fraction.held_above > 0.0, "solid_fraction.held_above", law.solid_fraction.held_above,
+          "(0, inf]");
+  const double top = std::min(kLargestCheckedI, law.solid_fraction.held_above);
+  validateBranch(law.solid_fraction.low, "solid_fraction.low", split ? std::min(law.solid_fraction.split, top) : top);
+  validateBranch(law.solid_fraction.high, "solid_fraction.high", top);
+  for (const auto& [k, name] : {std::pair{&law.normal_stress_y, std::string("normal_stress_y")},
+                                std::pair{&law.normal_stress_z, std::string("normal_stress_z")}}) {
+    require(k->k_0 > 0.0 && k->k_0 < 3.0, name + ".k_0", k->k_0, "(0, 3)");  // P_i > 0, sum 3P
+    require(k->k_inf > 0.0 && k->k_inf < 3.0, name + ".k_inf", k->k_inf, "(0, 3)");
+    require(k->I_k > 0.0, name + ".I_k", k->I_k, "(0, inf)");
+    require(k->held_below >= 0.0 && k->held_below <= k->held_above, name + ".held_below", k->held_below,
+            "[0, held_above]");
+  }
   require(law.solid_fraction.split >= 0.0, "solid_fraction.split", law.solid_fraction.split,
           "[0, inf)");
 }

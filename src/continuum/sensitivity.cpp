@@ -52,11 +52,14 @@ std::vector<SensitivityVariant> sensitivityVariants(const BinFlowSettings& refer
   return v;
 }
 
-std::vector<SensitivityRow> runSensitivity(const ContinuumLaw& law, const std::vector<SensitivityVariant>& variants,
-                                           const BinFlowResult* reference_solved) {
+std::vector<SensitivityRow> runSensitivity(
+    const ContinuumLaw& law, const std::vector<SensitivityVariant>& variants, const BinFlowResult* reference_solved,
+    const std::function<void(const SensitivityVariant&, const BinFlowResult&)>& on_solved) {
   std::vector<SensitivityRow> rows;
   for (std::size_t k = 0; k < variants.size(); ++k) {
-    const BinFlowResult r = k == 0 && reference_solved ? *reference_solved : solveBinFlow(law, variants[k].settings);
+    const bool given = k == 0 && reference_solved;
+    const BinFlowResult r = given ? *reference_solved : solveBinFlow(law, variants[k].settings);
+    if (!given && on_solved) on_solved(variants[k], r);
     rows.push_back({variants[k].parameter, variants[k].value, r.mass_flow_rate, 0.0, r.iterations, r.converged});
   }
   for (SensitivityRow& row : rows) row.relative_change = row.mass_flow_rate / rows.front().mass_flow_rate - 1.0;

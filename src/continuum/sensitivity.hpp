@@ -2,6 +2,7 @@
 // the grid spacing, the regularisation gdot_0 and the pressure floor, each scaled, and the
 // base condition, each varied alone from the reference settings of one outlet.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,10 @@ std::vector<SensitivityVariant> sensitivityVariants(const BinFlowSettings& refer
                                                     const std::vector<double>& pressure_floor_factors,
                                                     const std::vector<BaseFriction>& bases);
 
-// Solves each variant (the reference's solve may be given: it is not repeated).
-std::vector<SensitivityRow> runSensitivity(const ContinuumLaw& law, const std::vector<SensitivityVariant>& variants,
-                                           const BinFlowResult* reference_solved = nullptr);
+// Solves each variant (the reference's solve may be given: it is not repeated);
+// `on_solved`, when given, hears of each solve done here (for a progress line).
+std::vector<SensitivityRow> runSensitivity(
+    const ContinuumLaw& law, const std::vector<SensitivityVariant>& variants, const BinFlowResult* reference_solved = nullptr,
+    const std::function<void(const SensitivityVariant&, const BinFlowResult&)>& on_solved = {});
 
 }  // namespace continuum

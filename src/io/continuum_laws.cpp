@@ -56,19 +56,53 @@ continuum::SolidFractionBranch fittedBranch(const json& params, const std::strin
 
 namespace {
 
-// The largest x of a fit's points file (x y se case), NaN without one.
-double largestFittedX(const json& fit) {
+// The least and largest x of a fit's points file (x y se case), NaN without one.
+std::pair<double, double> fittedXRange(const json& fit) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const std::string path = fit.value("points_file", "");
-  if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (path.empty()) return {kNaN, kNaN};
   std::istringstream lines(readText(path));
   std::string line;
-  double largest = std::numeric_limits<double>::quiet_NaN();
+  double least = kNaN, largest = kNaN;
   while (std::getline(lines, line)) {
     if (line.empty() || line[0] == '#') continue;
     const double x = std::stod(line);
+    least = std::isnan(least) ? x : std::min(least, x);
     largest = std::isnan(largest) ? x : std::max(largest, x);
   }
-  return largest;
+  return {least, largest};
+}
+double largestFittedX(const json& fit) { return fittedXRange(fit).second; }
+
+// The covariance of the fit's parameters `names` scaled to their reported se
+// (C_ij se_i se_j / sqrt(C_ii C_jj)), appended to `out` as `as`; a parameter without a
+// finite se (held on a bound) is left out: it is held.
+void appendCovariance(const json& fit, const std::vector<std::string>& names,
+                      const std::vector<continuum::LawParameter>& as, continuum::LawCovariance* out) {
+  if (!fit.contains("covariance") || !fit.at("covariance").is_array()) return;
+  const json& c = fit.at("covariance");
+  const std::vector<std::string> order = fit.at("parameter_names").get<std::vector<std::string>>();
+  std::vector<std::size_t> index;  // into `order`
+  std::vector<double> scale;
+  std::vector<continuum::LawParameter> kept;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(std::find(order.begin(), order.end(), names[k]) - order.begin());
+    const json& se = fit.at("params").at(names[k]).at("se");
+    if (i == order.size() || !se.is_number()) continue;
+    const double variance = c.at(i).at(i).get<double>();
+    if (!(variance > 0.0)) continue;
+    index.push_back(i);
+    scale.push_back(se.get<double>() / std::sqrt(variance));
+    kept.push_back(as[k]);
+  }
+  const std::size_t n0 = out->parameters.size(), n = kept.size();
+  Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(n0 + n, n0 + n);
+  grown.topLeftCorner(n0, n0) = out->covariance;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b)
+      grown(n0 + a, n0 + b) = c.at(index[a]).at(index[b]).get<double>() * scale[a] * scale[b];
+  out->covariance = grown;
+  out->parameters.insert(out->parameters.end(), kept.begin(), kept.end());
 }
 
 }  // namespace
@@ -92,15 +126,21 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
                    settings::requiredNumber(c, "diameter", "constants"),
                    settings::requiredNumber(c, "gravity", "constants")};
   const json* eta = usableParams(fits, "eta_hat");
+  const std::string phi_high_name = family == "incline" ? "phi" : "phi_high_I";
   const json* phi = family == "incline" ? usableParams(fits, "phi") : usableParams(fits, "phi_low_I");
-  const json* phi_high = family == "incline" ? phi : usableParams(fits, "phi_high_I");
-  if (!eta || !phi || !phi_high) {
+  const json* phi_high = usableParams(fits, phi_high_name);
+  // the law's pressure P = tr(sigma)/3: the incline needs P_y'/P, the bin P_z/P (issue 23)
+  const std::string ratio_name = family == "incline" ? "normal_stress_y" : "normal_stress_z";
+  const json* ratio = usableParams(fits, ratio_name);
+  if (!eta || !phi || !phi_high || !ratio) {
     target.why = "undetermined: " + path + " has no usable " +
                  (!eta                  ? std::string("eta_hat")
+                  : !ratio              ? ratio_name
                   : family == "incline" ? std::string("phi")
                                         : std::string("phi_low_I/phi_high_I")) +
                  " fit";
-    target.sources = {{"eta_hat", eta ? path : "none"}, {"phi", phi && phi_high ? path : "none"}};
+    target.sources = {{"eta_hat", eta ? path : "none"}, {"phi", phi && phi_high ? path : "none"},
+                      {ratio_name, ratio ? path : "none"}};
     std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
     return;
   }
@@ -108,6 +148,15 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   law.solid_fraction.low = fittedBranch(*phi, path + " phi");
   law.solid_fraction.high = fittedBranch(*phi_high, path + " phi");
   if (family == "bin") law.solid_fraction.split = settings::requiredNumber(settings.at("bin"), "phi_split_I", "bin");
+  law.solid_fraction.held_above = largestFittedX(fits.at(phi_high_name));  // phi is not extrapolated
+  if (!std::isfinite(law.solid_fraction.held_above)) law.solid_fraction.held_above = std::numeric_limits<double>::infinity();
+  continuum::StressRatioLaw k = {paramValue(*ratio, "k_0", path + " " + ratio_name),
+                                 paramValue(*ratio, "k_inf", path + " " + ratio_name),
+                                 paramValue(*ratio, "I_k", path + " " + ratio_name)};
+  const auto [ratio_lo, ratio_hi] = fittedXRange(fits.at(ratio_name));  // held outside the data's I
+  if (std::isfinite(ratio_lo)) k.held_below = ratio_lo;
+  if (std::isfinite(ratio_hi)) k.held_above = ratio_hi;
+  (family == "incline" ? law.normal_stress_y : law.normal_stress_z) = k;
   // the alternative: the same phi(I) with the family's own Jop mu(I) fit (issue 23)
   SystemLaw& alternative = family == "bin" ? laws->bin_jop : laws->incline_jop;
   alternative.layer_heights = target.layer_heights;
@@ -126,19 +175,26 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   } else {
     alternative.why = "undetermined: " + path + " has no usable jop fit";
   }
-  alternative.sources = {{"jop", alternative.law ? path : "none"}, {"phi", path}};
+  alternative.sources = {{"jop", alternative.law ? path : "none"}, {"phi", path}, {ratio_name, path}};
   try {
     continuum::validate(law);
   } catch (const std::exception& e) {
     target.why = std::string("undetermined: the law of ") + path + " is not admissible (" + e.what() + ")";
-    target.sources = {{"eta_hat", path}, {"phi", path}};
+    target.sources = {{"eta_hat", path}, {"phi", path}, {ratio_name, path}};
     std::cerr << "continuum: warning: the " << family << " is not solved: " << target.why << "\n";
     return;
   }
   target.law = law;
   target.why.clear();
+  using P = continuum::LawParameter;
+  target.covariance = {};
+  appendCovariance(fits.at("eta_hat"), {"m", "n"}, {P::kM, P::kN}, &target.covariance);
+  appendCovariance(fits.at(ratio_name), {"k_0", "k_inf", "I_k"},
+                   family == "incline" ? std::vector<P>{P::kRatioYK0, P::kRatioYKInf, P::kRatioYIk}
+                                       : std::vector<P>{P::kRatioZK0, P::kRatioZKInf, P::kRatioZIk},
+                   &target.covariance);
   target.fitted_I_max = largestFittedX(fits.at("eta_hat"));
-  target.sources = {{"eta_hat", path}, {"phi", path}};
+  target.sources = {{"eta_hat", path}, {"phi", path}, {ratio_name, path}};
 }
 
 double measuredHeight(const SystemLaw& s, double control, double fallback, std::string* source) {
@@ -158,6 +214,13 @@ nlohmann::json binAtMeasuredFill(const SystemLaw& bin, const nlohmann::json& b, 
   return b_case;
 }
 
+namespace {
+json ratioToJson(const continuum::StressRatioLaw& k) {
+  return {{"k_0", k.k_0}, {"k_inf", k.k_inf}, {"I_k", k.I_k}, {"held_below_I", k.held_below},
+          {"held_above_I", std::isfinite(k.held_above) ? json(k.held_above) : json(nullptr)}};
+}
+}  // namespace
+
 nlohmann::json lawToJson(const SystemLaw& s) {
   if (!s.law) return json{{"solved", false}, {"why", s.why}, {"sources", s.sources}};
   const continuum::ContinuumLaw& l = *s.law;
@@ -167,6 +230,9 @@ nlohmann::json lawToJson(const SystemLaw& s) {
               {"phi_low", {l.solid_fraction.low.phi_m, l.solid_fraction.low.r, l.solid_fraction.low.s}},
               {"phi_high", {l.solid_fraction.high.phi_m, l.solid_fraction.high.r, l.solid_fraction.high.s}},
               {"phi_split_I", l.solid_fraction.split},
+              {"phi_held_above_I", std::isfinite(l.solid_fraction.held_above) ? json(l.solid_fraction.held_above) : json(nullptr)},
+              {"normal_stress_y", ratioToJson(l.normal_stress_y)},
+              {"normal_stress_z", ratioToJson(l.normal_stress_z)},
               {"sources", s.sources}};
 }
 

@@ -11,6 +11,7 @@
 
 #include "continuum/bin_flow.hpp"
 #include "continuum/inclined_flow.hpp"
+#include "continuum/law_uncertainty.hpp"
 #include "continuum/sensitivity.hpp"
 
 namespace io {
@@ -22,6 +23,9 @@ struct SystemLaw {
   nlohmann::json sources = nlohmann::json::object();
   std::string why = "no fits given";
   double fitted_I_max = std::numeric_limits<double>::quiet_NaN();  // the eta_hat fit's largest I
+  // The fits' covariance of the law's parameters (eta_hat's m, n and the normal-stress
+  // ratio's), each scaled to the fit's reported se; a parameter on a bound is held.
+  continuum::LawCovariance covariance;
   // The DEM's measured height of each case (fits.json inputs: control -> free surface
   // above the base): the incline's layer, the bin's fill.
   std::map<double, double> layer_heights;

@@ -1,5 +1,8 @@
 #include "io/continuum_output.hpp"
 
+#include <chrono>
+#include <iostream>
+
 #include "io/continuum_laws.hpp"
 #include "io/settings_reader.hpp"
 
@@ -123,9 +126,27 @@ std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vec
   return {{"_sensitivity.dat", dat.str()}, {"_sensitivity.tex", tex.str()}};
 }
 
+namespace {
+double secondsNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+SolveProgress::SolveProgress(int total) : total_(total), started_(secondsNow()), last_(started_) {}
+
+void SolveProgress::done(const std::string& what, const continuum::BinFlowResult& r) {
+  const double now = secondsNow();
+  ++count_;
+  const double eta = (now - started_) / count_ * std::max(total_ - count_, 0);
+  std::cerr << "continuum: [" << count_ << "/" << total_ << "] " << what << ": " << r.iterations << " iterations, "
+            << (r.converged ? "converged" : "NOT converged") << ", " << formatNumber(now - last_, 3) << " s; ETA "
+            << formatNumber(eta / 60.0, 2) << " min\n";
+  last_ = now;
+}
+
 nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, const nlohmann::json& b,
                                 const nlohmann::json& inc, const std::vector<double>& outlets,
-                                const std::vector<double>& angles, H5Writer* h5) {
+                                const std::vector<double>& angles, H5Writer* h5, SolveProgress* progress) {
   nlohmann::json out = {{"bin", nlohmann::json::array()}, {"incline", nlohmann::json::array()}};
   if (!bin.law) {
     h5->writeString("bin_jop/undetermined", bin.why);
@@ -138,6 +159,7 @@ nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, 
     nlohmann::json row = {{"outlet", outlet}};
     try {
       const continuum::BinFlowResult r = continuum::solveBinFlow(*bin.law, binSettings(b_case, outlet));
+      if (progress) progress->done("bin D_o = " + formatNumber(outlet) + ", Jop law", r);
       std::ostringstream group;
       group << "bin_jop/D" << outlet << "/";
       writeBinSolution(*h5, group.str(), r);

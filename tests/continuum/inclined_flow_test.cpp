@@ -118,5 +118,73 @@ TEST(InclinedFlow, TheJopLawGivesBagnoldsProfileInsideItsFrictionRange) {
   EXPECT_THROW(validate(law), std::invalid_argument);
 }
 
+// The law's P is tr(sigma)/3 = sigma_yy / k_y (issue 23): with a constant k_y,
+// mu = k_y tan(theta), I = (m k_y tan theta)^(1/(2-n)) and gdot ~ I sqrt(P), so the
+// surface speed is the closed form's with I and a pressure k_y times smaller.
+TEST(InclinedFlow, ANormalStressRatioRaisesMuAndLowersThePressure) {
+  ContinuumLaw law = paperLaw();
+  const double k_y = 1.04;
+  law.normal_stress_y = {k_y, k_y, 0.01};
+  InclinedFlowSettings s;
+  s.angle_deg = 21.5;
+  s.layer_height = 36.0;
+  const InclinedFlowProfile p = solveInclinedFlow(law, s);
+  const double t = std::tan(21.5 * M_PI / 180.0), c = std::cos(21.5 * M_PI / 180.0);
+  const double inertial = std::pow(2.024 * k_y * t, 1.0 / (2.0 - 1.922));
+  EXPECT_NEAR(p.inertial_number, inertial, 1e-10 * inertial);
+  EXPECT_NEAR(p.friction, k_y * t, 1e-12);
+  EXPECT_NEAR(p.shear_stress[20] / p.pressure[20], k_y * t, 1e-12);
+  EXPECT_NEAR(p.pressure.front(), c * p.solid_fraction * 36.0 / k_y, 1e-9);
+  EXPECT_NEAR(p.surface_velocity,
+              2.0 / 3.0 * inertial * std::sqrt(p.solid_fraction * c / k_y) * std::pow(36.0, 1.5), 1e-7);
+  // 4 % more mu is (1.04)^(1/0.078) = 1.65 times the I of k_y = 1: the exponent 1/(2-n)
+  const double isotropic = solveInclinedFlow(paperLaw(), s).inertial_number;
+  EXPECT_NEAR(p.inertial_number / isotropic, std::pow(k_y, 1.0 / 0.078), 1e-8);
+}
+
+TEST(InclinedFlow, AnInertialNumberDependentRatioIsSolvedSelfConsistently) {
+  ContinuumLaw law = paperLaw();
+  law.normal_stress_y = {1.0, 1.06, 0.03};  // rises with I as the DEM's P_y'/P does
+  for (double angle : {19.5, 21.0, 22.5}) {
+    InclinedFlowSettings s;
+    s.angle_deg = angle;
+    const InclinedFlowProfile p = solveInclinedFlow(law, s);
+    const double k = stressRatio(law.normal_stress_y, p.inertial_number);
+    EXPECT_GT(k, 1.0);
+    EXPECT_LT(k, 1.06);
+    EXPECT_NEAR(p.normal_stress_ratio, k, 1e-15);
+    EXPECT_NEAR(frictionOf(law, p.inertial_number), std::tan(angle * M_PI / 180.0) * k, 1e-10) << angle;
+  }
+  // A fit whose k_0 (at I -> 0) lies far below its data's range, as the DEM's does: held at
+  // its value at the least fitted I, it gives no spurious layer at I ~ 1e-4.
+  ContinuumLaw held = paperLaw();
+  held.normal_stress_y = {0.5, 1.044, 5.5e-4, 0.015, 0.2};
+  InclinedFlowSettings s19;
+  s19.angle_deg = 19.5;
+  const InclinedFlowProfile slow = solveInclinedFlow(held, s19);
+  EXPECT_GT(slow.inertial_number, 0.01);
+  EXPECT_NEAR(slow.normal_stress_ratio, stressRatio(held.normal_stress_y, slow.inertial_number), 1e-15);
+  EXPECT_NEAR(stressRatio(held.normal_stress_y, 1e-5), stressRatio(held.normal_stress_y, 0.015), 1e-15);
+  held.normal_stress_y.held_below = 0.0;  // extrapolated: the law's mu crosses tan(theta) k_y near I = 1e-4
+  EXPECT_LT(solveInclinedFlow(held, s19).inertial_number, 1e-3);
+  law.normal_stress_y.k_inf = 3.2;  // P_y' > tr(sigma): not a stress ratio
+  EXPECT_THROW(validate(law), std::invalid_argument);
+}
+
+// Above the largest I of the phi fits, phi is held, not extrapolated: a branch that
+// vanishes at I = 1 is admissible when held from I = 0.2.
+TEST(ContinuumLaw, SolidFractionIsHeldAboveTheFittedRange) {
+  ContinuumLaw law = paperLaw();
+  law.solid_fraction.high = {0.598, 0.52, 1.79};  // phi(1) = 0.078
+  law.solid_fraction.split = 0.03;
+  EXPECT_THROW(validate(law), std::invalid_argument);
+  law.solid_fraction.held_above = 0.2;
+  EXPECT_NO_THROW(validate(law));
+  const double at_top = 0.598 - 0.52 * std::pow(0.2, 1.79);
+  EXPECT_NEAR(solidFraction(law.solid_fraction, 0.2), at_top, 1e-15);
+  EXPECT_NEAR(solidFraction(law.solid_fraction, 0.9), at_top, 1e-15);
+  EXPECT_NEAR(solidFraction(law.solid_fraction, 0.1), 0.598 - 0.52 * std::pow(0.1, 1.79), 1e-15);
+}
+
 }  // namespace
 }  // namespace continuum
