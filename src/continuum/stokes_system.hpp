@@ -7,7 +7,7 @@
 // on the nodes with eta the harmonic mean of the adjacent cells, first-order upwind advection.
 // Walls: u = 0 half a cell away (tau_xy = eta u/(dy/2)); open base faces:
 // sigma_yy = P - 2 eta dv/dy = 0 with P extrapolated to the base; open and free-slip
-// nodes and the free surface: tau_xy = 0. The saddle-point system is solved by Eigen's SparseLU.
+// nodes and the free surface: tau_xy = 0. The saddle-point system is solved by UMFPACK's LU.
 #pragma once
 #include <vector>
 
