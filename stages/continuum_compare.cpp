@@ -34,10 +34,13 @@ const char* const kUsage =
     "  continuum_vs_dem_summary.txt          all the numbers\n"
     "and FILE.tex: \\contMassRateD<D>, \\contDemMassRateD<D> (+ Se), \\contMassRateRatioD<D>,\n"
     "\\contMaxRelSpeedDiff and \\contMeanRelSpeedDiff (|v_c - v_d| / v_d over the DEM region of\n"
-    "interest of every outlet; per outlet with the suffix D<D>), \\contSurfaceVelocityA<theta>\n"
+    "interest of every outlet; per outlet with the suffix D<D>, with \\contMedianRelSpeedDiffD<D>,\n"
+    "\\contMaxRelPressureDiffD<D> and \\contMedianRelPressureDiffD<D>: the law's P = tr(sigma)/3 against the\n"
+    "DEM's mean/P), \\contSurfaceVelocityA<theta>\n"
     "and \\contDemSurfaceVelocityA<theta> (digits spelled, as report-numbers macros names them);\n"
     "--numbers FILE.json: the comparison's numbers by key (continuum.mass_rate_ratio_D<D>,\n"
-    "continuum.jop_mass_rate_ratio_D<D>, continuum.bulk_max_rel_diff_A<theta>; null: not measured).";
+    "continuum.jop_mass_rate_ratio_D<D>, continuum.speed_median_rel_diff_D<D>,\n"
+    "continuum.pressure_median_rel_diff_D<D>, continuum.bulk_max_rel_diff_A<theta>; null: not measured).";
 
 }  // namespace
 

@@ -25,19 +25,24 @@ using io::significant;
 using nlohmann::json;
 
 // The continuum bin solution of one outlet: its velocity on its own nodes (periodic in x).
-GriddedVelocity continuumBinVelocity(const io::H5Reader& in, const std::string& group) {
+// `components` 2: group/velocity [ny, nx, 2]; 1: a scalar such as group/pressure [ny, nx],
+// carried as v_x (v_y = 0) so that the velocity's resampling serves it.
+GriddedVelocity continuumBinField(const io::H5Reader& in, const std::string& group, const std::string& name,
+                                  std::size_t components) {
   io::Shape shape;
-  const std::vector<double> v = in.readDoubles(group + "/velocity", &shape);
+  const std::vector<double> v = in.readDoubles(group + "/" + name, &shape);
   const std::vector<double> xs = in.readDoubles(group + "/grid/x"), ys = in.readDoubles(group + "/grid/y");
-  if (shape.size() != 3 || shape[0] != ys.size() || shape[1] != xs.size() || shape[2] != 2)
-    throw std::runtime_error(group + "/velocity is not [ny, nx, 2] on " + group + "/grid");
+  const bool ok = components == 2 ? shape.size() == 3 && shape[2] == 2 : shape.size() == 2;
+  if (!ok || shape[0] != ys.size() || shape[1] != xs.size())
+    throw std::runtime_error(group + "/" + name + " is not [ny, nx" + (components == 2 ? ", 2" : "") + "] on " +
+                             group + "/grid");
   GriddedVelocity f;
   f.grid = {xs.front(), uniformSpacing(xs, group + "/grid/x"), xs.size(),
             ys.front(), uniformSpacing(ys, group + "/grid/y"), ys.size(),
             true};
   for (std::size_t k = 0; k < xs.size() * ys.size(); ++k) {
-    f.v_x.push_back(v[2 * k]);
-    f.v_y.push_back(v[2 * k + 1]);
+    f.v_x.push_back(v[components * k]);
+    f.v_y.push_back(components == 2 ? v[2 * k + 1] : 0.0);
   }
   return f;
 }
@@ -63,7 +68,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
   };
   rates << "# D_o continuum DEM DEM_se paper  (mass flow rate, units of the DEM's flow/mass_rate_mean; paper NaN if "
            "not published)\n";
-  summary << "# D_o  continuum  DEM +- se  paper  continuum/DEM  max|dv|/v  mean|dv|/v (ROI)  ROI points\n";
+  summary << "# D_o  continuum  DEM +- se  paper  continuum/DEM  |v|: max mean median |dv|/v  P: max median |dP|/P"
+             "  (ROI)  ROI points\n";
   std::vector<double> all_model, all_reference;
   std::vector<std::int64_t> all_mask;
   for (std::size_t c = 0; c < bin_fields.size(); ++c) {
@@ -80,7 +86,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       command("JopMassRateRatioD" + formatNumber(d), jop_rate / fields.readScalar("flow/mass_rate_mean"), 3);
       result.numbers["continuum.jop_mass_rate_ratio_D" + formatNumber(d)] =
           jop_rate / fields.readScalar("flow/mass_rate_mean");
-      result.numbers["continuum.mass_rate_ratio_D" + formatNumber(d)] = kNaN;  // set below when solved
+      for (const char* key : {"mass_rate_ratio_D", "speed_median_rel_diff_D", "pressure_median_rel_diff_D"})
+        result.numbers["continuum." + std::string(key) + formatNumber(d)] = kNaN;  // set below when solved
     }
     if (continuum.hasString("bin/undetermined")) {  // not solved: each file says why
       const std::string why = "# continuum bin not solved: " + continuum.readString("bin/undetermined") + "\n";
@@ -91,7 +98,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       continue;
     }
     if (!continuum.has(group + "/velocity")) throw std::runtime_error(continuum_path + " has no " + group);
-    const GriddedVelocity model = continuumBinVelocity(continuum, group);
+    const GriddedVelocity model = continuumBinField(continuum, group, "velocity", 2);
     const double rate = continuum.readScalar(group + "/mass_flow_rate"),
                  dem_rate = fields.readScalar("flow/mass_rate_mean"),
                  dem_se = fields.readScalar("flow/mass_rate_stderr"),
@@ -115,6 +122,10 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     write("speed_map_dem_" + name + ".dat",
           formatMap(g.x, g.y, dem_speed, "x y |v| DEM mean/speed, D_o = " + formatNumber(d)));
     const RelativeDifference diff = relativeDifference(on_dem.speed, dem_speed, roi);
+    // the law's P = tr(sigma)/3 on both sides (issue 23)
+    const std::vector<double> p_on_dem =
+        resampleVelocity(continuumBinField(continuum, group, "pressure", 1), g.x, g.y).v_x;
+    const RelativeDifference p_diff = relativeDifference(p_on_dem, rheology.readDoubles("mean/P"), roi);
     all_model.insert(all_model.end(), on_dem.speed.begin(), on_dem.speed.end());
     all_reference.insert(all_reference.end(), dem_speed.begin(), dem_speed.end());
     all_mask.insert(all_mask.end(), roi.begin(), roi.end());
@@ -168,7 +179,9 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
 
     summary << formatNumber(d) << "  " << formatNumber(rate, 5) << "  " << formatNumber(dem_rate, 5) << " +- "
             << formatNumber(dem_se, 2) << "  " << formatNumber(paper, 5) << "  " << formatNumber(rate / dem_rate, 4)
-            << "  " << formatNumber(diff.max, 3) << "  " << formatNumber(diff.mean, 3) << "  " << diff.count << "\n";
+            << "  " << formatNumber(diff.max, 3) << "  " << formatNumber(diff.mean, 3) << "  "
+            << formatNumber(diff.median, 3) << "  " << formatNumber(p_diff.max, 3) << "  "
+            << formatNumber(p_diff.median, 3) << "  " << diff.count << "\n";
     const std::string key = "D" + formatNumber(d);
     command("MassRate" + key, rate, 4);
     command("DemMassRate" + key, dem_rate, 4);
@@ -181,6 +194,11 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     command("OutflowShareBeyondFit" + key, continuum.has(beyond) ? continuum.readScalar(beyond) : kNaN, 2);
     command("MaxInertialNumber" + key, continuum.has(largest) ? continuum.readScalar(largest) : kNaN, 3);
     command("MeanRelSpeedDiff" + key, diff.mean, 2);
+    command("MedianRelSpeedDiff" + key, diff.median, 2);
+    command("MaxRelPressureDiff" + key, p_diff.max, 2);
+    command("MedianRelPressureDiff" + key, p_diff.median, 2);
+    result.numbers["continuum.speed_median_rel_diff_" + key] = diff.median;
+    result.numbers["continuum.pressure_median_rel_diff_" + key] = p_diff.median;
   }
   const RelativeDifference all = relativeDifference(all_model, all_reference, all_mask);
   summary << "# over the ROI of every outlet (" << all.count
@@ -205,8 +223,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     const std::size_t first = ys.size() == samples ? 0 : a * samples;
     return std::vector<double>(ys.begin() + first, ys.begin() + first + samples);
   };
-  summary << "# theta  surface v_x continuum  DEM (top row with data)  bulk max|dv|/v  mean|dv|/v  points"
-             "  (bulk: 0.2-0.8 of the DEM layer)\n";
+  summary << "# theta  surface v_x continuum  DEM (top row with data)  bulk max|dv|/v  mean  median  points"
+             "  law se(v_s)/v_s  (bulk: 0.2-0.8 of the DEM layer; law se: the fits' covariance)\n";
   for (const std::string& input : incline_rheology) {
     const io::H5Reader rheology(io::resolveH5(input));
     const double theta = caseControl(rheology);
@@ -239,6 +257,10 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       text << formatNumber(model_y[k]) << " " << formatNumber(profiles[a * samples + k]) << "\n";
     write("continuum_vs_dem_profile_" + io::caseName(input) + ".dat", text.str());
     const double model_top = incline_solved ? profiles[a * samples + samples - 1] : kNaN;
+    // the law's own error of v_s (the fits' covariance, delta method), relative
+    const double law_se = incline_solved && continuum.has("incline/surface_velocity_law_se")
+                              ? continuum.readDoubles("incline/surface_velocity_law_se").at(a) / model_top
+                              : kNaN;
     // the bulk, away from the bumpy base and the dilute surface: 0.2-0.8 of the DEM layer
     RelativeDifference bulk{kNaN, kNaN, 0};
     if (incline_solved) {
@@ -246,10 +268,13 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       bulk = profileDifference(model_y, model, dem_y, dem_v, 0.2 * (surface - base), 0.8 * (surface - base));
     }
     summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "  "
-            << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << bulk.count << "\n";
+            << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << formatNumber(bulk.median, 3)
+            << "  " << bulk.count << "  " << formatNumber(law_se, 2) << "\n";
+    command("LawRelSeA" + formatNumber(theta), law_se, 2);
     command("BulkMaxRelDiffA" + formatNumber(theta), bulk.count ? bulk.max : kNaN, 2);
     result.numbers["continuum.bulk_max_rel_diff_A" + formatNumber(theta)] = bulk.count ? bulk.max : kNaN;
     command("BulkMeanRelDiffA" + formatNumber(theta), bulk.count ? bulk.mean : kNaN, 2);
+    command("BulkMedianRelDiffA" + formatNumber(theta), bulk.count ? bulk.median : kNaN, 2);
     command("SurfaceVelocityA" + formatNumber(theta), model_top, 3);
     const std::string jop = "incline_jop/A" + formatNumber(theta) + "/v_x";
     command("JopSurfaceVelocityA" + formatNumber(theta), continuum.has(jop) ? continuum.readDoubles(jop).back() : kNaN, 3);

@@ -33,17 +33,21 @@ RelativeDifference relativeDifference(const std::vector<double>& model, const st
                                 std::to_string(reference.size()) + ") and mask (" + std::to_string(mask.size()) +
                                 ") disagree in size");
   RelativeDifference d;
-  double sum = 0.0;
+  std::vector<double> r;
   for (std::size_t k = 0; k < model.size(); ++k) {
     if (!mask.empty() && mask[k] == 0) continue;
     if (!std::isfinite(model[k]) || !std::isfinite(reference[k]) || reference[k] == 0.0) continue;
-    const double r = std::fabs(model[k] - reference[k]) / std::fabs(reference[k]);
-    d.max = d.count ? std::max(d.max, r) : r;
-    sum += r;
-    ++d.count;
+    r.push_back(std::fabs(model[k] - reference[k]) / std::fabs(reference[k]));
   }
-  d.mean = d.count ? sum / static_cast<double>(d.count) : kNaN;
-  if (!d.count) d.max = kNaN;
+  d.count = r.size();
+  if (r.empty()) return {kNaN, kNaN, kNaN, 0};
+  double sum = 0.0;
+  for (double x : r) sum += x;
+  d.mean = sum / static_cast<double>(r.size());
+  std::sort(r.begin(), r.end());
+  d.max = r.back();
+  const std::size_t h = r.size() / 2;
+  d.median = r.size() % 2 ? r[h] : 0.5 * (r[h - 1] + r[h]);
   return d;
 }
 

@@ -20,9 +20,9 @@ ResampledVelocity resampleVelocity(const GriddedVelocity& field, const std::vect
                                    const std::vector<double>& ys);
 
 // Over the points with mask != 0 (empty mask = all) where both values are finite and the
-// reference is nonzero: max and mean of |model - reference| / |reference|.
+// reference is nonzero: max, mean and median of |model - reference| / |reference|.
 struct RelativeDifference {
-  double max = 0.0, mean = 0.0;  // NaN when count = 0
+  double max = 0.0, mean = 0.0, median = 0.0;  // NaN when count = 0
   std::size_t count = 0;
 };
 // Throws std::invalid_argument if the sizes disagree.

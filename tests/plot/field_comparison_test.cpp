@@ -50,7 +50,10 @@ TEST(FieldComparison, RelativeDifferenceSkipsMaskedZeroAndNaNPoints) {
   EXPECT_EQ(d.count, 2u);                            // 5.0 masked, reference 0 and NaN skipped
   EXPECT_NEAR(d.max, 0.2, 1e-12);                    // |2 - 2.5| / 2.5
   EXPECT_NEAR(d.mean, 0.5 * (0.1 + 0.2), 1e-12);     // (0.1 + 0.2) / 2
-  EXPECT_NEAR(plot::relativeDifference(model, reference, {}).max, 4.0, 1e-12);  // |5 - 1| / 1 unmasked
+  EXPECT_NEAR(d.median, 0.15, 1e-12);                // even count: the mean of the middle two
+  const plot::RelativeDifference unmasked = plot::relativeDifference(model, reference, {});
+  EXPECT_NEAR(unmasked.max, 4.0, 1e-12);             // |5 - 1| / 1 unmasked
+  EXPECT_NEAR(unmasked.median, 0.2, 1e-12);          // of 0.1, 0.2, 4: the middle one
   EXPECT_THROW(plot::relativeDifference({1.0}, {1.0, 2.0}, {}), std::invalid_argument);
 }
 
