@@ -69,7 +69,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
   rates << "# D_o continuum DEM DEM_se paper  (mass flow rate, units of the DEM's flow/mass_rate_mean; paper NaN if "
            "not published)\n";
   summary << "# D_o  continuum  DEM +- se  paper  continuum/DEM  |v|: max mean median |dv|/v  P: max median |dP|/P"
-             "  (ROI)  ROI points\n";
+             "  (ROI)  ROI points  outlet row: phi(-v_y), phi, -v_y (continuum/DEM)\n";
   std::vector<double> all_model, all_reference;
   std::vector<std::int64_t> all_mask;
   for (std::size_t c = 0; c < bin_fields.size(); ++c) {
@@ -138,6 +138,22 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       outlet << formatNumber(g.x[i]) << " " << formatNumber(on_dem.v_y[i]) << " " << formatNumber(v[3 * i + 1]) << " "
              << formatNumber(v_se[3 * i + 1]) << "\n";
     write("continuum_vs_dem_outlet_" + name + ".dat", outlet.str());
+    // Which term of the discharge, rho phi (-v_y) summed over the slot at the lowest DEM row,
+    // differs: the flux, phi and -v_y, each continuum over DEM (issue 23).
+    const std::vector<double> phi_c =
+        resampleVelocity(continuumBinField(continuum, group, "solid_fraction", 1), g.x, {g.y[0]}).v_x;
+    const std::vector<double> phi_d = fields.readDoubles("mean/phi");
+    double flux_c = 0.0, flux_d = 0.0, sum_phi_c = 0.0, sum_phi_d = 0.0, sum_v_c = 0.0, sum_v_d = 0.0;
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (!(std::fabs(g.x[i]) < 0.5 * d) || !std::isfinite(phi_c[i]) || !std::isfinite(on_dem.v_y[i])) continue;
+      flux_c += phi_c[i] * -on_dem.v_y[i];
+      flux_d += phi_d[i] * -v[3 * i + 1];
+      sum_phi_c += phi_c[i];
+      sum_phi_d += phi_d[i];
+      sum_v_c += -on_dem.v_y[i];
+      sum_v_d += -v[3 * i + 1];
+    }
+    const double flux_ratio = flux_c / flux_d, phi_ratio = sum_phi_c / sum_phi_d, speed_ratio = sum_v_c / sum_v_d;
 
     // v_y on the centreline x = 0: the DEM's v_y and se interpolated like the continuum.
     GriddedVelocity dem_vy, dem_vy_se;
@@ -181,7 +197,11 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
             << formatNumber(dem_se, 2) << "  " << formatNumber(paper, 5) << "  " << formatNumber(rate / dem_rate, 4)
             << "  " << formatNumber(diff.max, 3) << "  " << formatNumber(diff.mean, 3) << "  "
             << formatNumber(diff.median, 3) << "  " << formatNumber(p_diff.max, 3) << "  "
-            << formatNumber(p_diff.median, 3) << "  " << diff.count << "\n";
+            << formatNumber(p_diff.median, 3) << "  " << diff.count << "  " << formatNumber(flux_ratio, 3) << "  "
+            << formatNumber(phi_ratio, 3) << "  " << formatNumber(speed_ratio, 3) << "\n";
+    command("OutletFluxRatio" + ("D" + formatNumber(d)), flux_ratio, 3);
+    command("OutletPhiRatio" + ("D" + formatNumber(d)), phi_ratio, 3);
+    command("OutletSpeedRatio" + ("D" + formatNumber(d)), speed_ratio, 3);
     const std::string key = "D" + formatNumber(d);
     command("MassRate" + key, rate, 4);
     command("DemMassRate" + key, dem_rate, 4);
