@@ -138,7 +138,8 @@ void SolveProgress::done(const std::string& what, const continuum::BinFlowResult
   const double now = secondsNow();
   ++count_;
   const double eta = (now - started_) / count_ * std::max(total_ - count_, 0);
-  std::cerr << "continuum: [" << count_ << "/" << total_ << "] " << what << ": " << r.iterations << " iterations, "
+  std::cerr << "continuum: [" << count_ << "/" << total_ << "] " << what << ": discharge "
+            << formatNumber(r.mass_flow_rate, 5) << ", " << r.iterations << " iterations, "
             << (r.converged ? "converged" : "NOT converged") << ", " << formatNumber(now - last_, 3) << " s; ETA "
             << formatNumber(eta / 60.0, 2) << " min\n";
   last_ = now;

@@ -28,8 +28,8 @@ void writeSensitivity(H5Writer& h5, const std::vector<continuum::SensitivityRow>
 std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vector<continuum::SensitivityRow>& rows,
                                                                   double outlet);
 nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& rows, double outlet);
-// A line on stderr per bin solve, which take minutes: "[k/N] what: iterations, converged,
-// seconds; ETA" (the ETA from the mean time of the solves so far).
+// A line on stderr per bin solve, which take minutes: "[k/N] what: discharge, iterations,
+// converged, seconds; ETA" (the ETA from the mean time of the solves so far).
 class SolveProgress {
  public:
   explicit SolveProgress(int total);
