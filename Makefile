@@ -152,12 +152,13 @@ FITS := $(B)/fits/bin.manifest.json $(B)/fits/incline.manifest.json
 fits: $(FITS)
 
 # ---------------------------------------------------------------- 4b. continuum
-# The fitted law solved as a continuum for the same bin and inclined flows (issue 9).
+# The fitted law solved as a continuum for the same bin and inclined flows (issue 9); its
+# independent bin solves share the machine's cores (the results do not depend on it).
 CONTINUUM := $(B)/continuum/continuum.manifest.json
 $(CONTINUUM): $(CONFIG_DIR)/continuum.json $(FITS) $(CONTINUUM_SOLVER)
 	@mkdir -p $(@D)
 	$(CONTINUUM_SOLVER) --settings $(CONFIG_DIR)/continuum.json --fits $(B)/fits/bin.json \
-	  --fits $(B)/fits/incline.json --out $(B)/continuum/continuum.h5
+	  --fits $(B)/fits/incline.json --threads $(NPROC) --out $(B)/continuum/continuum.h5
 continuum: $(CONTINUUM)
 
 # ---------------------------------------------------------------- 5. plot, verify, paper

@@ -164,6 +164,7 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
     previous_q = sol.inflow_rate;
     previous_vmax = vmax;
     r.change_history.push_back(change);
+    r.inflow_history.push_back(sol.inflow_rate);
     r.iterations = it;
     r.final_change = change;
     if (it > 1 && change < s.tolerance) {
@@ -172,6 +173,11 @@ BinFlowResult solveBinFlow(const ContinuumLaw& law, const BinFlowSettings& s) {
     }
   }
 
+  const auto window = r.inflow_history.end() - std::min<std::ptrdiff_t>(BinFlowResult::kSpreadWindow, r.iterations);
+  const auto [low, high] = std::minmax_element(window, r.inflow_history.end());
+  double mean = 0.0;
+  for (auto q = window; q != r.inflow_history.end(); ++q) mean += *q / static_cast<double>(r.inflow_history.end() - window);
+  r.iteration_spread = (*high - *low) / std::abs(mean);
   r.u = sol.u;
   r.v = sol.v;
   r.pressure.resize(g.cellCount());

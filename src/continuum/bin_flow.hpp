@@ -69,6 +69,11 @@ struct BinFlowResult {
   bool converged = false;
   double final_change = 0.0;
   std::vector<double> change_history;  // per Picard iteration
+  std::vector<double> inflow_history;  // Q per Picard iteration
+  // (max - min)/mean of Q over the last kSpreadWindow iterations: how far an unconverged
+  // solve's discharge is known (a converged one's is below the tolerance).
+  double iteration_spread = 0.0;
+  static constexpr int kSpreadWindow = 50;
 };
 
 // Throws std::invalid_argument naming the field for bad settings (grid not matching W or

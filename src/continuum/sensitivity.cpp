@@ -1,6 +1,8 @@
 #include "continuum/sensitivity.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace continuum {
 
@@ -52,15 +54,24 @@ std::vector<SensitivityVariant> sensitivityVariants(const BinFlowSettings& refer
   return v;
 }
 
-std::vector<SensitivityRow> runSensitivity(
-    const ContinuumLaw& law, const std::vector<SensitivityVariant>& variants, const BinFlowResult* reference_solved,
-    const std::function<void(const SensitivityVariant&, const BinFlowResult&)>& on_solved) {
+std::vector<SensitivityRow> sensitivityRows(const std::vector<SensitivityVariant>& variants,
+                                            const std::vector<const BinSolveOutcome*>& outcomes) {
+  if (outcomes.size() != variants.size()) {
+    throw std::invalid_argument("sensitivity: " + std::to_string(outcomes.size()) + " outcomes for " +
+                                std::to_string(variants.size()) + " variants");
+  }
   std::vector<SensitivityRow> rows;
   for (std::size_t k = 0; k < variants.size(); ++k) {
-    const bool given = k == 0 && reference_solved;
-    const BinFlowResult r = given ? *reference_solved : solveBinFlow(law, variants[k].settings);
-    if (!given && on_solved) on_solved(variants[k], r);
-    rows.push_back({variants[k].parameter, variants[k].value, r.mass_flow_rate, 0.0, r.iterations, r.converged});
+    SensitivityRow row{variants[k].parameter, variants[k].value, std::nan(""), 0.0, 0, false, std::nan(""), ""};
+    if (const auto& r = outcomes[k]->result) {
+      row.mass_flow_rate = r->mass_flow_rate;
+      row.iterations = r->iterations;
+      row.converged = r->converged;
+      row.iteration_spread = r->iteration_spread;
+    } else {
+      row.failed = outcomes[k]->error;
+    }
+    rows.push_back(row);
   }
   for (SensitivityRow& row : rows) row.relative_change = row.mass_flow_rate / rows.front().mass_flow_rate - 1.0;
   return rows;

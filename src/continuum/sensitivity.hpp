@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "continuum/bin_flow.hpp"
+#include "continuum/solve_batch.hpp"
 
 namespace continuum {
 
@@ -22,6 +23,8 @@ struct SensitivityRow {
   double relative_change = 0.0;  // against the reference
   int iterations = 0;
   bool converged = false;
+  double iteration_spread = 0.0;  // BinFlowResult::iteration_spread
+  std::string failed;  // what the solver threw, when it did (discharge NaN)
 };
 
 std::string toString(BaseFriction base);  // "no_slip", "free_slip", "coulomb"
@@ -34,10 +37,9 @@ std::vector<SensitivityVariant> sensitivityVariants(const BinFlowSettings& refer
                                                     const std::vector<double>& pressure_floor_factors,
                                                     const std::vector<BaseFriction>& bases);
 
-// Solves each variant (the reference's solve may be given: it is not repeated);
-// `on_solved`, when given, hears of each solve done here (for a progress line).
-std::vector<SensitivityRow> runSensitivity(
-    const ContinuumLaw& law, const std::vector<SensitivityVariant>& variants, const BinFlowResult* reference_solved = nullptr,
-    const std::function<void(const SensitivityVariant&, const BinFlowResult&)>& on_solved = {});
+// The table from each variant's outcome (outcomes[k] of variants[k]; the first row is the
+// reference every change is relative to).
+std::vector<SensitivityRow> sensitivityRows(const std::vector<SensitivityVariant>& variants,
+                                            const std::vector<const BinSolveOutcome*>& outcomes);
 
 }  // namespace continuum

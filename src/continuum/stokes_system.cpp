@@ -2,6 +2,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/UmfPackSupport>
+#include <mutex>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -269,7 +270,16 @@ StokesSolution solveStokes(const StokesProblem& problem) {
   // UMFPACK (SuiteSparse, which Ceres brings): ~10x Eigen's SparseLU on this saddle point.
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;  // the saddle point's pattern is symmetric
-  lu.compute(a);
+  // Nested dissection: AMD's ordering loses most of its worth to the off-diagonal pivots the
+  // zero pressure block forces (measured: 3x the factorisation time at dx = 0.5 and 0.25).
+  lu.umfpackControl()(UMFPACK_ORDERING) = UMFPACK_ORDERING_METIS;
+  {  // METIS keeps its random state in globals: one ordering at a time, so that solves on
+     // several threads order (and so round) exactly as a lone solve does.
+    static std::mutex ordering;
+    const std::lock_guard<std::mutex> lock(ordering);
+    lu.analyzePattern(a);
+  }
+  lu.factorize(a);
   if (lu.info() != Eigen::Success) {
     throw std::runtime_error("stokes problem: the LU factorisation failed on the " + std::to_string(g.nx) + " x " +
                              std::to_string(g.ny) + " grid (singular system)");

@@ -21,5 +21,5 @@ target_link_libraries(gr_io_fit PUBLIC gr_io gr_fit)
 add_library(gr_io_rheology STATIC rheology_fields.cpp)
 target_link_libraries(gr_io_rheology PUBLIC gr_io gr_rheology)
 
-add_library(gr_io_continuum STATIC continuum_laws.cpp continuum_output.cpp)
+add_library(gr_io_continuum STATIC continuum_laws.cpp continuum_output.cpp continuum_incline.cpp continuum_bin.cpp)
 target_link_libraries(gr_io_continuum PUBLIC gr_io gr_continuum)

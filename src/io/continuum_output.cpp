@@ -50,6 +50,8 @@ void writeBinSolution(H5Writer& h5, const std::string& name, const continuum::Bi
   h5.writeScalar(name + "iterations", r.iterations);
   h5.writeScalar(name + "converged", r.converged ? 1.0 : 0.0);
   h5.writeDoubles(name + "picard_change", r.change_history, {r.change_history.size()});
+  h5.writeDoubles(name + "picard_inflow", r.inflow_history, {r.inflow_history.size()});
+  h5.writeScalar(name + "iteration_spread", r.iteration_spread);
   h5.writeDoubles(name + "base/x", r.base_x, {r.base_x.size()});
   h5.writeDoubles(name + "base/slip_velocity", r.base_slip_velocity, {r.base_slip_velocity.size()});
   h5.writeDoubles(name + "base/shear_stress", r.base_shear_stress, {r.base_shear_stress.size()});
@@ -85,42 +87,51 @@ std::vector<std::pair<std::string, std::string>> binSolutionTexts(const continuu
 }
 
 void writeSensitivity(H5Writer& h5, const std::vector<continuum::SensitivityRow>& rows) {
-  std::vector<double> rate, change, converged;
+  std::vector<double> rate, change, converged, spread;
   for (const continuum::SensitivityRow& r : rows) {
     rate.push_back(r.mass_flow_rate);
     change.push_back(r.relative_change);
     converged.push_back(r.converged ? 1.0 : 0.0);
+    spread.push_back(r.iteration_spread);
   }
   h5.writeDoubles("checks/sensitivity/mass_flow_rate", rate, {rate.size()});
   h5.writeDoubles("checks/sensitivity/relative_change", change, {change.size()});
   h5.writeDoubles("checks/sensitivity/converged", converged, {converged.size()});
+  h5.writeDoubles("checks/sensitivity/iteration_spread", spread, {spread.size()});
   h5.writeString("checks_sensitivity_rows", sensitivityToJson(rows, std::nan("")).dump());
 }
 
 nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& rows, double outlet) {
   nlohmann::json list = nlohmann::json::array();
-  for (const continuum::SensitivityRow& r : rows)
+  for (const continuum::SensitivityRow& r : rows) {
     list.push_back({{"parameter", r.parameter}, {"value", r.value}, {"mass_flow_rate", r.mass_flow_rate},
-                    {"relative_change", r.relative_change}, {"iterations", r.iterations}, {"converged", r.converged}});
+                    {"relative_change", r.relative_change}, {"iterations", r.iterations}, {"converged", r.converged},
+                    {"iteration_spread", r.iteration_spread}});
+    if (!r.failed.empty()) list.back()["failed"] = r.failed;
+  }
   return {{"outlet", std::isfinite(outlet) ? nlohmann::json(outlet) : nlohmann::json(nullptr)}, {"rows", list}};
 }
 
 std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vector<continuum::SensitivityRow>& rows,
                                                                   double outlet) {
   std::ostringstream dat, tex;
-  dat << "# parameter value mass_flow_rate(x L) relative_change converged  (D_o = " << outlet << ")\n";
-  tex << "\\begin{tabular}{llrrl}\n\\toprule\nVaried & Setting & Discharge & Change & Converged \\\\\n\\midrule\n";
+  dat << "# parameter value mass_flow_rate(x L) relative_change converged iteration_spread  (D_o = " << outlet << ")\n";
+  tex << "\\begin{tabular}{llrrlr}\n\\toprule\nVaried & Setting & Discharge & Change & Converged & Spread \\\\\n\\midrule\n";
   for (const continuum::SensitivityRow& r : rows) {
     dat << r.parameter << " " << r.value << " " << continuumNumber(r.mass_flow_rate) << " "
-        << continuumNumber(r.relative_change) << " " << (r.converged ? 1 : 0) << "\n";
+        << continuumNumber(r.relative_change) << " " << (r.converged ? 1 : 0) << " "
+        << continuumNumber(r.iteration_spread) << "\n";
     std::string parameter = r.parameter, value = r.value;
     for (std::string* text : {&parameter, &value})
       for (std::size_t k = text->find('_'); k != std::string::npos; k = text->find('_', k + 2)) text->replace(k, 1, "\\_");
-    std::ostringstream rate, change;
+    std::ostringstream rate, change, spread;
     rate << std::setprecision(4) << r.mass_flow_rate;
     change << std::showpos << std::fixed << std::setprecision(1) << 100.0 * r.relative_change << "\\%";
+    if (r.converged) spread << "--";  // converged: known to the tolerance
+    else spread << std::setprecision(2) << 100.0 * r.iteration_spread << "\\%";
     tex << parameter << " & " << value << " & " << rate.str() << " & " << change.str() << " & "
-        << (r.converged ? "yes" : "\\textbf{no}") << " \\\\\n";
+        << (!r.failed.empty() ? "\\textbf{failed}" : r.converged ? "yes" : "\\textbf{no}") << " & " << spread.str()
+        << " \\\\\n";
   }
   tex << "\\bottomrule\n\\end{tabular}\n";
   return {{"_sensitivity.dat", dat.str()}, {"_sensitivity.tex", tex.str()}};
@@ -134,71 +145,19 @@ double secondsNow() {
 
 SolveProgress::SolveProgress(int total) : total_(total), started_(secondsNow()), last_(started_) {}
 
-void SolveProgress::done(const std::string& what, const continuum::BinFlowResult& r) {
+void SolveProgress::done(const std::string& what, const continuum::BinSolveOutcome& outcome) {
   const double now = secondsNow();
   ++count_;
   const double eta = (now - started_) / count_ * std::max(total_ - count_, 0);
-  std::cerr << "continuum: [" << count_ << "/" << total_ << "] " << what << ": discharge "
-            << formatNumber(r.mass_flow_rate, 5) << ", " << r.iterations << " iterations, "
-            << (r.converged ? "converged" : "NOT converged") << ", " << formatNumber(now - last_, 3) << " s; ETA "
-            << formatNumber(eta / 60.0, 2) << " min\n";
+  std::cerr << "continuum: [" << count_ << "/" << total_ << "] " << what << ": ";
+  if (const auto& r = outcome.result) {
+    std::cerr << "discharge " << formatNumber(r->mass_flow_rate, 5) << ", " << r->iterations << " iterations, "
+              << (r->converged ? "converged" : "NOT converged");
+  } else {
+    std::cerr << "FAILED (" << outcome.error << ")";
+  }
+  std::cerr << ", " << formatNumber(now - last_, 3) << " s since the last; ETA " << formatNumber(eta / 60.0, 2) << " min\n";
   last_ = now;
-}
-
-nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, const nlohmann::json& b,
-                                const nlohmann::json& inc, const std::vector<double>& outlets,
-                                const std::vector<double>& angles, H5Writer* h5, SolveProgress* progress) {
-  nlohmann::json out = {{"bin", nlohmann::json::array()}, {"incline", nlohmann::json::array()}};
-  if (!bin.law) {
-    h5->writeString("bin_jop/undetermined", bin.why);
-    out["bin_why"] = bin.why;
-  }
-  for (double outlet : outlets) {
-    if (!bin.law) break;
-    std::string source;
-    const nlohmann::json b_case = binAtMeasuredFill(bin, b, outlet, &source);
-    nlohmann::json row = {{"outlet", outlet}};
-    try {
-      const continuum::BinFlowResult r = continuum::solveBinFlow(*bin.law, binSettings(b_case, outlet));
-      if (progress) progress->done("bin D_o = " + formatNumber(outlet) + ", Jop law", r);
-      std::ostringstream group;
-      group << "bin_jop/D" << outlet << "/";
-      writeBinSolution(*h5, group.str(), r);
-      row["mass_flow_rate"] = r.mass_flow_rate;
-      row["converged"] = r.converged;
-      row["iterations"] = r.iterations;
-    } catch (const std::exception& e) {  // a law the solver cannot take is a result too
-      row["failed"] = e.what();
-    }
-    out["bin"].push_back(row);
-  }
-  if (!incline.law) {
-    h5->writeString("incline_jop/undetermined", incline.why);
-    out["incline_why"] = incline.why;
-  }
-  continuum::InclinedFlowSettings is;
-  is.samples = static_cast<int>(settings::requiredNumber(inc, "samples", "incline"));
-  const double settings_height = settings::requiredNumber(inc, "layer_height", "incline");
-  for (double a : angles) {
-    if (!incline.law) break;
-    std::string source;
-    is.angle_deg = a;
-    is.layer_height = measuredHeight(incline, a, settings_height, &source);
-    nlohmann::json row = {{"angle_deg", a}};
-    try {
-      const continuum::InclinedFlowProfile p = continuum::solveInclinedFlow(*incline.law, is);
-      std::ostringstream group;
-      group << "incline_jop/A" << a << "/";
-      h5->writeDoubles(group.str() + "y", p.height, {p.height.size()});
-      h5->writeDoubles(group.str() + "v_x", p.velocity, {p.velocity.size()});
-      row["surface_velocity"] = p.surface_velocity;
-      row["inertial_number"] = p.inertial_number;
-    } catch (const std::exception& e) {  // tan(theta) outside (mu_s, mu_m): no steady flow
-      row["failed"] = e.what();
-    }
-    out["incline"].push_back(row);
-  }
-  return out;
 }
 
 }  // namespace io

@@ -9,6 +9,7 @@
 #include "continuum/bin_flow.hpp"
 #include "continuum/inclined_flow.hpp"
 #include "continuum/sensitivity.hpp"
+#include "continuum/solve_batch.hpp"
 #include "io/h5_file.hpp"
 
 #include "io/number_text.hpp"
@@ -33,17 +34,11 @@ nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& r
 class SolveProgress {
  public:
   explicit SolveProgress(int total);
-  void done(const std::string& what, const continuum::BinFlowResult& r);
+  void done(const std::string& what, const continuum::BinSolveOutcome& outcome);
  private:
   int total_, count_ = 0;
   double started_, last_;
 };
-// The alternative law of each system (bin_jop/D<D>/..., incline_jop/...), or why it was
-// not solved; returns the summary (discharge per outlet, surface velocity per angle).
-struct SystemLaw;
-nlohmann::json solveAlternative(const SystemLaw& bin, const SystemLaw& incline, const nlohmann::json& bin_settings,
-                                const nlohmann::json& incline_settings, const std::vector<double>& outlets,
-                                const std::vector<double>& angles, H5Writer* h5, SolveProgress* progress);
 // 10 significant digits ("NaN" when not finite), as every continuum text file writes numbers.
 inline std::string continuumNumber(double x) { return formatNumber(x, 10); }
 double binSpeed(const continuum::BinFlowResult& r, std::size_t k);  // |v| of cell k
