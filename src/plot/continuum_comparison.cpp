@@ -139,18 +139,21 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
              << formatNumber(v_se[3 * i + 1]) << "\n";
     write("continuum_vs_dem_outlet_" + name + ".dat", outlet.str());
     // Which term of the discharge, rho phi (-v_y) summed over the slot at the lowest DEM row,
-    // differs: the flux, phi and -v_y, each continuum over DEM (issue 23).
+    // differs: the flux, phi and -v_y, each continuum over DEM (issue 23). The continuum is
+    // read at that row, or at its own lowest cell centre where a coarse grid puts it higher.
+    const double y_row = std::max(g.y[0], model.grid.y_first);
     const std::vector<double> phi_c =
-        resampleVelocity(continuumBinField(continuum, group, "solid_fraction", 1), g.x, {g.y[0]}).v_x;
+        resampleVelocity(continuumBinField(continuum, group, "solid_fraction", 1), g.x, {y_row}).v_x;
+    const std::vector<double> vy_c = resampleVelocity(model, g.x, {y_row}).v_y;
     const std::vector<double> phi_d = fields.readDoubles("mean/phi");
     double flux_c = 0.0, flux_d = 0.0, sum_phi_c = 0.0, sum_phi_d = 0.0, sum_v_c = 0.0, sum_v_d = 0.0;
     for (std::size_t i = 0; i < nx; ++i) {
-      if (!(std::fabs(g.x[i]) < 0.5 * d) || !std::isfinite(phi_c[i]) || !std::isfinite(on_dem.v_y[i])) continue;
-      flux_c += phi_c[i] * -on_dem.v_y[i];
+      if (!(std::fabs(g.x[i]) < 0.5 * d) || !std::isfinite(phi_c[i]) || !std::isfinite(vy_c[i])) continue;
+      flux_c += phi_c[i] * -vy_c[i];
       flux_d += phi_d[i] * -v[3 * i + 1];
       sum_phi_c += phi_c[i];
       sum_phi_d += phi_d[i];
-      sum_v_c += -on_dem.v_y[i];
+      sum_v_c += -vy_c[i];
       sum_v_d += -v[3 * i + 1];
     }
     const double flux_ratio = flux_c / flux_d, phi_ratio = sum_phi_c / sum_phi_d, speed_ratio = sum_v_c / sum_v_d;
@@ -207,6 +210,16 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     command("DemMassRate" + key, dem_rate, 4);
     command("DemMassRate" + key + "Se", dem_se, 2);
     command("MassRateRatio" + key, rate / dem_rate, 3);
+    {  // an unconverged solve is labelled wherever its discharge appears
+      const bool converged = !continuum.has(group + "/converged") || continuum.readScalar(group + "/converged") > 0.5;
+      const std::string spread = group + "/iteration_spread";
+      tex << "\\newcommand{\\" << macroName("cont", "Convergence" + key) << "}{"
+          << (converged ? std::string()
+                        : "\\ (not converged: it moves by " +
+                              significant(100.0 * (continuum.has(spread) ? continuum.readScalar(spread) : kNaN), 2) +
+                              "\\,\\% over its last 50 iterations)")
+          << "}\n";
+    }
     result.numbers["continuum.mass_rate_ratio_" + key] = rate / dem_rate;
     command("MaxRelSpeedDiff" + key, diff.max, 2);
     // where the law runs beyond the I it was fitted on (issue 23)
