@@ -66,6 +66,7 @@ int run(int argc, char** argv) {
 
   io::Manifest manifest;
   manifest.stage = "continuum";
+  manifest.threads = static_cast<int>(threads);
   manifest.inputs.push_back(io::recordFile(settings_path));
   io::Laws laws;
   for (const std::string& f : cli.getAll("--fits")) {
@@ -103,6 +104,7 @@ int run(int argc, char** argv) {
     summary["jop"]["bin"] = bin["jop_bin"];
     if (bin.contains("jop_bin_why")) summary["jop"]["bin_why"] = bin["jop_bin_why"];
     summary["sensitivity"] = bin["sensitivity"];
+    summary["bin_solve_cost"] = bin["cost"];
   }
   h5.close();
   io::commitFile(tmp, out);

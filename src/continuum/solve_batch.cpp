@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -30,11 +31,13 @@ std::vector<BinSolveOutcome> solveBinFlows(const std::vector<BinSolveJob>& jobs,
     for (std::size_t n = next++; n < order.size(); n = next++) {
       const std::size_t k = order[n];
       BinSolveOutcome out;
+      const auto start = std::chrono::steady_clock::now();
       try {
         out.result = solveBinFlow(*jobs[k].law, jobs[k].settings);
       } catch (const std::exception& e) {
         out.error = e.what();
       }
+      out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::lock_guard<std::mutex> lock(report);
       outcomes[k] = std::move(out);
       if (on_done) on_done(jobs[k], outcomes[k]);

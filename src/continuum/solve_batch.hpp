@@ -19,6 +19,7 @@ struct BinSolveJob {
 struct BinSolveOutcome {
   std::optional<BinFlowResult> result;
   std::string error;  // what the solver threw, when it threw (a law it cannot take is a result too)
+  double seconds = 0.0;  // the solve's own wall time (for the progress line and the manifest only)
 };
 
 // Solves every job on up to `threads` threads, the finest grids first (they take longest).

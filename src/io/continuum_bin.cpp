@@ -131,7 +131,13 @@ json writeBinSolves(const Laws& laws, const BinSolvePlan& plan, const std::vecto
   const std::vector<continuum::SensitivityRow> rows = continuum::sensitivityRows(plan.variants, variant_outcomes);
   writeSensitivity(*h5, rows);
   for (const auto& [suffix, text] : sensitivityTexts(rows, plan.check_outlet)) writeText(stem + suffix, text, written);
-  json summary = {{"bin", bins}, {"jop_bin", jop}, {"sensitivity", sensitivityToJson(rows, plan.check_outlet)}};
+  json cost = json::array();  // each solve's own wall time: the manifest's record, not a result
+  for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
+    cost.push_back({{"solve", plan.jobs[k].label}, {"seconds", outcomes[k].seconds},
+                    {"iterations", outcomes[k].result ? outcomes[k].result->iterations : 0}});
+  }
+  json summary = {{"bin", bins}, {"jop_bin", jop}, {"sensitivity", sensitivityToJson(rows, plan.check_outlet)},
+                  {"cost", cost}};
   if (!laws.bin_jop.law) summary["jop_bin_why"] = laws.bin_jop.why;
   return summary;
 }

@@ -143,7 +143,7 @@ double secondsNow() {
 }
 }  // namespace
 
-SolveProgress::SolveProgress(int total) : total_(total), started_(secondsNow()), last_(started_) {}
+SolveProgress::SolveProgress(int total) : total_(total), started_(secondsNow()) {}
 
 void SolveProgress::done(const std::string& what, const continuum::BinSolveOutcome& outcome) {
   const double now = secondsNow();
@@ -156,8 +156,7 @@ void SolveProgress::done(const std::string& what, const continuum::BinSolveOutco
   } else {
     std::cerr << "FAILED (" << outcome.error << ")";
   }
-  std::cerr << ", " << formatNumber(now - last_, 3) << " s since the last; ETA " << formatNumber(eta / 60.0, 2) << " min\n";
-  last_ = now;
+  std::cerr << ", " << formatNumber(outcome.seconds, 3) << " s; ETA " << formatNumber(eta / 60.0, 2) << " min\n";
 }
 
 }  // namespace io

@@ -30,14 +30,14 @@ std::vector<std::pair<std::string, std::string>> sensitivityTexts(const std::vec
                                                                   double outlet);
 nlohmann::json sensitivityToJson(const std::vector<continuum::SensitivityRow>& rows, double outlet);
 // A line on stderr per bin solve, which take minutes: "[k/N] what: discharge, iterations,
-// converged, seconds; ETA" (the ETA from the mean time of the solves so far).
+// converged, the solve's own seconds; ETA" (from the wall time per solve so far).
 class SolveProgress {
  public:
   explicit SolveProgress(int total);
   void done(const std::string& what, const continuum::BinSolveOutcome& outcome);
  private:
   int total_, count_ = 0;
-  double started_, last_;
+  double started_;
 };
 // 10 significant digits ("NaN" when not finite), as every continuum text file writes numbers.
 inline std::string continuumNumber(double x) { return formatNumber(x, 10); }
