@@ -120,11 +120,12 @@ CONTINUUM_PLOTS := $(PLOTS)/continuum_vs_dem_mass_rate.dat $(PLOTS)/continuum_vs
   $(foreach C,$(BIN_CASES),$(PLOTS)/continuum_vs_dem_outlet_$(C).dat $(PLOTS)/continuum_vs_dem_centreline_$(C).dat \
     $(PLOTS)/speed_map_continuum_$(C).dat $(PLOTS)/speed_map_dem_$(C).dat $(PLOTS)/streamlines_continuum_$(C).dat) \
   $(foreach C,$(INCLINE_CASES),$(PLOTS)/continuum_vs_dem_profile_$(C).dat)
-$(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(PUBLISHED) $(CONTINUUM_COMPARE)
+$(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOLOGY) $(INCLINE_RHEOLOGY) $(FITS_INCLINE) $(PUBLISHED) $(CONTINUUM_COMPARE)
 	@mkdir -p $(PLOTS) $(REPORT_DIR)
 	$(CONTINUUM_COMPARE) --continuum $(CONTINUUM) $(foreach C,$(BIN_CASES),--bin-fields $(B)/fields/$(C).manifest.json \
 	  --bin-rheology $(B)/rheology/$(C).manifest.json) $(foreach R,$(INCLINE_RHEOLOGY),--incline-rheology $(R)) \
-	  --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS) --numbers $(CONTINUUM_NUMBERS)
+	  --incline-fits $(FITS_INCLINE) --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS) \
+	  --numbers $(CONTINUUM_NUMBERS)
 
 # The discharge's sensitivity to the grid, the regularisation and the base (issue 23),
 # a side output of the continuum stage.

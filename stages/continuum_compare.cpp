@@ -17,6 +17,7 @@ const char* const kUsage =
     "continuum-compare --continuum CONTINUUM.h5|.manifest.json --bin-fields F... --bin-rheology R...\n"
     "                  --incline-rheology R... --out-dir DIR --macros FILE.tex\n"
     "                  [--published data/published.json] [--seeds N] [--numbers FILE.json]\n"
+    "                  [--incline-fits FITS.json|.manifest.json]\n"
     "The continuum solution (the `continuum` stage) beside the DEM it models. Repeat\n"
     "--bin-fields, --bin-rheology, --incline-rheology once per case; bin cases pair by D_o,\n"
     "incline cases with the continuum angle they equal. Writes to DIR (CASE = input file stem):\n"
@@ -40,20 +41,24 @@ const char* const kUsage =
     "and \\contDemSurfaceVelocityA<theta> (digits spelled, as report-numbers macros names them);\n"
     "--numbers FILE.json: the comparison's numbers by key (continuum.mass_rate_ratio_D<D>,\n"
     "continuum.jop_mass_rate_ratio_D<D>, continuum.speed_median_rel_diff_D<D>,\n"
-    "continuum.pressure_median_rel_diff_D<D>, continuum.bulk_max_rel_diff_A<theta>; null: not measured).";
+    "continuum.pressure_median_rel_diff_D<D>, continuum.bulk_max_rel_diff_A<theta>; null: not measured).\n"
+    "--incline-fits: the incline's fits; the law's miss of each angle's own points in 1/eta_hat and\n"
+    "P_y'/P (\\contLawMissEtaHatA<theta>, \\contLawMissRatioA<theta>) and the continuum/DEM ratio of v_s they\n"
+    "predict (\\contPredictedSurfaceRatioA<theta>, beside \\contObservedSurfaceRatioA<theta>).";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const io::CommandLine cli(argc, argv, kUsage,
                             {"--continuum", "--bin-fields", "--bin-rheology", "--incline-rheology", "--out-dir",
-                             "--macros", "--published", "--seeds", "--numbers"});
+                             "--macros", "--published", "--seeds", "--numbers", "--incline-fits"});
   try {
     plot::ContinuumCompareInputs in;
     in.continuum = cli.get("--continuum");
     in.bin_fields = cli.getAll("--bin-fields");
     in.bin_rheology = cli.getAll("--bin-rheology");
     in.incline_rheology = cli.getAll("--incline-rheology");
+    if (cli.has("--incline-fits")) in.incline_fits = cli.get("--incline-fits");
     if (cli.has("--published")) in.published = io::readJsonFile(cli.get("--published"));
     const long long seeds = cli.getInteger("--seeds", 15);
     if (seeds < 1) cli.fail("--seeds = " + std::to_string(seeds) + " must be >= 1");

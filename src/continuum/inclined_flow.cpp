@@ -137,4 +137,17 @@ double appendixVelocity(const ContinuumLaw& law, double angle_deg, double layer_
          (std::pow(layer_height, 1.5) - std::pow(depth, 1.5));
 }
 
+double inertialNumberFactor(double relative_miss, double n) {
+  if (!(n < 2.0) || !(relative_miss > -1.0)) {
+    throw std::invalid_argument("inertialNumberFactor: needs n < 2 and relative_miss > -1 (n = " + std::to_string(n) +
+                                ", relative_miss = " + std::to_string(relative_miss) + ")");
+  }
+  return std::pow(1.0 + relative_miss, 1.0 / (2.0 - n));
+}
+
+double velocityFactor(double miss_inverse_eta_hat, double miss_normal_stress_y, double n) {
+  return inertialNumberFactor(miss_inverse_eta_hat, n) * inertialNumberFactor(miss_normal_stress_y, n) /
+         std::sqrt(1.0 + miss_normal_stress_y);
+}
+
 }  // namespace continuum

@@ -46,6 +46,14 @@ struct InclinedFlowProfile {
 // Where mu(I) - tan(theta) k_y(I) changes sign more than once, the lowest such I is taken.
 InclinedFlowProfile solveInclinedFlow(const ContinuumLaw& law, const InclinedFlowSettings& settings);
 
+// How the layer answers a law that misses the data by a fraction r, in 1/eta_hat = m I^n or
+// in k_y: at fixed mu = tan(theta) k_y, I = (m mu)^(1/(2-n)), so the data's I is the law's
+// times (1 + r)^(1/(2-n)), about 1 + 12 r at n = 1.92.
+double inertialNumberFactor(double relative_miss, double n);
+// The data's v_x over the law's, phi(I) aside: gdot = I sqrt(P/rho)/d with P = sigma_yy/k_y,
+// so F(r_eta) F(r_k) / sqrt(1 + r_k), F = inertialNumberFactor.
+double velocityFactor(double miss_inverse_eta_hat, double miss_normal_stress_y, double n);
+
 // The appendix's closed form (corrected, DESIGN typo 4), for a constant phi.
 double appendixVelocity(const ContinuumLaw& law, double angle_deg, double layer_height,
                         double solid_fraction, double height);

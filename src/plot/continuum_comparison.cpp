@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "io/h5_file.hpp"
 #include "io/number_text.hpp"
 #include "io/stage_inputs.hpp"
+#include "continuum/inclined_flow.hpp"
 #include "plot/field_comparison.hpp"
+#include "plot/law_miss.hpp"
 #include "plot/figure_data.hpp"
 #include "plot/published_claims.hpp"
 #include "plot/report_inputs.hpp"
@@ -256,8 +259,28 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     const std::size_t first = ys.size() == samples ? 0 : a * samples;
     return std::vector<double>(ys.begin() + first, ys.begin() + first + samples);
   };
+  // Why a layer misses: the law's own miss of this angle's points, in 1/eta_hat and in
+  // P_y'/P, predicts the continuum's v_s over the DEM's as 1/velocityFactor (issue 23).
+  std::map<std::string, std::map<double, double>> miss;  // fit -> theta -> r
+  double law_n = kNaN;
+  if (!in.incline_fits.empty()) {
+    const json fits = io::readJsonFile(io::resolveJson(in.incline_fits)).at("fits");
+    if (fits.contains("eta_hat") && fits["eta_hat"].contains("params"))
+      law_n = fits["eta_hat"]["params"]["n"]["value"].get<double>();
+    for (const char* name : {"eta_hat", "normal_stress_y"}) {
+      if (!fits.contains(name) || !fits[name].contains("points_file")) continue;
+      for (const CaseMiss& c : lawMissByCase(fits[name]["points_file"], fits[name]["residuals_file"]))
+        miss[name][c.control] = c.relative_miss;
+    }
+  }
+  auto missAt = [&](const std::string& fit, double theta) {
+    for (const auto& [control, r] : miss[fit])
+      if (std::fabs(control - theta) < 1e-9) return r;
+    return kNaN;
+  };
   summary << "# theta  surface v_x continuum  DEM (top row with data)  bulk max|dv|/v  mean  median  points"
-             "  law se(v_s)/v_s  (bulk: 0.2-0.8 of the DEM layer; law se: the fits' covariance)\n";
+             "  law se(v_s)/v_s  law miss of the angle's points: 1/eta_hat  P_y'/P  v_s continuum/DEM: predicted"
+             " from the misses  observed  (bulk: 0.2-0.8 of the DEM layer; law se: the fits' covariance)\n";
   for (const std::string& input : incline_rheology) {
     const io::H5Reader rheology(io::resolveH5(input));
     const double theta = caseControl(rheology);
@@ -300,9 +323,18 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       const std::vector<double> model(profiles.begin() + a * samples, profiles.begin() + (a + 1) * samples);
       bulk = profileDifference(model_y, model, dem_y, dem_v, 0.2 * (surface - base), 0.8 * (surface - base));
     }
+    const double miss_eta = missAt("eta_hat", theta), miss_k = missAt("normal_stress_y", theta);
+    const double predicted =
+        std::isfinite(miss_eta + miss_k + law_n) ? 1.0 / continuum::velocityFactor(miss_eta, miss_k, law_n) : kNaN;
     summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "  "
             << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << formatNumber(bulk.median, 3)
-            << "  " << bulk.count << "  " << formatNumber(law_se, 2) << "\n";
+            << "  " << bulk.count << "  " << formatNumber(law_se, 2) << "  " << formatNumber(miss_eta, 2) << "  "
+            << formatNumber(miss_k, 2) << "  " << formatNumber(predicted, 3) << "  "
+            << formatNumber(model_top / dem_top, 3) << "\n";
+    command("LawMissEtaHatA" + formatNumber(theta), miss_eta, 2);
+    command("LawMissRatioA" + formatNumber(theta), miss_k, 2);
+    command("PredictedSurfaceRatioA" + formatNumber(theta), predicted, 3);
+    command("ObservedSurfaceRatioA" + formatNumber(theta), model_top / dem_top, 3);
     command("LawRelSeA" + formatNumber(theta), law_se, 2);
     command("BulkMaxRelDiffA" + formatNumber(theta), bulk.count ? bulk.max : kNaN, 2);
     result.numbers["continuum.bulk_max_rel_diff_A" + formatNumber(theta)] = bulk.count ? bulk.max : kNaN;

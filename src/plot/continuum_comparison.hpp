@@ -14,6 +14,7 @@ namespace plot {
 struct ContinuumCompareInputs {
   std::string continuum;  // CONTINUUM.h5 or its manifest
   std::vector<std::string> bin_fields, bin_rheology, incline_rheology;  // one pair per bin case
+  std::string incline_fits;  // the incline's fits.json or its manifest (optional): the law's miss per angle
   nlohmann::json published = nlohmann::json::object();
   std::size_t seeds = 15;  // streamline seeds per outlet
 };

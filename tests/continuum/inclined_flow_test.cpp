@@ -186,5 +186,29 @@ TEST(ContinuumLaw, SolidFractionIsHeldAboveTheFittedRange) {
   EXPECT_NEAR(solidFraction(law.solid_fraction, 0.1), 0.598 - 0.52 * std::pow(0.1, 1.79), 1e-15);
 }
 
+TEST(InclinedFlow, ALawOffByAFractionMovesTheLayerAsInertialNumberFactorSays) {
+  // Data 1% above the law's 1/eta_hat (m -> 1.01 m) or its P_y'/P (k_y -> 1.01 k_y): the
+  // layer of that data flows at velocityFactor times the law's (constant phi: exact).
+  ContinuumLaw law = paperLaw();
+  law.solid_fraction.low = law.solid_fraction.high = {0.6, 0.0, 1.0};
+  law.normal_stress_y = {1.04, 1.04, 0.01};
+  InclinedFlowSettings s;
+  s.angle_deg = 21.0;
+  const double v = solveInclinedFlow(law, s).surface_velocity;
+  ContinuumLaw stiffer = law, steeper = law;
+  stiffer.viscosity.m *= 1.01;
+  steeper.normal_stress_y = {1.04 * 1.01, 1.04 * 1.01, 0.01};
+  const double n = law.viscosity.n, factor = inertialNumberFactor(0.01, n);
+  EXPECT_GT(factor, 1.1);  // 1/(2-n) ~ 13: a 1% miss is a 13% faster layer
+  EXPECT_NEAR(solveInclinedFlow(stiffer, s).surface_velocity / v, velocityFactor(0.01, 0.0, n), 1e-9);
+  EXPECT_NEAR(solveInclinedFlow(steeper, s).surface_velocity / v, velocityFactor(0.0, 0.01, n), 1e-9);
+  EXPECT_NEAR(velocityFactor(0.0, 0.01, n), factor / std::sqrt(1.01), 1e-12);  // P = sigma_yy/k_y is lower
+  ContinuumLaw both = steeper;
+  both.viscosity.m *= 1.01;
+  EXPECT_NEAR(solveInclinedFlow(both, s).surface_velocity / v, velocityFactor(0.01, 0.01, n), 1e-9);
+  EXPECT_DOUBLE_EQ(inertialNumberFactor(0.0, 1.9), 1.0);
+  EXPECT_THROW(inertialNumberFactor(0.01, 2.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace continuum
