@@ -4,19 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "paper_bin_law.hpp"
 #include "continuum/bin_flow.hpp"
 
 namespace continuum {
 namespace {
-
-ContinuumLaw paperLaw() {
-  ContinuumLaw law;
-  law.viscosity = {2.024, 1.922};                 // paper Sec. III.C
-  law.solid_fraction.low = {0.644, 0.256, 0.481};  // Table 1, bin I <= 0.03
-  law.solid_fraction.high = {0.662, 0.112, 0.169}; // Table 1, bin I > 0.03
-  law.solid_fraction.split = 0.03;
-  return law;
-}
 
 BinFlowSettings coarseBin() {
   BinFlowSettings s;
@@ -41,7 +33,7 @@ TEST(BinFlow, GridPutsTheSlotEdgesOnFaces) {
 
 class SolvedBin : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { result_ = new BinFlowResult(solveBinFlow(paperLaw(), coarseBin())); }
+  static void SetUpTestSuite() { result_ = new BinFlowResult(solveBinFlow(paperBinLaw(), coarseBin())); }
   static void TearDownTestSuite() { delete result_; }
   static BinFlowResult* result_;
 };
@@ -66,7 +58,7 @@ TEST_F(SolvedBin, FlowIsSlowAndDense) {
   // The paper's bin: I < 0.15 in its region of interest (5 d above the base, 9 d below the
   // surface). The continuum's largest I sits at the outlet and the surface, where P -> 0, so
   // only that region is checked, against a loose bound (the continuum is not the DEM).
-  const ContinuumLaw law = paperLaw();
+  const ContinuumLaw law = paperBinLaw();
   const MacGrid& g = result_->grid;
   double i_max = 0.0, phi_min = 1.0, phi_max = 0.0;
   for (int j = 0; j < g.ny; ++j) {
@@ -91,9 +83,9 @@ TEST_F(SolvedBin, FlowIsSlowAndDense) {
 TEST(BinFlow, HalvingTheRegularisationBarelyChangesTheFlowRate) {
   BinFlowSettings s = coarseBin();
   s.regularisation_shear_rate = 2e-3;
-  const double coarse = solveBinFlow(paperLaw(), s).mass_flow_rate;
+  const double coarse = solveBinFlow(paperBinLaw(), s).mass_flow_rate;
   s.regularisation_shear_rate = 1e-3;
-  const double fine = solveBinFlow(paperLaw(), s).mass_flow_rate;
+  const double fine = solveBinFlow(paperBinLaw(), s).mass_flow_rate;
   // The flowing region has gdot ~ 0.1 >> gdot_0, so gdot_reg = gdot (1 + O((gdot_0/gdot)^2)):
   // a change of the flow rate under 1 % (stated tolerance).
   EXPECT_LT(std::abs(fine - coarse) / fine, 0.01) << coarse << " vs " << fine;
@@ -102,7 +94,7 @@ TEST(BinFlow, HalvingTheRegularisationBarelyChangesTheFlowRate) {
 TEST(BinFlow, FreeSlipBaseSlidesAndStaysSymmetric) {
   BinFlowSettings s = coarseBin();
   s.base = BaseFriction::kFreeSlip;
-  const BinFlowResult r = solveBinFlow(paperLaw(), s);
+  const BinFlowResult r = solveBinFlow(paperBinLaw(), s);
   ASSERT_TRUE(r.converged);
   const MacGrid& g = r.grid;
   // Bottom-row u just beside the slot edge, x = D_o/2 + 1 = 5 (a u face on the unit grid).
@@ -118,17 +110,17 @@ TEST(BinFlow, FreeSlipBaseSlidesAndStaysSymmetric) {
   EXPECT_NEAR(r.u[g.uFace(mirror, 0)], -slide, 1e-6 * std::abs(slide));
   // With no slip the same face is held: |u| there is smaller than the sliding one.
   s.base = BaseFriction::kNoSlip;
-  const BinFlowResult held = solveBinFlow(paperLaw(), s);
+  const BinFlowResult held = solveBinFlow(paperBinLaw(), s);
   EXPECT_LT(std::abs(held.u[held.grid.uFace(face, 0)]), std::abs(slide));
 }
 
 TEST(BinFlow, RejectsBadSettings) {
   BinFlowSettings s = coarseBin();
   s.relaxation = 1.5;
-  EXPECT_THROW(solveBinFlow(paperLaw(), s), std::invalid_argument);
+  EXPECT_THROW(solveBinFlow(paperBinLaw(), s), std::invalid_argument);
   s = coarseBin();
   s.regularisation_shear_rate = 0.0;
-  EXPECT_THROW(solveBinFlow(paperLaw(), s), std::invalid_argument);
+  EXPECT_THROW(solveBinFlow(paperBinLaw(), s), std::invalid_argument);
 }
 
 // The Coulomb base between its limits: a stiff wall friction sticks (the no-slip
@@ -141,7 +133,7 @@ TEST(BinFlow, ACoulombBaseSlidesAtItsFrictionAndSitsBetweenTheLimits) {
     BinFlowSettings s = coarseBin();
     s.base = base;
     s.wall_friction = mu_w;
-    const BinFlowResult r = solveBinFlow(paperLaw(), s);
+    const BinFlowResult r = solveBinFlow(paperBinLaw(), s);
     EXPECT_TRUE(r.converged) << "mu_w = " << mu_w << ": change " << r.final_change;
     return r;
   };

@@ -6,20 +6,12 @@
 #include <set>
 #include <string>
 
+#include "paper_bin_law.hpp"
 #include "continuum/sensitivity.hpp"
 #include "continuum/solve_batch.hpp"
 
 namespace continuum {
 namespace {
-
-ContinuumLaw paperLaw() {
-  ContinuumLaw law;
-  law.viscosity = {2.024, 1.922};                 // paper Sec. III.C
-  law.solid_fraction.low = {0.644, 0.256, 0.481};  // Table 1, bin I <= 0.03
-  law.solid_fraction.high = {0.662, 0.112, 0.169}; // Table 1, bin I > 0.03
-  law.solid_fraction.split = 0.03;
-  return law;
-}
 
 std::vector<BinSolveJob> jobs(const ContinuumLaw& law) {
   BinFlowSettings s;
@@ -40,7 +32,7 @@ std::vector<BinSolveJob> jobs(const ContinuumLaw& law) {
 }
 
 TEST(SolveBatch, OutcomesMatchSerialSolvesInTheirOrderWhateverTheThreads) {
-  const ContinuumLaw law = paperLaw();
+  const ContinuumLaw law = paperBinLaw();
   const std::vector<BinSolveJob> j = jobs(law);
   for (int threads : {1, 2, 3}) {
     std::set<std::string> heard;
@@ -62,7 +54,7 @@ TEST(SolveBatch, OutcomesMatchSerialSolvesInTheirOrderWhateverTheThreads) {
 }
 
 TEST(SolveBatch, SensitivityRowsAreRelativeToTheReferenceAndCarryFailures) {
-  const ContinuumLaw law = paperLaw();
+  const ContinuumLaw law = paperBinLaw();
   const std::vector<BinSolveJob> j = jobs(law);
   const std::vector<BinSolveOutcome> out = solveBinFlows(j, 2);
   std::vector<SensitivityVariant> variants = {{"reference", "coulomb", j[0].settings},
