@@ -2,8 +2,8 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/UmfPackSupport>
-#include <mutex>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>

@@ -15,11 +15,12 @@ namespace io {
 namespace {
 using nlohmann::json;
 
-std::string outletName(double outlet) {
+std::string number(double outlet) {
   std::ostringstream s;
-  s << "D" << outlet;
+  s << outlet;
   return s.str();
 }
+std::string outletName(double outlet) { return "D" + number(outlet); }
 
 std::vector<double> outletsOf(const json& b) { return b.at("outlets").get<std::vector<double>>(); }
 
@@ -38,23 +39,27 @@ BinSolvePlan planBinSolves(const Laws& laws, const json& b, const json& checks) 
     plan.cases.push_back(binAtMeasuredFill(laws.bin, b, outlet, &source));
     plan.fill_sources.push_back(source);
     plan.jobs.push_back({&*laws.bin.law, binSettings(plan.cases.back(), outlet),
-                         "bin D_o = " + outletName(outlet).substr(1) + ", power law"});
+                         "bin D_o = " + number(outlet) + ", power law"});
   }
   plan.jop_first = plan.jobs.size();
-  for (double outlet : plan.outlets) {
-    if (!laws.bin_jop.law) break;
-    std::string source;
-    plan.jobs.push_back({&*laws.bin_jop.law, binSettings(binAtMeasuredFill(laws.bin_jop, b, outlet, &source), outlet),
-                         "bin D_o = " + outletName(outlet).substr(1) + ", Jop law"});
+  if (laws.bin_jop.law) {
+    for (double outlet : plan.outlets) {
+      std::string source;
+      plan.jobs.push_back({&*laws.bin_jop.law, binSettings(binAtMeasuredFill(laws.bin_jop, b, outlet, &source), outlet),
+                           "bin D_o = " + number(outlet) + ", Jop law"});
+    }
   }
   plan.variant_first = plan.jobs.size();
   plan.check_outlet = settings::requiredNumber(checks, "outlet", "checks");
   std::string check_source;
   plan.variants = sensitivityVariants(checks, binAtMeasuredFill(laws.bin, b, plan.check_outlet, &check_source));
   const auto check = std::find(plan.outlets.begin(), plan.outlets.end(), plan.check_outlet);
-  plan.reference_reused = check != plan.outlets.end();
-  plan.reference_job = plan.reference_reused ? static_cast<std::size_t>(check - plan.outlets.begin()) : plan.variant_first;
-  for (std::size_t k = plan.reference_reused ? 1 : 0; k < plan.variants.size(); ++k) {
+  for (std::size_t k = 0; k < plan.variants.size(); ++k) {
+    if (k == 0 && check != plan.outlets.end()) {
+      plan.variant_jobs.push_back(static_cast<std::size_t>(check - plan.outlets.begin()));
+      continue;
+    }
+    plan.variant_jobs.push_back(plan.jobs.size());
     plan.jobs.push_back({&*laws.bin.law, plan.variants[k].settings,
                          "sensitivity " + plan.variants[k].parameter + " " + plan.variants[k].value});
   }
@@ -124,10 +129,7 @@ json writeBinSolves(const Laws& laws, const BinSolvePlan& plan, const std::vecto
 
   // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
   std::vector<const continuum::BinSolveOutcome*> variant_outcomes;
-  for (std::size_t k = 0; k < plan.variants.size(); ++k) {
-    const std::size_t job = k == 0 ? plan.reference_job : plan.variant_first + k - (plan.reference_reused ? 1 : 0);
-    variant_outcomes.push_back(&outcomes[job]);
-  }
+  for (std::size_t job : plan.variant_jobs) variant_outcomes.push_back(&outcomes[job]);
   const std::vector<continuum::SensitivityRow> rows = continuum::sensitivityRows(plan.variants, variant_outcomes);
   writeSensitivity(*h5, rows);
   for (const auto& [suffix, text] : sensitivityTexts(rows, plan.check_outlet)) writeText(stem + suffix, text, written);

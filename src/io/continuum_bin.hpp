@@ -23,10 +23,9 @@ struct BinSolvePlan {
   std::vector<continuum::SensitivityVariant> variants;  // the reference first
   std::vector<continuum::BinSolveJob> jobs;  // power law per outlet, Jop law per outlet, variants
   std::size_t jop_first = 0, variant_first = 0;
-  // The reference variant is the power-law solve of the check outlet when that outlet is
-  // among the outlets (not solved twice): its job index, else the first variant job.
-  std::size_t reference_job = 0;
-  bool reference_reused = false;
+  // The job of each variant; the reference's is the check outlet's power-law solve when that
+  // outlet is among the outlets (not solved twice).
+  std::vector<std::size_t> variant_jobs;
 };
 
 // Needs laws.bin.law (the caller writes the not-solved files otherwise).

@@ -205,10 +205,10 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
             << formatNumber(diff.median, 3) << "  " << formatNumber(p_diff.max, 3) << "  "
             << formatNumber(p_diff.median, 3) << "  " << diff.count << "  " << formatNumber(flux_ratio, 3) << "  "
             << formatNumber(phi_ratio, 3) << "  " << formatNumber(speed_ratio, 3) << "\n";
-    command("OutletFluxRatio" + ("D" + formatNumber(d)), flux_ratio, 3);
-    command("OutletPhiRatio" + ("D" + formatNumber(d)), phi_ratio, 3);
-    command("OutletSpeedRatio" + ("D" + formatNumber(d)), speed_ratio, 3);
     const std::string key = "D" + formatNumber(d);
+    command("OutletFluxRatio" + key, flux_ratio, 3);
+    command("OutletPhiRatio" + key, phi_ratio, 3);
+    command("OutletSpeedRatio" + key, speed_ratio, 3);
     command("MassRate" + key, rate, 4);
     command("DemMassRate" + key, dem_rate, 4);
     command("DemMassRate" + key + "Se", dem_se, 2);

@@ -2,17 +2,17 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace plot {
 
 namespace {
 std::vector<std::vector<double>> numericRows(const std::string& path, std::size_t columns) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  std::istringstream in(io::readText(path));  // throws naming the path
   std::vector<std::vector<double>> rows;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
