@@ -69,10 +69,12 @@ FIT := $(EXE)/fit
 CONTINUUM_SOLVER := $(EXE)/continuum
 
 # ---------------------------------------------------------------- 1. simulate
-# PROTOCOL=steady (the default): one spin-up per case from rest until its time series
-# is steady (simulate --until-steady, capped by SPINUP_SET's run.steps), then the
-# members, each branched from that state with its own seed (MEMBER_SET: a
-# decorrelation time, then the sampling window). PROTOCOL=literal: the paper's
+# PROTOCOL=steady (the default): a spin-up from rest until its time series is steady
+# (simulate --until-steady, capped by SPINUP_SET's run.steps), then the members, each
+# branched from a spin-up's state with its own seed (MEMBER_SET: a decorrelation time,
+# then the sampling window). A family named in FILL_PER_MEMBER (profile.mk) gives each
+# member a fill of its own, a spin-up with the member's seed (spinup/<case>/seed<S>);
+# the others share one spin-up per case (seed 0). PROTOCOL=literal: the paper's
 # protocol, every member from rest, sampled from the config's run block (LITERAL_SET),
 # into build/<profile>-literal/.
 # The simulate executable is an order-only prerequisite: editing code does not redo
@@ -83,13 +85,20 @@ CASES := $(BIN_CASES) $(INCLINE_CASES)
 runs_of = $(foreach S,$(2),$(B)/runs/$(1)/seed$(S).manifest.json)
 BIN_SEEDS := $(shell seq 1 $(BIN_RUNS))
 INCLINE_SEEDS := $(shell seq 1 $(INCLINE_RUNS))
-spinup_of = $(B)/spinup/$(1).manifest.json
+FILL_PER_MEMBER ?=
+family_of = $(firstword $(subst _, ,$(1)))
+fill_per_member = $(filter $(call family_of,$(1)),$(FILL_PER_MEMBER))
+# the spin-up a member of case $(1) with seed $(2) branches from
+spinup_name = $(if $(call fill_per_member,$(1)),$(1)/seed$(2),$(1))
+spinup_of = $(B)/spinup/$(call spinup_name,$(1),$(2)).manifest.json
+# a case's spin-ups: one per member seed $(2), or the case's one
+spinups_of = $(if $(call fill_per_member,$(1)),$(foreach S,$(2),$(call spinup_of,$(1),$(S))),$(call spinup_of,$(1)))
 
-# spin-up: case, config, the case's overrides (seed 0: no member uses it)
+# spin-up: case, config, the case's overrides, seed (0 when its members share it)
 define spinup_rule
-$(call spinup_of,$(1)): $(2) $(RUN_LENGTH) | $(SIMULATE)
+$(call spinup_of,$(1),$(4)): $(2) $(RUN_LENGTH) | $(SIMULATE)
 	@mkdir -p $$(@D)
-	$(LAUNCH) $(SIMULATE) --config $(2) $(3) --until-steady --seed 0 --threads $(THREADS) --out $(B)/spinup/$(1).h5
+	$(LAUNCH) $(SIMULATE) --config $(2) $(3) --until-steady --seed $(if $(call fill_per_member,$(1)),$(4),0) --threads $(THREADS) --out $(B)/spinup/$(call spinup_name,$(1),$(4)).h5
 endef
 # member: case, seed, config, the case's overrides
 ifeq ($(PROTOCOL),literal)
@@ -103,14 +112,17 @@ endef
 SPINUPS :=
 else
 define member_rule
-$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) $(call spinup_of,$(1)) | $(SIMULATE)
+$(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) $(call spinup_of,$(1),$(2)) | $(SIMULATE)
 	@mkdir -p $$(@D)
-	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --from $(call spinup_of,$(1)) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
+	$(LAUNCH) $(SIMULATE) --config $(3) $(4) --from $(call spinup_of,$(1),$(2)) --seed $(2) --threads $(THREADS) --out $(B)/runs/$(1)/seed$(2).h5
 endef
-$(foreach D,$(OUTLETS),$(eval $(call spinup_rule,bin_D$(D),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D) $(BIN_SPINUP_SET))))
-$(foreach A,$(ANGLES),$(eval $(call spinup_rule,incline_A$(A),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A) $(INCLINE_SPINUP_SET))))
+$(foreach D,$(OUTLETS),$(foreach S,$(if $(call fill_per_member,bin),$(BIN_SEEDS),0),\
+  $(eval $(call spinup_rule,bin_D$(D),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D) $(BIN_SPINUP_SET),$(S)))))
+$(foreach A,$(ANGLES),$(foreach S,$(if $(call fill_per_member,incline),$(INCLINE_SEEDS),0),\
+  $(eval $(call spinup_rule,incline_A$(A),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A) $(INCLINE_SPINUP_SET),$(S)))))
 # the steepest angle first: its spin-up is the longest (make -j starts them in this order)
-SPINUPS := $(foreach C,$(call reverse,$(INCLINE_CASES)) $(BIN_CASES),$(call spinup_of,$(C)))
+SPINUPS := $(foreach C,$(call reverse,$(INCLINE_CASES)),$(call spinups_of,$(C),$(INCLINE_SEEDS))) \
+           $(foreach C,$(BIN_CASES),$(call spinups_of,$(C),$(BIN_SEEDS)))
 endif
 $(foreach D,$(OUTLETS),$(foreach S,$(BIN_SEEDS),\
   $(eval $(call member_rule,bin_D$(D),$(S),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D) $(BIN_MEMBER_SET)))))

@@ -1,5 +1,6 @@
 // steadiness-report: fields manifests -> the steadiness table (text and LaTeX), the
 // windows of each case and the time series of its approach from rest (issue 20).
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -22,13 +23,14 @@ const char* kUsage = R"(steadiness-report: how steady each case is, from its man
 usage: steadiness-report FIELDS.manifest.json... --text T.txt --latex T.tex --windows W.dat --series S.dat
 
 Per case (a coarse-grain manifest): when its spin-up became steady, or that it did not
-within its cap (the spin-up's manifest, extra.steadiness); how many members coarse-grain
+within its cap (the spin-up's manifest, extra.steadiness); where each member has a fill
+of its own, the range over the fills, or how many were not steady; how many members coarse-grain
 admitted, how many of their own windows judged alone are steady (a diagnostic: a member's
 window is too short to judge itself), their largest kinetic-energy and mean-speed drifts,
 the members' mean drift rate of each series with its standard error (% per 100 time
 units; "!" beyond the limit), and coarse-grain's verdict on the case. --series writes,
 per case (one gnuplot index each, in the order given), t, kinetic energy per particle
-and mean speed from rest: the spin-up's series,
+and mean speed from rest: the series of the first member's spin-up,
 or the first member's when the members started from rest (PROTOCOL=literal);
 --windows writes each case's spin-up time and sampling window.)";
 
@@ -66,20 +68,20 @@ Case readCase(const std::string& fields_manifest_path) {
   s.window_start = first.extra.at("window")[0].get<double>();
   s.window_end = first.extra.at("window")[1].get<double>();
   c.series_run = runs.at(0).get<std::string>();
-  const json& spin_ups = fields.extra.at("spin_ups");
-  if (spin_ups.size() > 1)
-    throw std::runtime_error(fields_manifest_path + ": members of " + std::to_string(spin_ups.size()) +
-                             " spin-ups in one case");
-  if (spin_ups.size() == 1) {
-    const std::string run = spin_ups[0].get<std::string>();
-    const io::Manifest spin = io::readVerifiedManifest(io::manifestPathBeside(run));
+  // Each spin-up once, in the order of the members that branched from it; its state's
+  // time is their origin_time.
+  std::vector<std::string> seen;
+  for (const json& run : runs) {
+    const io::Manifest member = io::readVerifiedManifest(io::manifestPathBeside(run.get<std::string>()));
+    const json& origin = member.extra.at("branched_from");
+    if (!origin.is_string() || std::find(seen.begin(), seen.end(), origin.get<std::string>()) != seen.end()) continue;
+    seen.push_back(origin.get<std::string>());
+    const io::Manifest spin = io::readVerifiedManifest(io::manifestPathBeside(seen.back()));
     const json& v = spin.extra.at("steadiness");
-    s.branched = true;
-    s.spin_up_steady = v.at("steady").get<bool>();
-    s.spin_up_steady_time = v.at("steady_time").is_number() ? v["steady_time"].get<double>() : -1.0;
-    s.spin_up_end_time = first.extra.at("origin_time").get<double>();
-    c.series_run = run;
+    s.spin_ups.push_back({v.at("steady").get<bool>(), v.at("steady_time").is_number() ? v["steady_time"].get<double>() : -1.0,
+                          member.extra.at("origin_time").get<double>()});
   }
+  if (!seen.empty()) c.series_run = seen.front();
   return c;
 }
 

@@ -1,10 +1,15 @@
 # default profile (what `make all` runs): the paper's systems, every case sampled in
-# its own measured steady state (PROTOCOL=steady: one spin-up per case, members
-# branched from it; run-length.mk), 10 members per case, so that every standard error
+# its own measured steady state (PROTOCOL=steady: members branched from a spin-up's
+# steady state; run-length.mk), 10 members per case, so that every standard error
 # has 9 degrees of freedom. Four of the paper's seven angles, spanning its range: the
 # inclined spin-ups dominate the cost (22.5 deg alone takes ~1300 time units).
 OUTLETS := 6 7 8
 ANGLES := 19.5 20.5 21.5 22.5
+# Each bin member is a fill of its own (FILL_PER_MEMBER: a spin-up from rest with the
+# member's seed): members branched from one fill share its packing, whose scatter
+# from fill to fill is 2-3.5 times their own (bench/README.md, member-independence).
+# The inclined members share one spin-up per case.
+FILL_PER_MEMBER := bin
 BIN_RUNS := 10
 INCLINE_RUNS := 10
 RUN_LENGTH := data/default/run-length.mk

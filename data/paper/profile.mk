@@ -2,6 +2,7 @@
 # Configs are those of the default profile; run lengths in data/paper/run-length.mk.
 OUTLETS := 6 7 8
 ANGLES := 19.5 20.0 20.5 21.0 21.5 22.0 22.5
+FILL_PER_MEMBER := bin
 BIN_RUNS := 100
 INCLINE_RUNS := 20
 CONFIG_DIR := data/default

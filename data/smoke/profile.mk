@@ -3,6 +3,7 @@
 # numbers are not the paper's: it tests the pipeline, not the physics.
 OUTLETS := 6 7 8
 ANGLES := 19.5 20.5 21.5 22.5
+FILL_PER_MEMBER := bin
 BIN_RUNS := 2
 INCLINE_RUNS := 2
 RUN_LENGTH := data/smoke/run-length.mk

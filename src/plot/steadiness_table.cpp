@@ -1,5 +1,6 @@
 #include "plot/steadiness_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -16,10 +17,26 @@ std::string fixed(double x, int digits) {
 
 std::string percent(double x) { return std::isnan(x) ? "n/a" : fixed(100.0 * x, 2); }
 
+// "steady at t = 40"; a fill per member: "10 fills, steady at t = 35-45" or
+// "10 fills, 2 not steady by t = 200".
 std::string spinUp(const CaseSteadiness& c) {
-  if (!c.branched) return "none (from rest)";
-  if (c.spin_up_steady) return "steady at t = " + fixed(c.spin_up_steady_time, 0);
-  return "not steady by t = " + fixed(c.spin_up_end_time, 0);
+  if (c.spin_ups.empty()) return "none (from rest)";
+  double earliest = INFINITY, latest = -INFINITY, cap = -INFINITY;
+  std::size_t unsteady = 0;
+  for (const SpinUpVerdict& v : c.spin_ups) {
+    if (v.steady) {
+      earliest = std::min(earliest, v.steady_time);
+      latest = std::max(latest, v.steady_time);
+    } else {
+      ++unsteady;
+      cap = std::max(cap, v.end_time);
+    }
+  }
+  const std::string fills = c.spin_ups.size() > 1 ? std::to_string(c.spin_ups.size()) + " fills, " : "";
+  if (unsteady > 0)
+    return fills + (c.spin_ups.size() > 1 ? std::to_string(unsteady) + " " : "") + "not steady by t = " + fixed(cap, 0);
+  const std::string range = fixed(earliest, 0) + (latest > earliest ? "-" + fixed(latest, 0) : "");
+  return fills + "steady at t = " + range;
 }
 
 std::string latexName(std::string name) {
@@ -82,8 +99,9 @@ std::string steadinessWindows(const std::vector<CaseSteadiness>& cases) {
   s << "# index case steady spin_up_steady_time spin_up_end_time window_start window_end\n";
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const CaseSteadiness& c = cases[k];
-    s << k << " " << c.name << " " << (c.steady ? 1 : 0) << " " << c.spin_up_steady_time << " "
-      << c.spin_up_end_time << " " << c.window_start << " " << c.window_end << "\n";
+    const SpinUpVerdict first = c.spin_ups.empty() ? SpinUpVerdict{} : c.spin_ups.front();
+    s << k << " " << c.name << " " << (c.steady ? 1 : 0) << " " << (first.steady ? first.steady_time : -1.0) << " "
+      << first.end_time << " " << c.window_start << " " << c.window_end << "\n";
   }
   return s.str();
 }
