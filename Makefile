@@ -199,7 +199,8 @@ help:
 	@echo "  smoke:   shrunk systems, short runs (CI, a few minutes)"
 	@echo "  default: the paper's systems and protocol, $(BIN_RUNS) bin and $(INCLINE_RUNS) incline runs per case"
 	@echo "  paper:   the paper's ensemble, 100 bin and 20 incline runs per case"
-	@echo "protocol: PROTOCOL=steady (spin-up per case, members branched from its steady state) or literal"
+	@echo "protocol: PROTOCOL=steady (members branched from a spin-up's steady state: one per case, or"
+	@echo "          one per member for the families in FILL_PER_MEMBER, now: $(or $(FILL_PER_MEMBER),none)) or literal"
 	@echo "          (the paper's: every member from rest, sampled from t = 50; into build/<profile>-literal/)"
 	@echo "options: THREADS=N (per member, default 1), LAUNCH='srun -n1' (cluster prefix), make -j N"
 
