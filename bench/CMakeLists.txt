@@ -19,3 +19,9 @@ set_target_properties(weighting-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 add_executable(member-independence member_independence.cpp)
 target_link_libraries(member-independence PRIVATE gr_io gr_cg)
 set_target_properties(member-independence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# Branched members against blocks of their own spin-up's steady window (issue 20): prints
+# how the window means of kinetic energy and mean speed scatter.
+add_executable(member-series-scatter member_series_scatter.cpp)
+target_link_libraries(member-series-scatter PRIVATE gr_io_runs gr_io gr_cg)
+set_target_properties(member-series-scatter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
