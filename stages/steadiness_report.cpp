@@ -68,20 +68,16 @@ Case readCase(const std::string& fields_manifest_path) {
   s.window_start = first.extra.at("window")[0].get<double>();
   s.window_end = first.extra.at("window")[1].get<double>();
   c.series_run = runs.at(0).get<std::string>();
-  // Each spin-up once, in the order of the members that branched from it; its state's
-  // time is their origin_time.
-  std::vector<std::string> seen;
-  for (const json& run : runs) {
-    const io::Manifest member = io::readVerifiedManifest(io::manifestPathBeside(run.get<std::string>()));
-    const json& origin = member.extra.at("branched_from");
-    if (!origin.is_string() || std::find(seen.begin(), seen.end(), origin.get<std::string>()) != seen.end()) continue;
-    seen.push_back(origin.get<std::string>());
-    const io::Manifest spin = io::readVerifiedManifest(io::manifestPathBeside(seen.back()));
+  // Each spin-up once, in the order of the members that branched from it (coarse-grain
+  // records them); it ended where its final state stands.
+  for (const json& spin_up : fields.extra.at("spin_ups")) {
+    const std::string path = spin_up.get<std::string>();
+    const io::Manifest spin = io::readVerifiedManifest(io::manifestPathBeside(path));
     const json& v = spin.extra.at("steadiness");
     s.spin_ups.push_back({v.at("steady").get<bool>(), v.at("steady_time").is_number() ? v["steady_time"].get<double>() : -1.0,
-                          member.extra.at("origin_time").get<double>()});
+                          io::H5Reader(path).readScalar("final/time")});
+    if (s.spin_ups.size() == 1) c.series_run = path;
   }
-  if (!seen.empty()) c.series_run = seen.front();
   return c;
 }
 
