@@ -35,6 +35,12 @@ void fitMacros(const std::string& family, const json& fits, std::ostringstream& 
     command(macroName("rep", family + "." + name + ".verdict"),
             atPath(fit, "goodness.verdict").is_string() ? latexEscape(atPath(fit, "goodness.verdict").get<std::string>())
                                                         : "not assessed");
+    // why a fit has no parameters (issue 20: an undetermined fit says why), empty otherwise
+    const json status = atPath(fit, "status"), reason = atPath(fit, "reason");
+    command(macroName("rep", family + "." + name + ".note"),
+            status.is_string() && status.get<std::string>() == "failed"
+                ? " (not determined: " + latexEscape(reason.is_string() ? reason.get<std::string>() : "no reason recorded") + ")"
+                : std::string());
     const json used = atPath(fit, "n_used");
     command(macroName("rep", family + "." + name + ".nUsed"), used.is_number() ? used.dump() : "n/a");
     const json description = atPath(fit, "filter.description");

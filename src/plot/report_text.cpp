@@ -42,6 +42,10 @@ std::string latexEscape(const std::string& s) {
       out += ch == '^' ? "\\textasciicircum{}" : "\\textasciitilde{}";
       continue;
     }
+    if (ch == '|') {  // text-mode | is not a bar in the default font encoding
+      out += "$|$";
+      continue;
+    }
     if (ch == '<' || ch == '>') {
       const bool or_equal = k + 1 < s.size() && s[k + 1] == '=';  // "<=" and ">=" as one sign
       out += or_equal ? (ch == '<' ? "$\\leq$" : "$\\geq$") : std::string("$") + ch + "$";

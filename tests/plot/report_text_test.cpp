@@ -19,7 +19,7 @@ TEST(ReportText, MacroNamesHoldLettersOnly) {
 }
 
 TEST(ReportText, LatexEscapesSpecialCharacters) {
-  EXPECT_EQ(plot::latexEscape("se/|mu| < 5% & a_b"), "se/|mu| $<$ 5\\% \\& a\\_b");
+  EXPECT_EQ(plot::latexEscape("se/|mu| < 5% & a_b"), "se/$|$mu$|$ $<$ 5\\% \\& a\\_b");  // text-mode | is no bar in OT1
   EXPECT_EQ(plot::latexEscape("I <= 0.03"), "I $\\leq$ 0.03");
   EXPECT_EQ(plot::latexEscape("x^2~y"), "x\\textasciicircum{}2\\textasciitilde{}y");
   EXPECT_EQ(plot::latexRange("I > 0.02, se/|mu| < 0.2"), "$I > 0.02$");
