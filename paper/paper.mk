@@ -5,6 +5,7 @@
 #   fits --report-numbers phi-table-->       $(B)/tables/phi_fit_parameters.tex|txt  (Table 1)
 #   incline fits of both protocols -->       $(B)/tables/protocols.tex|txt          (Table S2)
 #   everything + data/published.json -->     $(B)/verify.txt, $(B)/tables/verify.tex (make verify)
+#                                            $(B)/tables/deviations.tex|txt (what each deviation is due to)
 #                                            $(B)/paper/numbers.tex (every number of the report)
 #   report.tex + numbers + tables + figures --pdflatex x2--> $(B)/paper/report.pdf
 #
@@ -138,6 +139,14 @@ VERIFY_TABLE := $(TABLES)/verify.tex
 $(VERIFY) $(VERIFY_TABLE) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(TABLES)
 	$(REPORT_NUMBERS) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
+# What each deviating claim is due to, measured (issue 20); the incline's maxima beside
+# the paper's protocol when make PROTOCOL=literal has made its rheology.
+DEVIATIONS := $(TABLES)/deviations.tex $(TABLES)/deviations.txt
+LITERAL_INCLINE_RHEOLOGY := $(if $(filter literal,$(PROTOCOL)),,$(wildcard build/$(PROFILE)-literal/rheology/incline_*.manifest.json))
+$(DEVIATIONS) &: $(NUMBERS_PREREQUISITES) $(LITERAL_INCLINE_RHEOLOGY)
+	@mkdir -p $(TABLES)
+	$(REPORT_NUMBERS) deviations $(NUMBERS_INPUTS) $(addprefix --literal-incline-rheology ,$(LITERAL_INCLINE_RHEOLOGY)) \
+	  --out $(TABLES)/deviations.txt --latex $(TABLES)/deviations.tex
 # The project's own targets (data/targets.json, issue 23) beside the paper's claims.
 TARGETS_CLAIMS := data/targets.json
 TARGETS := $(B)/targets.txt
@@ -148,8 +157,8 @@ $(TARGETS) $(TARGETS_TABLE) &: $(TARGETS_CLAIMS) $(CONTINUUM_NUMBERS) $(REPORT_N
 	  --out $(TARGETS) --latex $(TARGETS_TABLE) > /dev/null
 # the gate for completeness: every published claim has a reproduced number (deviations
 # stay listed); the project's targets are shown beside them, not gated
-verify: $(VERIFY) $(TARGETS)
-	@cat $(VERIFY) $(TARGETS)
+verify: $(VERIFY) $(DEVIATIONS) $(TARGETS)
+	@cat $(VERIFY) $(TABLES)/deviations.txt $(TARGETS)
 	@if grep -q "MISSING" $(VERIFY); then echo "verify: claims without a reproduced number (MISSING above)" >&2; exit 1; fi
 
 # ---------------------------------------------------------------- Table 1
@@ -255,7 +264,7 @@ figures: $(FIGURE_FILES)
 # ---------------------------------------------------------------- the report
 # pdflatex twice (references), in $(REPORT_DIR), finding the generated parts through TEXINPUTS.
 REPORT := $(REPORT_DIR)/report.pdf
-$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(TARGETS_TABLE) $(VERIFY_TABLE) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(filter %.pdf,$(FIGURE_FILES))
+$(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(TARGETS_TABLE) $(VERIFY_TABLE) $(DEVIATIONS) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(filter %.pdf,$(FIGURE_FILES))
 	@mkdir -p $(REPORT_DIR)
 	cd $(REPORT_DIR) && for pass in 1 2; do \
 	  TEXINPUTS=.:$(CURDIR)/paper:$(CURDIR)/$(TABLES):$(CURDIR)/$(FIGURES):$(CURDIR)/$(B)/continuum: \
@@ -264,11 +273,11 @@ $(REPORT): paper/report.tex $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(
 	mv $(REPORT_DIR)/report-build.pdf $@
 paper: $(REPORT)
 
-ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
+ALL_OUTPUTS := $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(VERIFY) $(VERIFY_TABLE) $(DEVIATIONS) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) $(REPORT)
 
 .PHONY: figures table1 paper verify
 
 # The one list of what a profile must produce; tools/check-outputs.sh reads it from here.
 print-outputs:
-	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(VERIFY) $(VERIFY_TABLE) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
+	@echo $(sort $(FIGURE_FILES) $(TABLE1) $(STEADINESS) $(PROTOCOLS) $(VERIFY) $(VERIFY_TABLE) $(DEVIATIONS) $(TARGETS) $(TARGETS_TABLE) $(NUMBERS) $(CONTINUUM_MACROS) $(CONTINUUM_TABLE) $(REPORT))
 .PHONY: print-outputs

@@ -3,11 +3,13 @@
 // are made in src/plot (report_numbers, published_claims, report_tables,
 // report_macros); this file wires.
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "io/atomic_file.hpp"
@@ -16,6 +18,7 @@
 #include "io/manifest.hpp"
 #include "io/number_text.hpp"
 #include "io/stage_inputs.hpp"
+#include "plot/deviation_diagnosis.hpp"
 #include "plot/published_claims.hpp"
 #include "plot/report_inputs.hpp"
 #include "plot/report_macros.hpp"
@@ -33,7 +36,8 @@ const char* const kUsage =
     "  verify     reproduced against published numbers: text + LaTeX table\n"
     "  phi-table  Table 1: phi = phi_m - r I^s fit parameters (LaTeX + text)\n"
     "  protocols  the incline's correlations, steady state beside the paper's protocol\n"
-    "  targets    the project's own targets (data/targets.json) against the continuum comparison\n";
+    "  targets    the project's own targets (data/targets.json) against the continuum comparison\n"
+    "  deviations what each deviating claim is due to, measured on the data\n";
 
 const char* const kNumbersOptions =
     "  --bin-fields F...        fields of the bin cases (manifests or .h5; repeat the option)\n"
@@ -85,6 +89,51 @@ int verify(int argc, char** argv) {
   io::writeTextAtomically(cli.get("--out"), table.text);
   io::writeTextAtomically(cli.get("--latex"), table.latex);
   std::cout << table.text;
+  return 0;
+}
+
+// The points file of every fit the diagnosis can compare with a published curve, found
+// beside its fits.json (the fit stage writes both into one folder).
+std::map<std::string, std::vector<plot::FitPoint>> fitPoints(const plot::ReportData& data, const plot::ReportInputs& in) {
+  std::map<std::string, std::vector<plot::FitPoint>> points;
+  for (const auto& [family, fits, path] : {std::tuple<std::string, const nlohmann::json&, std::string>{
+                                               "bin", data.fits_bin, in.fits_bin},
+                                           {"incline", data.fits_incline, in.fits_incline}}) {
+    const nlohmann::json all = io::atPath(fits, "fits");
+    if (!all.is_object()) continue;
+    const std::string folder = std::filesystem::path(io::resolveJson(path)).parent_path().string();
+    for (const auto& [name, fit] : all.items()) {
+      const nlohmann::json file = io::atPath(fit, "points_file");
+      if (!plot::modelOfFit(name) || !file.is_string()) continue;
+      const std::filesystem::path beside = std::filesystem::path(folder) / std::filesystem::path(file.get<std::string>()).filename();
+      points[family + "." + name] = plot::readFitPoints(beside.string());
+    }
+  }
+  return points;
+}
+
+int deviations(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      std::string("report-numbers deviations --out DEVIATIONS.txt --latex TABLE.tex [options]\n"
+                  "       [--literal-incline-rheology R...]\n"
+                  "For every claim of published.json that deviates, what it is due to, measured: an ROI\n"
+                  "maximum row by row from the region's edges (and, for the incline, under the paper's\n"
+                  "protocol: --literal-incline-rheology, from make PROTOCOL=literal), a range of single\n"
+                  "boxes beside the means of 10 bins of I, fit parameters by the published curve beside\n"
+                  "the fitted one over the points (src/plot/deviation_diagnosis.hpp gives the rules).\n") +
+          kNumbersOptions,
+      numbersOptions({"--out", "--latex", "--literal-incline-rheology"}));
+  const plot::ReportInputs in = reportInputs(cli);
+  const plot::ReportData data = plot::readReportData(in);
+  plot::DiagnosisInputs d;
+  d.data = &data;
+  for (const std::string& r : cli.getAll("--literal-incline-rheology")) d.literal_incline_roi.push_back(plot::readCaseRoi(r, {}));
+  d.fit_points = fitPoints(data, in);
+  const std::vector<plot::Comparison> rows =
+      plot::compareAll(plot::reproducedNumbers(data), plot::publishedClaims(io::readJsonFile(in.published)));
+  const plot::TextAndLatex table = plot::deviationTable(plot::diagnoseDeviations(rows, d), in.profile);
+  io::writeTextAtomically(cli.get("--out"), table.text);
+  io::writeTextAtomically(cli.get("--latex"), table.latex);
   return 0;
 }
 
@@ -193,6 +242,6 @@ int targets(int argc, char** argv) {
 int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(int, char**)>> commands = {
       {"macros", macros}, {"verify", verify}, {"phi-table", phiTable}, {"protocols", protocols},
-      {"targets", targets}};
+      {"targets", targets}, {"deviations", deviations}};
   return io::runSubCommand("report-numbers", kUsage, commands, argc, argv);
 }

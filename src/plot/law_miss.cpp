@@ -3,29 +3,11 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "plot/fit_points.hpp"
 
 namespace plot {
-
-namespace {
-std::vector<std::vector<double>> numericRows(const std::string& path, std::size_t columns) {
-  std::istringstream in(io::readText(path));  // throws naming the path
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::vector<double> row(columns);
-    for (double& x : row) fields >> x;
-    if (!fields) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) + " numbers");
-    rows.push_back(row);
-  }
-  return rows;
-}
-}  // namespace
 
 std::vector<CaseMiss> lawMissByCase(const std::string& points_file, const std::string& residuals_file) {
   const auto points = numericRows(points_file, 4), residuals = numericRows(residuals_file, 3);

@@ -25,6 +25,17 @@ CaseRoi readCaseRoi(const std::string& input, const std::vector<std::string>& qu
     c.mean[q] = in.readDoubles("mean/" + q);
   }
   c.mean["I"] = in.readDoubles("mean/I");
+  for (const auto& [q, values] : c.mean)
+    if (in.has("stderr/" + q)) c.se[q] = in.readDoubles("stderr/" + q);
+  const std::vector<double> xs = in.readDoubles("grid/x"), ys = in.readDoubles("grid/y");
+  if (xs.size() * ys.size() != c.roi.size())
+    throw std::runtime_error(path + ": roi has " + std::to_string(c.roi.size()) + " points, the grid " +
+                             std::to_string(xs.size()) + " x " + std::to_string(ys.size()));
+  for (std::size_t k = 0; k < c.roi.size(); ++k) {  // [ny, nx] row-major
+    c.x.push_back(xs[k % xs.size()]);
+    c.y.push_back(ys[k / xs.size()]);
+  }
+  if (in.hasString("config")) c.control = caseControl(in);
   return c;
 }
 

@@ -52,7 +52,11 @@ ReproducedNumber fitParameter(const json& fits, const std::string& fit, const st
 }
 
 std::vector<std::string> binRoiQuantities() {
-  return {"Re_G", "mu", "phi", "N1", "N2", "P_x", "P_y", "P_z", "u_x", "u_y", "u_z"};
+  return {"Re_G", "mu", "phi", "N1", "N2", "P_x", "P_y", "P_z", "u_x", "u_y", "u_z", "speed", "eta"};
+}
+
+std::vector<RoiRangeKey> roiRangeKeys() {
+  return {{"bin.mu_range_I_below_0.02", "mu", -1e300, 0.02}, {"bin.phi_range_I_at_most_0.03", "phi", -1e300, 0.03}};
 }
 
 std::map<std::string, ReproducedNumber> reproducedNumbers(const ReportData& data) {
@@ -85,8 +89,7 @@ std::map<std::string, ReproducedNumber> reproducedNumbers(const ReportData& data
   const std::vector<CaseRoi>& bin = data.bin_roi;
   r["bin.I_max"] = spread(roiStats(bin, value("I")));
   r["bin.Re_G_max"] = spread(roiStats(bin, value("Re_G")));
-  r["bin.mu_range_I_below_0.02"] = range(roiStats(bin, value("mu"), -1e300, 0.02));
-  r["bin.phi_range_I_at_most_0.03"] = range(roiStats(bin, value("phi"), -1e300, 0.03));
+  for (const RoiRangeKey& k : roiRangeKeys()) r[k.key] = range(roiStats(bin, value(k.quantity), k.i_above, k.i_at_most));
   r["bin.N1_mean"] = average(roiStats(bin, value("N1")));
   r["bin.N2_mean"] = average(roiStats(bin, value("N2")));
   r["bin.P_x_over_P_y_mean"] = average(roiStats(bin, ratio("P_x", "P_y")));

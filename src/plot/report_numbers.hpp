@@ -15,10 +15,14 @@
 
 namespace plot {
 
-// One case's rheology on its grid: the ROI mask (1 = inside) and mean/<quantity>.
+// One case's rheology on its grid: the ROI mask (1 = inside), mean/<quantity> and,
+// where the file has it, stderr/<quantity>; each point's box centre; the case's D_o or theta.
 struct CaseRoi {
   std::vector<std::int64_t> roi;
   std::map<std::string, std::vector<double>> mean;  // always holds "I"
+  std::map<std::string, std::vector<double>> se;
+  std::vector<double> x, y;  // empty when not read
+  double control = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RoiStats {
@@ -46,6 +50,13 @@ struct ReportData {
   nlohmann::json fits_bin, fits_incline;
   std::vector<CaseRoi> bin_roi, incline_roi;
 };
+
+// The ranges over ROI boxes that claims name: key, quantity and I window (i_above, i_at_most].
+struct RoiRangeKey {
+  std::string key, quantity;
+  double i_above = -1e300, i_at_most = 1e300;
+};
+std::vector<RoiRangeKey> roiRangeKeys();
 
 // The quantities the ROI numbers need from each family's rheology (besides I).
 std::vector<std::string> binRoiQuantities();

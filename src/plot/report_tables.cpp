@@ -148,4 +148,23 @@ TextAndLatex protocolTable(const nlohmann::json& steady, const nlohmann::json& l
   return {text.str(), tex.str()};
 }
 
+TextAndLatex deviationTable(const std::vector<DeviationDiagnosis>& rows, const std::string& profile) {
+  std::ostringstream text, tex;
+  text << "# deviations (" << profile << " profile): what each is due to, measured\n"
+       << "# claim | cause | measurement\n";
+  const std::string column = ">{\\raggedright\\arraybackslash}p";  // ragged: long words in narrow columns
+  tex << "\\begin{tabular}{" << column << "{0.17\\textwidth}" << column << "{0.22\\textwidth}" << column
+      << "{0.55\\textwidth}}\n\\toprule\n"
+      << "Claim & Due to & Measured \\\\\n\\midrule\n";
+  for (const DeviationDiagnosis& d : rows) {
+    text << d.claim << " | " << d.cause << " | " << d.measurement << "\n";
+    tex << latexEscape(d.description) << " & " << latexEscape(d.cause) << " & " << latexEscape(d.measurement)
+        << " \\\\\n";
+  }
+  if (rows.empty()) tex << "\\multicolumn{3}{l}{every claim within tolerance} \\\\\n";
+  tex << "\\bottomrule\n\\end{tabular}\n";
+  text << "# " << rows.size() << " deviations\n";
+  return {text.str(), tex.str()};
+}
+
 }  // namespace plot

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "plot/deviation_diagnosis.hpp"
 #include "plot/published_claims.hpp"
 
 namespace plot {
@@ -30,5 +31,8 @@ TextAndLatex phiTable(const nlohmann::json& fits_bin, const nlohmann::json& fits
 // protocol was not run; a column whose fit used cases not steady says how many.
 TextAndLatex protocolTable(const nlohmann::json& steady, const nlohmann::json& literal,
                            const std::vector<Claim>& claims);
+
+// What each deviation is due to (plot/deviation_diagnosis): claim, measurement, cause.
+TextAndLatex deviationTable(const std::vector<DeviationDiagnosis>& rows, const std::string& profile);
 
 }  // namespace plot
