@@ -58,8 +58,12 @@ void fitMacros(const std::string& family, const json& fits, std::ostringstream& 
         gp << gnuplotVariable(key) << " = " << (value.is_number() ? formatNumber(value.get<double>()) : "NaN") << "\n";
       }
     }
-    const json params = atPath(fit, "params");
-    if (!params.is_object()) continue;
+    const json params = atPath(fit, "params"), names = atPath(fit, "parameter_names");
+    if (!params.is_object()) {  // a failed fit: its values print n/a, its note says why
+      if (names.is_array())
+        for (const json& p : names) command(macroName("rep", family + "." + name + "." + p.get<std::string>()) + "Pm", "");
+      continue;
+    }
     for (const auto& item : params.items()) {
       const std::string key = family + "." + name + "." + item.key();
       const ReproducedNumber r = fitParameter(fits, name, item.key());
