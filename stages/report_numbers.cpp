@@ -3,13 +3,11 @@
 // are made in src/plot (report_numbers, published_claims, report_tables,
 // report_macros); this file wires.
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <set>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "io/atomic_file.hpp"
@@ -92,26 +90,6 @@ int verify(int argc, char** argv) {
   return 0;
 }
 
-// The points file of every fit the diagnosis can compare with a published curve, found
-// beside its fits.json (the fit stage writes both into one folder).
-std::map<std::string, std::vector<plot::FitPoint>> fitPoints(const plot::ReportData& data, const plot::ReportInputs& in) {
-  std::map<std::string, std::vector<plot::FitPoint>> points;
-  for (const auto& [family, fits, path] : {std::tuple<std::string, const nlohmann::json&, std::string>{
-                                               "bin", data.fits_bin, in.fits_bin},
-                                           {"incline", data.fits_incline, in.fits_incline}}) {
-    const nlohmann::json all = io::atPath(fits, "fits");
-    if (!all.is_object()) continue;
-    const std::string folder = std::filesystem::path(io::resolveJson(path)).parent_path().string();
-    for (const auto& [name, fit] : all.items()) {
-      const nlohmann::json file = io::atPath(fit, "points_file");
-      if (!plot::modelOfFit(name) || !file.is_string()) continue;
-      const std::filesystem::path beside = std::filesystem::path(folder) / std::filesystem::path(file.get<std::string>()).filename();
-      points[family + "." + name] = plot::readFitPoints(beside.string());
-    }
-  }
-  return points;
-}
-
 int deviations(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       std::string("report-numbers deviations --out DEVIATIONS.txt --latex TABLE.tex [options]\n"
@@ -128,7 +106,7 @@ int deviations(int argc, char** argv) {
   plot::DiagnosisInputs d;
   d.data = &data;
   for (const std::string& r : cli.getAll("--literal-incline-rheology")) d.literal_incline_roi.push_back(plot::readCaseRoi(r, {}));
-  d.fit_points = fitPoints(data, in);
+  d.fit_points = plot::curveFitPoints(data);
   const std::vector<plot::Comparison> rows =
       plot::compareAll(plot::reproducedNumbers(data), plot::publishedClaims(io::readJsonFile(in.published)));
   const plot::TextAndLatex table = plot::deviationTable(plot::diagnoseDeviations(rows, d), in.profile);

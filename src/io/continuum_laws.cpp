@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/fit_points.hpp"
 #include "io/settings_reader.hpp"
 
 namespace io {
@@ -61,14 +61,10 @@ std::pair<double, double> fittedXRange(const json& fit) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const std::string path = fit.value("points_file", "");
   if (path.empty()) return {kNaN, kNaN};
-  std::istringstream lines(readText(path));
-  std::string line;
   double least = kNaN, largest = kNaN;
-  while (std::getline(lines, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const double x = std::stod(line);
-    least = std::isnan(least) ? x : std::min(least, x);
-    largest = std::isnan(largest) ? x : std::max(largest, x);
+  for (const FitPoint& p : readFitPoints(path)) {
+    least = std::isnan(least) ? p.x : std::min(least, p.x);
+    largest = std::isnan(largest) ? p.x : std::max(largest, p.x);
   }
   return {least, largest};
 }

@@ -24,9 +24,11 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// box k's means, and its case's control (D_o or theta) as "control"
 std::map<std::string, double> pointAt(const CaseRoi& c, std::size_t k) {
   std::map<std::string, double> p;
   for (const auto& [q, values] : c.mean) p[q] = values[k];
+  p["control"] = c.control;
   return p;
 }
 
@@ -54,10 +56,9 @@ std::map<std::string, RoiMaximum> roiMaxima(const ReportData& data) {
     if (!p.count("speed") || !p.count("eta") || !p.count("control") || !(p.at("eta") > 0.0)) return std::nan("");
     return density * p.at("speed") * p.at("control") / p.at("eta");
   };
-  return {{"bin.I_max", {"bin", value("I")}},
-          {"bin.Re_G_max", {"bin", value("Re_G")}},
-          {"bin.Re_max", {"bin", reynolds}},
-          {"incline.I_max", {"incline", value("I")}}};
+  std::map<std::string, RoiMaximum> maxima = {{"bin.Re_max", {"bin", reynolds}}};
+  for (const RoiMaximumKey& k : roiMaximumKeys()) maxima[k.key] = {k.family, value(k.quantity)};
+  return maxima;
 }
 
 DeviationDiagnosis roiMaximumDiagnosis(const Comparison& c, const RoiMaximum& m, const DiagnosisInputs& in) {
@@ -93,9 +94,7 @@ DeviationDiagnosis roiMaximumDiagnosis(const Comparison& c, const RoiMaximum& m,
       if (roi.control != e.max_control) continue;
       for (std::size_t k = 0; k < roi.roi.size(); ++k) {
         if (roi.roi[k] != 1) continue;
-        std::map<std::string, double> p = pointAt(roi, k);
-        p["control"] = roi.control;
-        const double x = m.f(p);
+        const double x = m.f(pointAt(roi, k));
         if (!std::isfinite(x)) continue;
         ++boxes;
         beyond += passes(c.claim.claim, x) ? 0 : 1;
@@ -201,9 +200,7 @@ EdgePeeling peelRoiEdges(const std::vector<CaseRoi>& cases, const PointFunction&
     double case_max = EdgePeeling::kNaN;
     for (std::size_t k = 0; k < c.roi.size(); ++k) {
       if (c.roi[k] != 1) continue;
-      std::map<std::string, double> p = pointAt(c, k);
-      p["control"] = c.control;
-      const double x = f(p);
+      const double x = f(pointAt(c, k));
       if (!std::isfinite(x)) continue;
       ++e.boxes;
       raise(case_max, x);
@@ -278,7 +275,7 @@ BinnedTrend binnedTrend(const std::vector<CaseRoi>& cases, const std::string& qu
   return t;
 }
 
-CurveAgreement curveAgreement(const std::vector<FitPoint>& points, const Model& model, const std::vector<double>& fitted,
+CurveAgreement curveAgreement(const std::vector<io::FitPoint>& points, const Model& model, const std::vector<double>& fitted,
                               const std::vector<double>& published) {
   CurveAgreement a;
   a.points = points.size();
@@ -287,7 +284,7 @@ CurveAgreement curveAgreement(const std::vector<FitPoint>& points, const Model& 
   std::vector<double> ses;
   a.max_difference = 0.0;
   a.x_min = a.x_max = points.front().x;
-  for (const FitPoint& p : points) {
+  for (const io::FitPoint& p : points) {
     const double y_fitted = model(p.x, fitted), y_published = model(p.x, published);
     a.max_difference = std::max(a.max_difference, std::fabs(y_published - y_fitted));
     chi2_fitted += std::pow((p.y - y_fitted) / p.se, 2);
@@ -311,6 +308,19 @@ Model modelOfFit(const std::string& fit) {
   if (fit == "eta_hat")
     return [](double x, const std::vector<double>& p) { return fit::PowerLaw{"m", "n"}(p.data(), x, 0); };
   return nullptr;
+}
+
+std::map<std::string, std::vector<io::FitPoint>> curveFitPoints(const ReportData& data) {
+  std::map<std::string, std::vector<io::FitPoint>> points;
+  for (const auto& [family, fits] : {std::pair<std::string, const json&>{"bin", data.fits_bin}, {"incline", data.fits_incline}}) {
+    const json all = io::atPath(fits, "fits");
+    if (!all.is_object()) continue;
+    for (const auto& [name, fit] : all.items()) {
+      const json file = io::atPath(fit, "points_file");
+      if (modelOfFit(name) && file.is_string()) points[family + "." + name] = io::readFitPoints(file.get<std::string>());
+    }
+  }
+  return points;
 }
 
 std::vector<DeviationDiagnosis> diagnoseDeviations(const std::vector<Comparison>& rows, const DiagnosisInputs& in) {

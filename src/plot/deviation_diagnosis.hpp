@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "plot/fit_points.hpp"
+#include "io/fit_points.hpp"
 #include "plot/published_claims.hpp"
 #include "plot/report_numbers.hpp"
 
@@ -63,12 +63,16 @@ struct CurveAgreement {
   double chi2dof_fitted = kNaN, chi2dof_published = kNaN;
 };
 using Model = std::function<double(double x, const std::vector<double>& p)>;
-CurveAgreement curveAgreement(const std::vector<FitPoint>& points, const Model& model,
+CurveAgreement curveAgreement(const std::vector<io::FitPoint>& points, const Model& model,
                               const std::vector<double>& fitted, const std::vector<double>& published);
 
 // The model of a fit of fits.json by its name (phi, phi_low_I, phi_high_I, eta_hat);
 // null when the report has none for it.
 Model modelOfFit(const std::string& fit);
+
+// The points of every fit of both families that modelOfFit knows, from the points_file
+// each fit records; keyed "<family>.<fit>".
+std::map<std::string, std::vector<io::FitPoint>> curveFitPoints(const ReportData& data);
 
 struct DeviationDiagnosis {
   std::string claim, description;  // the claim's name and description
@@ -79,7 +83,7 @@ struct DeviationDiagnosis {
 struct DiagnosisInputs {
   const ReportData* data = nullptr;
   std::vector<CaseRoi> literal_incline_roi;                  // empty: the paper's protocol not run
-  std::map<std::string, std::vector<FitPoint>> fit_points;  // "bin.phi_high_I" -> its points
+  std::map<std::string, std::vector<io::FitPoint>> fit_points;  // "bin.phi_high_I" -> its points
 };
 
 // One row per comparison that did not pass.

@@ -5,12 +5,12 @@
 #include <map>
 #include <stdexcept>
 
-#include "plot/fit_points.hpp"
+#include "io/fit_points.hpp"
 
 namespace plot {
 
 std::vector<CaseMiss> lawMissByCase(const std::string& points_file, const std::string& residuals_file) {
-  const auto points = numericRows(points_file, 4), residuals = numericRows(residuals_file, 3);
+  const auto points = io::numericRows(points_file, 4), residuals = io::numericRows(residuals_file, 3);
   if (points.size() != residuals.size())
     throw std::runtime_error(points_file + " has " + std::to_string(points.size()) + " points but " + residuals_file +
                              " " + std::to_string(residuals.size()) + " residuals");

@@ -55,6 +55,10 @@ std::vector<std::string> binRoiQuantities() {
   return {"Re_G", "mu", "phi", "N1", "N2", "P_x", "P_y", "P_z", "u_x", "u_y", "u_z", "speed", "eta"};
 }
 
+std::vector<RoiMaximumKey> roiMaximumKeys() {
+  return {{"bin.I_max", "bin", "I"}, {"bin.Re_G_max", "bin", "Re_G"}, {"incline.I_max", "incline", "I"}};
+}
+
 std::vector<RoiRangeKey> roiRangeKeys() {
   return {{"bin.mu_range_I_below_0.02", "mu", -1e300, 0.02}, {"bin.phi_range_I_at_most_0.03", "phi", -1e300, 0.03}};
 }
@@ -87,8 +91,8 @@ std::map<std::string, ReproducedNumber> reproducedNumbers(const ReportData& data
   auto range = [](const RoiStats& s) { return ReproducedNumber{kNaN, kNaN, s.min, s.max}; };
   auto average = [](const RoiStats& s) { return ReproducedNumber{s.mean, kNaN, s.min, s.max}; };
   const std::vector<CaseRoi>& bin = data.bin_roi;
-  r["bin.I_max"] = spread(roiStats(bin, value("I")));
-  r["bin.Re_G_max"] = spread(roiStats(bin, value("Re_G")));
+  for (const RoiMaximumKey& k : roiMaximumKeys())
+    r[k.key] = spread(roiStats(k.family == "bin" ? bin : data.incline_roi, value(k.quantity)));
   for (const RoiRangeKey& k : roiRangeKeys()) r[k.key] = range(roiStats(bin, value(k.quantity), k.i_above, k.i_at_most));
   r["bin.N1_mean"] = average(roiStats(bin, value("N1")));
   r["bin.N2_mean"] = average(roiStats(bin, value("N2")));
@@ -96,7 +100,6 @@ std::map<std::string, ReproducedNumber> reproducedNumbers(const ReportData& data
   r["bin.P_z_over_P_y_mean"] = average(roiStats(bin, ratio("P_z", "P_y")));
   r["bin.u_x_over_u_y_mean"] = average(roiStats(bin, ratio("u_x", "u_y")));
   r["bin.u_z_over_u_y_mean"] = average(roiStats(bin, ratio("u_z", "u_y")));
-  r["incline.I_max"] = spread(roiStats(data.incline_roi, value("I")));
   return r;
 }
 

@@ -51,6 +51,12 @@ struct ReportData {
   std::vector<CaseRoi> bin_roi, incline_roi;
 };
 
+// The maxima over ROI boxes that claims name: key, family ("bin" or "incline"), quantity.
+struct RoiMaximumKey {
+  std::string key, family, quantity;
+};
+std::vector<RoiMaximumKey> roiMaximumKeys();
+
 // The ranges over ROI boxes that claims name: key, quantity and I window (i_above, i_at_most].
 struct RoiRangeKey {
   std::string key, quantity;

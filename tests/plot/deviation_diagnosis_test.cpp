@@ -86,7 +86,7 @@ TEST(BinnedTrend, BinMeansRemoveAlternatingScatter) {
 TEST(CurveAgreement, AShiftedCurveDiffersByTheShift) {
   const plot::Model phi = plot::modelOfFit("phi_high_I");
   ASSERT_TRUE(phi);
-  std::vector<plot::FitPoint> points;
+  std::vector<io::FitPoint> points;
   const std::vector<double> p = {0.64, 0.08, 0.4};
   for (int k = 1; k <= 20; ++k) points.push_back({0.01 * k, phi(0.01 * k, p), 0.003, 6.0});
   const plot::CurveAgreement same = plot::curveAgreement(points, phi, p, p);

@@ -1,14 +1,14 @@
-#include "plot/fit_points.hpp"
+#include "io/fit_points.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
 
-namespace plot {
+namespace io {
 
 std::vector<std::vector<double>> numericRows(const std::string& path, std::size_t columns) {
-  std::istringstream in(io::readText(path));  // throws naming the path
+  std::istringstream in(readText(path));  // throws naming the path
   std::vector<std::vector<double>> rows;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -28,4 +28,4 @@ std::vector<FitPoint> readFitPoints(const std::string& path) {
   return points;
 }
 
-}  // namespace plot
+}  // namespace io

@@ -1,11 +1,11 @@
 // The fit stage's points files ("x y se case", one row per point used, '#' comments),
-// read back for the report: the rows as numbers, and as points.
+// read back by the stages that use a fit's points: the rows as numbers, and as points.
 #pragma once
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace plot {
+namespace io {
 
 // Every row of `columns` numbers; throws std::runtime_error "PATH:LINE: expected N numbers".
 std::vector<std::vector<double>> numericRows(const std::string& path, std::size_t columns);
@@ -15,4 +15,4 @@ struct FitPoint {
 };
 std::vector<FitPoint> readFitPoints(const std::string& path);
 
-}  // namespace plot
+}  // namespace io
