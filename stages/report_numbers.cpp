@@ -70,6 +70,11 @@ plot::ReportInputs reportInputs(const io::CommandLine& cli) {
   return in;
 }
 
+// Every claim of published.json beside the reproduced number it names.
+std::vector<plot::Comparison> comparisons(const plot::ReportData& data, const plot::ReportInputs& in) {
+  return plot::compareAll(plot::reproducedNumbers(data), plot::publishedClaims(io::readJsonFile(in.published)));
+}
+
 int verify(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       std::string("report-numbers verify --out VERIFY.txt --latex TABLE.tex [options]\n"
@@ -81,8 +86,7 @@ int verify(int argc, char** argv) {
       numbersOptions({"--out", "--latex"}));
   const plot::ReportInputs in = reportInputs(cli);
   const plot::ReportData data = plot::readReportData(in);
-  const std::vector<plot::Comparison> rows =
-      plot::compareAll(plot::reproducedNumbers(data), plot::publishedClaims(io::readJsonFile(in.published)));
+  const std::vector<plot::Comparison> rows = comparisons(data, in);
   const plot::TextAndLatex table = plot::verifyTable(rows, in.profile);
   io::writeTextAtomically(cli.get("--out"), table.text);
   io::writeTextAtomically(cli.get("--latex"), table.latex);
@@ -107,8 +111,7 @@ int deviations(int argc, char** argv) {
   d.data = &data;
   for (const std::string& r : cli.getAll("--literal-incline-rheology")) d.literal_incline_roi.push_back(plot::readCaseRoi(r, {}));
   d.fit_points = plot::curveFitPoints(data);
-  const std::vector<plot::Comparison> rows =
-      plot::compareAll(plot::reproducedNumbers(data), plot::publishedClaims(io::readJsonFile(in.published)));
+  const std::vector<plot::Comparison> rows = comparisons(data, in);
   const plot::TextAndLatex table = plot::deviationTable(plot::diagnoseDeviations(rows, d), in.profile);
   io::writeTextAtomically(cli.get("--out"), table.text);
   io::writeTextAtomically(cli.get("--latex"), table.latex);
