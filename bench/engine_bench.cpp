@@ -16,6 +16,7 @@
 #include "io/config_json.hpp"
 #include "restitution_probe.hpp"
 #include "core_latency.hpp"
+#include "dem/simd_path.hpp"
 #include "steady_state_cache.hpp"
 
 namespace {
@@ -33,7 +34,11 @@ usage: engine-bench [options]
   --skin S            override run.skin (the cached state does not depend on it)
   --near-skin G       the gap below which a listed pair is tested every step (default
                       SystemSpec's; a speed setting: no result depends on it)
-  --closed-base       close the bin's outlet (the LAMMPS comparison's system))";
+  --closed-base       close the bin's outlet (the LAMMPS comparison's system)
+  --simd LIST         the kernels' instruction-set paths to time, comma separated: best or
+                      any of the paths this CPU runs (printed at the start); each is timed
+                      in turn, the whole list --rounds times, so the paths share the minutes
+  --rounds N          how often the --simd list is timed (default 1))";
 
 double cpuSeconds() {
   timespec t{};
@@ -77,10 +82,15 @@ std::vector<double> sideBySideRates(const bench::SteadySystem& sys, long steps) 
   return rate;
 }
 
-void timeSystem(const std::string& name, const bench::SteadySystem& sys, long steps, const std::vector<int>& threads) {
+// Times the system on each thread count; returns the 1-thread rate per core-second
+// (0 when 1 is not among the counts).
+double timeSystem(const std::string& name, const bench::SteadySystem& sys, long steps, const std::vector<int>& threads) {
   const std::size_t mobile = sys.state.particles.countMobile();
-  std::printf("\n== %s: %zu mobile particles, steady state at t = %.1f, dt = %g, skin = %g, near skin = %g\n",
-              name.c_str(), mobile, sys.state.time, sys.built.spec.dt, sys.built.spec.skin, sys.built.spec.near_skin);
+  std::printf("\n== %s: %zu mobile particles, steady state at t = %.1f, dt = %g, skin = %g, near skin = %g,"
+              " kernels on %s\n",
+              name.c_str(), mobile, sys.state.time, sys.built.spec.dt, sys.built.spec.skin, sys.built.spec.near_skin,
+              dem::simdPath().c_str());
+  double one_thread_per_core = 0.0;
   double one_thread_rate = 0.0, two_thread_rate = 0.0;
   for (const int nt : threads) {
     omp_set_num_threads(nt);
@@ -114,6 +124,7 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
     const double samples = static_cast<double>(sampler.moments().samples());
     // On a shared machine the CPU time is the fairer figure: per core = per CPU-second.
     const double per_cpu_second = mobile * static_cast<double>(steps) / cpu;
+    if (nt == 1) one_thread_per_core = per_cpu_second;
     std::printf("threads %d (load before %.2f): %.3g particle-steps/s wall, %.3g per core-second of CPU time"
                 " (cpu %.3g s for %.3g s wall)\n",
                 nt, load, rate, per_cpu_second, cpu, wall);
@@ -163,6 +174,15 @@ void timeSystem(const std::string& name, const bench::SteadySystem& sys, long st
                 " 2 threads on one run reach %.0f%% of that\n",
                 side[0], side[1], side[0] + side[1], 100.0 * two_thread_rate / (side[0] + side[1]));
   }
+  return one_thread_per_core;
+}
+
+std::vector<std::string> splitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  std::string item;
+  while (std::getline(s, item, ',')) out.push_back(item);
+  return out;
 }
 
 std::vector<int> parseThreads(const std::string& list) {
@@ -177,7 +197,7 @@ std::vector<int> parseThreads(const std::string& list) {
 
 int main(int argc, char** argv) {
   io::CommandLine cli(argc, argv, kUsage, {"--data", "--cache", "--system", "--steps", "--settle-time", "--threads", "--skin",
-                                              "--near-skin"},
+                                              "--near-skin", "--simd", "--rounds"},
                       {"--closed-base"});
   try {
     const std::string data = cli.get("--data", std::string(GR_SOURCE_DIR) + "/data/default");
@@ -190,6 +210,14 @@ int main(int argc, char** argv) {
     const double settle = std::stod(cli.get("--settle-time", "20"));
     const std::vector<int> threads = parseThreads(cli.get("--threads", "1,2"));
     const int settle_threads = omp_get_max_threads();
+    const std::vector<std::string> paths = splitList(cli.get("--simd", "best"));
+    const long long rounds = cli.getInteger("--rounds", 1);
+    if (rounds < 1 || rounds > 100) cli.fail("--rounds = " + std::to_string(rounds) + " must be in [1, 100]");
+    std::string runnable;
+    for (const std::string& p : dem::availableSimdPaths()) runnable += (runnable.empty() ? "" : ", ") + p;
+    std::printf("kernel paths this CPU runs, best first: %s\n", runnable.c_str());
+    for (const std::string& p : paths) dem::useSimdPath(p);  // refuses a bad name before any timing
+    std::vector<std::string> summary;
 
     for (const std::string name : {"bin", "incline"}) {
       if (system != "both" && system != name) continue;
@@ -201,7 +229,21 @@ int main(int argc, char** argv) {
       bench::SteadySystem sys = bench::steadySystem(j, settle, cache + "/steady_" + label + ".h5");
       if (cli.has("--skin")) sys.built.spec.skin = std::stod(cli.get("--skin"));
       if (cli.has("--near-skin")) sys.built.spec.near_skin = std::stod(cli.get("--near-skin"));
-      timeSystem(label + (name == std::string("bin") ? " D_o = 8" : " theta = 22.5"), sys, steps, threads);
+      for (long long r = 1; r <= rounds; ++r)
+        for (const std::string& p : paths) {
+          dem::useSimdPath(p);
+          const double rate = timeSystem(label + (name == std::string("bin") ? " D_o = 8" : " theta = 22.5"), sys,
+                                         steps, threads);
+          char line[160];
+          std::snprintf(line, sizeof line, "  %-12s %-8s round %lld: %.3g", label.c_str(), dem::simdPath().c_str(), r,
+                        rate);
+          summary.push_back(line);
+        }
+      dem::useSimdPath("best");
+    }
+    if (threads.front() == 1) {
+      std::printf("\nparticle-steps per core-second on 1 thread, by path and round:\n");
+      for (const std::string& line : summary) std::printf("%s\n", line.c_str());
     }
 
     dem::ContactParameters contact;  // the paper's: k_n = 1e6, e = 0.9, mu = 0.4, per-pair damping

@@ -12,6 +12,7 @@
 #include "cg/steadiness.hpp"
 #include "dem/branching.hpp"
 #include "dem/sanity_guard.hpp"
+#include "dem/simd_path.hpp"
 #include "dem/systems.hpp"
 #include "io/atomic_file.hpp"
 #include "io/branch_origin.hpp"
@@ -57,8 +58,8 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
 Every run's manifest holds extra.steadiness: the drifts and verdict over its sampling
 window (own_window_steady) and, for a branched member, its spin-up's verdict, which
 admits it ("steady"); coarse-grain judges the members' drifts together. Writes the per-run coarse-graining sums, the n(y) histogram, the time series (kinetic
-energy, discharged mass, free surface, contacts), particle frames every
-run.frame_interval_steps and the final state. Files appear only when complete.)";
+energy, discharged mass, free surface, contacts), particle frames every run.frame_interval_steps and
+the final state. The manifest names the kernels' instruction set. Files appear only when complete.)";
 
 }  // namespace
 
@@ -234,15 +235,15 @@ int run(int argc, char** argv) {
              {"branched_from", origin ? nlohmann::json(origin->run_file) : nlohmann::json(nullptr)},
              {"origin_time", origin ? origin->time : 0.0},
              {"neighbour_rebuilds", sim.rebuildCount()},
-             {"overrides", cli.getAll("--set")}};
+             {"overrides", cli.getAll("--set")}, {"simd_path", dem::simdPath()}};
   io::writeManifest(stem + ".manifest.json", m);
   std::filesystem::remove(checkpoint_path);  // the run is complete
   if (until_steady)
     std::cerr << "simulate: spin-up " << (monitor.steady() ? "steady at t = " + std::to_string(monitor.steadyTime())
-                                                           : std::string("NOT steady by the cap"))
-              << "\n";
+                                                           : std::string("NOT steady by the cap")) << "\n";
   std::cerr << "simulate: wrote " << out << " (mass rate " << sampler.massRate() << ", "
-            << m.extra["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
+            << m.extra["particle_steps_per_second"].get<double>() << " particle-steps/s, kernels on "
+            << dem::simdPath() << ")\n";
   return 0;
 }
 

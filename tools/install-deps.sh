@@ -4,7 +4,7 @@
 set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config git
-  libeigen3-dev libceres-dev libsuitesparse-dev libhdf5-dev hdf5-tools nlohmann-json3-dev libssl-dev libcli11-dev
+  libeigen3-dev libhwy-dev libceres-dev libsuitesparse-dev libhdf5-dev hdf5-tools nlohmann-json3-dev libssl-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   texlive-latex-base texlive-latex-recommended texlive-latex-extra poppler-utils

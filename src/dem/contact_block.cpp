@@ -1,16 +1,30 @@
-#include "dem/contact_block.hpp"
+// Built once per instruction set and chosen at run time (dem/simd_path.hpp): Highway's
+// foreach_target includes this file again for each path. The law's loop is the same
+// source on every path, vectorised to the path's width; the gather and the scatter
+// turn pairs' lines into the arrays' vectors by 8 x 8 transposes on AVX-512, 4 x 4 on
+// AVX2, lane by lane elsewhere. Every path gives the same bits (dem/lanes8.hpp).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "dem/contact_block.cpp"
+#include <hwy/foreach_target.h>  // must come first
+
+#include <hwy/highway.h>
 
 #include <cmath>
 
-#if defined(__AVX512F__)
+#include "dem/contact_block.hpp"
+
+#if HWY_ARCH_X86
 #include <immintrin.h>
 #endif
 
+HWY_BEFORE_NAMESPACE();
 namespace dem {
-
+namespace HWY_NAMESPACE {
 namespace {
 
-#if defined(__AVX512F__)
+typedef double Half __attribute__((vector_size(32)));
+
+#if HWY_TARGET == HWY_AVX3
 // GCC 12's unpack and shuffle intrinsics start from an undefined vector, and -O3 warns
 // of it as "may be used uninitialized" (a false alarm in the system header).
 #pragma GCC diagnostic push
@@ -37,8 +51,19 @@ inline void transpose8(__m512d r[8]) {
 #pragma GCC diagnostic pop
 #endif
 
-// Raw pointers with no aliasing, so the compiler may vectorise the loops.
+#if HWY_TARGET == HWY_AVX2
+// Rows r[0..3] of a 4 x 4 block of doubles into its columns, in place: 8 shuffles.
+inline void transpose4(__m256d r[4]) {
+  const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);  // columns 0, 2 | 1, 3
+  const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+  r[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+  r[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  r[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+  r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+#endif
 
+// Raw pointers with no aliasing, so the compiler may vectorise the loop.
 void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restrict dx, const double* __restrict dy,
              const double* __restrict dz, const double* __restrict r2, const double* __restrict dvx,
              const double* __restrict dvy, const double* __restrict dvz, const double* __restrict swx,
@@ -60,23 +85,36 @@ void lawLoop(const ContactCoefficients k, std::size_t n, const double* __restric
 
 }  // namespace
 
-void gatherKinematics(const BlockPairs& pairs, const double* radius, const Lanes8* motion, ContactBlock& b) {
+void gatherKinematicsPath(const BlockPairs& pairs, const double* radius, const Lanes8* motion, ContactBlock& b) {
   // pair h's line: (v_i - v_j, R_i w_i + R_j w_j)
   auto line = [&](std::size_t h) {
     const std::size_t n = pairs.slot[h];
     const std::size_t i = static_cast<std::size_t>(pairs.first[n]), j = static_cast<std::size_t>(pairs.second[n]);
     const double Ri = radius[i], Rj = radius[j];
     b.ri[h] = Ri; b.rj[h] = Rj; b.gamma[h] = pairs.gamma[n];
-    return fma(motion[j], splat(-1.0, Rj), motion[i] * splat(1.0, Ri));
+    return mulAdd(motion[j], splat(-1.0, Rj), motion[i] * splat(1.0, Ri));
   };
   std::size_t h = 0;
-#if defined(__AVX512F__)
+#if HWY_TARGET == HWY_AVX3
   for (; h + 8 <= b.size; h += 8) {
     __m512d r[8];
     for (int k = 0; k < 8; ++k) r[k] = line(h + k).v;
     transpose8(r);
     _mm512_storeu_pd(&b.dvx[h], r[0]); _mm512_storeu_pd(&b.dvy[h], r[1]); _mm512_storeu_pd(&b.dvz[h], r[2]);
     _mm512_storeu_pd(&b.swx[h], r[4]); _mm512_storeu_pd(&b.swy[h], r[5]); _mm512_storeu_pd(&b.swz[h], r[6]);
+  }
+#elif HWY_TARGET == HWY_AVX2
+  for (; h + 4 <= b.size; h += 4) {
+    __m256d lo[4], hi[4];
+    for (int k = 0; k < 4; ++k) {
+      const Lanes8 m = line(h + k);
+      lo[k] = __builtin_shufflevector(m.v, m.v, 0, 1, 2, 3);
+      hi[k] = __builtin_shufflevector(m.v, m.v, 4, 5, 6, 7);
+    }
+    transpose4(lo);
+    transpose4(hi);
+    _mm256_storeu_pd(&b.dvx[h], lo[0]); _mm256_storeu_pd(&b.dvy[h], lo[1]); _mm256_storeu_pd(&b.dvz[h], lo[2]);
+    _mm256_storeu_pd(&b.swx[h], hi[0]); _mm256_storeu_pd(&b.swy[h], hi[1]); _mm256_storeu_pd(&b.swz[h], hi[2]);
   }
 #endif
   for (; h < b.size; ++h) {
@@ -86,17 +124,17 @@ void gatherKinematics(const BlockPairs& pairs, const double* radius, const Lanes
   }
 }
 
-void scatterResults(const BlockPairs& pairs, const std::uint8_t* fixed, const ContactBlock& b, Lanes8* load) {
+void scatterResultsPath(const BlockPairs& pairs, const std::uint8_t* fixed, const ContactBlock& b, Lanes8* load) {
   // pair h's line (f, n_ij x f^t) to its two spheres
   auto add = [&](std::size_t h, const Lanes8& out) {
     const std::size_t n = pairs.slot[h];
     const std::size_t i = static_cast<std::size_t>(pairs.first[n]), j = static_cast<std::size_t>(pairs.second[n]);
-    load[i] = fma(out, splat(1.0, b.ri[h]), load[i]);
+    load[i] = mulAdd(out, splat(1.0, b.ri[h]), load[i]);
     if (fixed[j]) return;  // predictable: only the lowest layer has these
-    load[j] = fma(out, splat(-1.0, b.rj[h]), load[j]);
+    load[j] = mulAdd(out, splat(-1.0, b.rj[h]), load[j]);
   };
   std::size_t h = 0;
-#if defined(__AVX512F__)
+#if HWY_TARGET == HWY_AVX3
   for (; h + 8 <= b.size; h += 8) {
     __m512d r[8] = {_mm512_loadu_pd(&b.fx[h]),    _mm512_loadu_pd(&b.fy[h]),    _mm512_loadu_pd(&b.fz[h]),
                     _mm512_setzero_pd(),          _mm512_loadu_pd(&b.arm_x[h]), _mm512_loadu_pd(&b.arm_y[h]),
@@ -104,15 +142,52 @@ void scatterResults(const BlockPairs& pairs, const std::uint8_t* fixed, const Co
     transpose8(r);
     for (int k = 0; k < 8; ++k) add(h + k, Lanes8{r[k]});
   }
+#elif HWY_TARGET == HWY_AVX2
+  for (; h + 4 <= b.size; h += 4) {
+    __m256d lo[4] = {_mm256_loadu_pd(&b.fx[h]), _mm256_loadu_pd(&b.fy[h]), _mm256_loadu_pd(&b.fz[h]),
+                     _mm256_setzero_pd()};
+    __m256d hi[4] = {_mm256_loadu_pd(&b.arm_x[h]), _mm256_loadu_pd(&b.arm_y[h]), _mm256_loadu_pd(&b.arm_z[h]),
+                     _mm256_setzero_pd()};
+    transpose4(lo);
+    transpose4(hi);
+    for (int k = 0; k < 4; ++k) {
+      const Half l = lo[k], u = hi[k];
+      add(h + k, Lanes8{__builtin_shufflevector(l, u, 0, 1, 2, 3, 4, 5, 6, 7)});
+    }
+  }
 #endif
   for (; h < b.size; ++h)
     add(h, Lanes8{Lanes8::Vector{b.fx[h], b.fy[h], b.fz[h], 0.0, b.arm_x[h], b.arm_y[h], b.arm_z[h], 0.0}});
 }
 
-void applyContactLaw(const ContactCoefficients& k, ContactBlock& b) {
+void applyContactLawPath(const ContactCoefficients& k, ContactBlock& b) {
   lawLoop(k, b.size, b.dx.data(), b.dy.data(), b.dz.data(), b.r2.data(), b.dvx.data(), b.dvy.data(), b.dvz.data(),
           b.swx.data(), b.swy.data(), b.swz.data(), b.ri.data(), b.rj.data(), b.gamma.data(), b.fx.data(),
           b.fy.data(), b.fz.data(), b.arm_x.data(), b.arm_y.data(), b.arm_z.data());
 }
 
+}  // namespace HWY_NAMESPACE
 }  // namespace dem
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace dem {
+
+HWY_EXPORT(gatherKinematicsPath);
+HWY_EXPORT(applyContactLawPath);
+HWY_EXPORT(scatterResultsPath);
+
+void gatherKinematics(const BlockPairs& pairs, const double* radius, const Lanes8* motion, ContactBlock& block) {
+  HWY_DYNAMIC_DISPATCH(gatherKinematicsPath)(pairs, radius, motion, block);
+}
+
+void applyContactLaw(const ContactCoefficients& k, ContactBlock& block) {
+  HWY_DYNAMIC_DISPATCH(applyContactLawPath)(k, block);
+}
+
+void scatterResults(const BlockPairs& pairs, const std::uint8_t* fixed, const ContactBlock& block, Lanes8* load) {
+  HWY_DYNAMIC_DISPATCH(scatterResultsPath)(pairs, fixed, block, load);
+}
+
+}  // namespace dem
+#endif

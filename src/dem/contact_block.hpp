@@ -1,10 +1,11 @@
 // The contact law (contact_law.hpp) over a block of touching pairs at once, as one
 // vector loop, and the passes around it that move each pair's kinematics in from its
 // two spheres and its results out to them. The law's arithmetic (two sqrt, two
-// divisions, ~90 flops) runs eight pairs to an AVX-512 instruction over one array per
-// quantity; the spheres hold their motion (v, w) and load (f, T) as one line each
-// (dem/lanes8.hpp). The gather and the scatter turn eight pairs' lines into the
-// arrays' vectors, and back, by 8 x 8 transposes in registers.
+// divisions, ~90 flops) runs as many pairs to an instruction as the path's vectors
+// hold (eight on AVX-512) over one array per quantity; the spheres hold their motion
+// (v, w) and load (f, T) as one line each (dem/lanes8.hpp). The gather and the
+// scatter turn pairs' lines into the arrays' vectors, and back, by transposes in
+// registers. Each function runs the path chosen at run time (dem/simd_path.hpp).
 #pragma once
 #include <cstddef>
 #include <cstdint>

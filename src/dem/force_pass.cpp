@@ -6,42 +6,6 @@
 #include <cmath>
 
 namespace dem {
-namespace {
-
-// r_j - r_i at the nearest periodic image (Domain::nearImage in x and z); returns its
-// square. The one form of the distance test: the refresh and the near pairs' test must
-// give the same bits (NearPairs.TheNearSkinChangesNoBit).
-[[gnu::always_inline]] inline double pairSeparation(const double* x, const double* y, const double* z, double Lx,
-                                                    double Lz, std::size_t i, std::size_t j, double& dx, double& dy,
-                                                    double& dz) {
-  dx = Domain::nearImage(x[j] - x[i], Lx);
-  dy = y[j] - y[i];
-  dz = Domain::nearImage(z[j] - z[i], Lz);
-  return dx * dx + dy * dy + dz * dz;
-}
-
-// The near pairs [b, e) of a block that touch, compacted: r_j - r_i and its square
-// at nh in dx, dy, dz, r2, the pair's index at nh in slot; returns their number. A
-// function of its own with unaliased pointers: inside the pass's loop the compiler
-// would reload the periods and the end after every store.
-std::size_t touchingNearPairs(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                              const double* __restrict R, double Lx, double Lz, const std::int32_t* __restrict ni,
-                              const std::int32_t* __restrict nj, std::size_t b, std::size_t e,
-                              double* __restrict dx, double* __restrict dy, double* __restrict dz,
-                              double* __restrict r2, std::uint32_t* __restrict slot) {
-  std::size_t nh = 0;
-  for (std::size_t h = b; h < e; ++h) {
-    const std::size_t i = static_cast<std::size_t>(ni[h]), j = static_cast<std::size_t>(nj[h]);
-    double sx, sy, sz;
-    const double d2 = pairSeparation(x, y, z, Lx, Lz, i, j, sx, sy, sz), rc = R[i] + R[j];
-    dx[nh] = sx; dy[nh] = sy; dz[nh] = sz; r2[nh] = d2;
-    slot[nh] = static_cast<std::uint32_t>(h);
-    nh += d2 < rc * rc ? 1 : 0;
-  }
-  return nh;
-}
-
-}  // namespace
 
 ForcePass::ForcePass(const ContactParameters& contact, const Domain& domain, std::optional<FlatBase> base,
                      double near_skin)
@@ -159,27 +123,15 @@ void ForcePass::chunk(std::size_t c, const NeighbourList& list, const PassSphere
     const std::size_t b = list.begin(i0), e = list.begin(i1);
     q.reserve(e - b);  // room for every pair: the compaction writes before it knows
     if (slot.size() < e - b) slot.resize(e - b);
+    const PairPositions at{x, y, z, R, Lx, Lz};
     std::size_t nh = 0;
     if (refresh) {
-      // every listed pair, keeping the near ones in place from b on (a touching pair
-      // is near)
-      std::size_t nn = b;
-      for (std::size_t k = b; k < e; ++k) {
-        const std::int32_t i = own[k], j = nb[k];
-        double sx, sy, sz;
-        const double r2 =
-            pairSeparation(x, y, z, Lx, Lz, static_cast<std::size_t>(i), static_cast<std::size_t>(j), sx, sy, sz);
-        const double rc = R[i] + R[j], rn = rc + near_gap;
-        q.dx[nh] = sx; q.dy[nh] = sy; q.dz[nh] = sz; q.r2[nh] = r2;
-        near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
-        slot[nh] = static_cast<std::uint32_t>(nn);
-        nn += r2 < rn * rn ? 1 : 0;
-        nh += r2 < rc * rc ? 1 : 0;
-      }
-      near_end[i0] = static_cast<std::uint32_t>(nn);
+      const RefreshedPairs r =
+          refreshNearPairs(at, own, nb, gamma, near_gap, b, e, near_i, near_j, near_gamma, q, slot.data());
+      near_end[i0] = static_cast<std::uint32_t>(r.near_end);
+      nh = r.touching;
     } else {
-      nh = touchingNearPairs(x, y, z, R, Lx, Lz, near_i, near_j, b, near_end[i0], q.dx.data(), q.dy.data(),
-                             q.dz.data(), q.r2.data(), slot.data());
+      nh = touchingNearPairs(at, near_i, near_j, b, near_end[i0], q, slot.data());
     }
     q.size = nh;
     // The contact law on each touching pair, added to both spheres, in three flat
@@ -276,8 +228,8 @@ void ForcePass::contacts(std::size_t c, const NeighbourList& list, const PassSph
     const std::size_t b = list.begin(i0), e = near_.blockEnd(i0);
     q.reserve(e - b);  // room for every near pair: the compaction writes before it knows
     if (slot.size() < e - b) slot.resize(e - b);
-    q.size = touchingNearPairs(p.x.data(), p.y.data(), p.z.data(), R, d.x_length, d.z_length, near_i, near_j, b, e,
-                               q.dx.data(), q.dy.data(), q.dz.data(), q.r2.data(), slot.data());
+    q.size = touchingNearPairs(PairPositions{p.x.data(), p.y.data(), p.z.data(), R, d.x_length, d.z_length}, near_i,
+                               near_j, b, e, q, slot.data());
     gatherKinematics(BlockPairs{slot.data(), near_i, near_j, near_.gamma()}, R, s.motion, q);
     applyContactLaw(coefficients_, q);
     std::size_t h = 0;

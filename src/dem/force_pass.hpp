@@ -20,6 +20,7 @@
 #include "dem/near_pairs.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/touching_pairs.hpp"
 
 namespace dem {
 

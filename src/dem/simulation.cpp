@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dem/simd_path.hpp"
 #include "dem/spatial_order.hpp"
 
 namespace dem {
@@ -70,6 +71,7 @@ Simulation::Simulation(SystemSpec spec, SimulationState state)
 }
 
 void Simulation::initialise(bool compute_forces) {
+  simdPath();  // the kernels' path settled (GR_SIMD read) before the first pass
   if (compute_forces)
     for (auto* f : {&p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz}) std::fill(f->begin(), f->end(), 0.0);
   integrator_.pull(p_);

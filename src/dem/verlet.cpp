@@ -1,9 +1,19 @@
-#include "dem/verlet.hpp"
+// Built once per instruction set and chosen at run time (dem/simd_path.hpp): Highway's
+// foreach_target includes this file again for each path.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "dem/verlet.cpp"
+#include <hwy/foreach_target.h>  // must come first
+
+#include <hwy/highway.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "dem/verlet.hpp"
+
+HWY_BEFORE_NAMESPACE();
 namespace dem {
+namespace HWY_NAMESPACE {
 namespace {
 
 // One half kick of a sphere: (v, w) += (dt/2) (f/m + g, T/I). Gravity enters as an
@@ -12,7 +22,7 @@ namespace {
 inline void kick(Lanes8* __restrict motion, const Lanes8* __restrict load, const double* __restrict inv_mass,
                  const double* __restrict inv_inertia, const double* __restrict mobile, double h,
                  const Lanes8& hg, std::size_t i) {
-  motion[i] = fma(splat(h * inv_mass[i], h * inv_inertia[i]), load[i], fma(hg, splat(mobile[i], 0.0), motion[i]));
+  motion[i] = mulAdd(splat(h * inv_mass[i], h * inv_inertia[i]), load[i], mulAdd(hg, splat(mobile[i], 0.0), motion[i]));
 }
 
 Lanes8 halfGravity(const VerletConstants& c) {
@@ -36,12 +46,12 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
     for (int k = 0; k < Kicks; ++k) kick(motion, load, inv_mass, inv_inertia, mobile, h, hg, i);
     load[i] = Lanes8{};
     const Vec3 v = motion[i].linear();
-    x[i] = std::fma(dt, v.x, x[i]);
-    y[i] = std::fma(dt, v.y, y[i]);
-    z[i] = std::fma(dt, v.z, z[i]);
+    x[i] += dt * v.x;
+    y[i] += dt * v.y;
+    z[i] += dt * v.z;
     // the mask as arithmetic, not a branch: a masked sphere counts as far up and at rest
     const double m = mobile[i];
-    lowest = std::min(lowest, std::fma(1.0 - m, 1e300, y[i]));
+    lowest = std::min(lowest, (1.0 - m) * 1e300 + y[i]);
     max_speed_sq = std::max(max_speed_sq, m * dot(v, v));
   }
   return DriftResult{lowest, max_speed_sq};
@@ -49,15 +59,35 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
 
 }  // namespace
 
-void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
+void halfKicksPath(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
   const Lanes8 hg = halfGravity(c);
   for (std::size_t i = begin; i < end; ++i)
     kick(a.motion, a.load, a.inv_mass, a.inv_inertia, a.mobile, 0.5 * c.dt, hg, i);
 }
 
-DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
-                         std::size_t end) {
+DriftResult kickAndDriftPath(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
+                             std::size_t end) {
   return kicks == 2 ? kickSpendDrift<2>(a, c, begin, end) : kickSpendDrift<1>(a, c, begin, end);
 }
 
+}  // namespace HWY_NAMESPACE
 }  // namespace dem
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace dem {
+
+HWY_EXPORT(halfKicksPath);
+HWY_EXPORT(kickAndDriftPath);
+
+void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
+  HWY_DYNAMIC_DISPATCH(halfKicksPath)(a, c, begin, end);
+}
+
+DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
+                         std::size_t end) {
+  return HWY_DYNAMIC_DISPATCH(kickAndDriftPath)(a, c, kicks, begin, end);
+}
+
+}  // namespace dem
+#endif

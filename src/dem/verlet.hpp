@@ -7,8 +7,9 @@
 // gravity and the drift's summary. A masked sphere does not move anyway: a fixed one
 // has 1/m = 1/I = 0, a parked one zero velocity and zero force.
 //
-// Written with explicit fma, so that any split of the same updates into passes (the
-// fused and the separate steps of Simulation) gives the same bits.
+// No product is fused with a sum (CMakeLists.txt), so that any split of the same
+// updates into passes (the fused and the separate steps of Simulation), and every
+// instruction set the kernels are built for (dem/simd_path.hpp), gives the same bits.
 #pragma once
 #include <cstddef>
 

@@ -11,6 +11,7 @@
 #include "dem/bumpy_base.hpp"
 #include "dem/initial_fill.hpp"
 #include "dem/reinsertion.hpp"
+#include "dem/simd_path.hpp"
 #include "dem/simulation.hpp"
 #include "dem/systems.hpp"
 
@@ -325,6 +326,48 @@ TEST(NearPairs, TheNearSkinChangesNoBit) {
   EXPECT_GT(near->reinsertionCount(), 0);
   expectIdenticalStates(*near, *every);
   expectIdenticalStates(*wide, *every);
+}
+
+// The kernels run on whichever instruction set the CPU has best (dem/simd_path.hpp),
+// and no product is fused with a sum on any of them: every path must give the bits of
+// the compiler's baseline, over a discharging bin (exits, re-insertions, base
+// contacts) and a dense pack on fixed spheres, whose lists hold many pairs per block.
+TEST(SimdPaths, EveryPathGivesTheBaselinesBits) {
+  const std::vector<std::string> paths = availableSimdPaths();
+  ASSERT_FALSE(paths.empty());
+  EXPECT_EQ(paths.back(), "scalar") << "the baseline runs everywhere";
+  const SimulationConfig c = smallOpenBin(600);
+  const BuiltSystem b = buildSystem(c, 19);
+  const DensePack pack = densePack();
+  auto run = [](const std::string& path, const SystemSpec& spec, const Particles& particles, long steps) {
+    useSimdPath(path);
+    EXPECT_EQ(simdPath(), path);
+    auto sim = std::make_unique<Simulation>(spec, particles);
+    sim->advance(steps);
+    return sim;
+  };
+  const auto bin = run("scalar", b.spec, b.particles, 30000), dense = run("scalar", pack.spec, pack.particles, 3000);
+  EXPECT_GT(bin->reinsertionCount(), 0);
+  for (const std::string& path : paths) {
+    SCOPED_TRACE(path);
+    expectIdenticalStates(*run(path, b.spec, b.particles, 30000), *bin);
+    expectIdenticalStates(*run(path, pack.spec, pack.particles, 3000), *dense);
+  }
+  useSimdPath("best");
+  EXPECT_EQ(simdPath(), paths.front());
+}
+
+TEST(SimdPaths, AnUnknownPathIsRefusedByName) {
+  const std::string before = simdPath();
+  try {
+    useSimdPath("avx1024");
+    FAIL() << "avx1024 was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'avx1024'"), std::string::npos) << what;
+    EXPECT_NE(what.find("scalar"), std::string::npos) << "the allowed paths are listed: " << what;
+  }
+  EXPECT_EQ(simdPath(), before) << "a refused name changes nothing";
 }
 
 // The list expires by a bound on how far any sphere can have moved (the summed largest

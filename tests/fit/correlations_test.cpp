@@ -85,16 +85,17 @@ TEST(Correlations, BinFamilyPoolsOutletsAndAppliesRanges) {
     cases.push_back(c);
   }
   fit::CorrelationSettings s = baseSettings();
-  s.jop.filter.x_greater_than = 0.02;  // I = 0.005, 0.010, 0.015, 0.020 excluded per outlet
+  // limits between grid points: a point on a limit would fall by its last bit
+  s.jop.filter.x_greater_than = 0.0225;  // I = 0.005, 0.010, 0.015, 0.020 excluded per outlet
   s.phi = {settingsFor("phi_low_I", {0.6, 0.1, 0.2}), settingsFor("phi_high_I", {0.6, 0.1, 0.2})};
-  s.phi[0].filter.x_at_most = 0.03;     // I = 0.005..0.030: 6 points per outlet
-  s.phi[1].filter.x_greater_than = 0.03;
+  s.phi[0].filter.x_at_most = 0.0325;     // I = 0.005..0.030: 6 points per outlet
+  s.phi[1].filter.x_greater_than = 0.0325;
   const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kBin, cases, s);
 
   ASSERT_EQ(set.fits.size(), 6u);  // jop, eta_bar, u_bar, eta_hat, two phi ranges; no profile
   const fit::FitOutcome& jop = byName(set, "jop");
   EXPECT_EQ(jop.filter_report.n_input, 90u);        // 3 outlets x 30 points
-  EXPECT_EQ(jop.filter_report.n_below_range, 12u);  // 3 x 4 points with I <= 0.02
+  EXPECT_EQ(jop.filter_report.n_below_range, 12u);  // 3 x 4 points with I <= 0.020
   EXPECT_EQ(jop.points_used.size(), 78u);           // 90 - 12
   expectWithin3Se(jop, {t.mu_s, t.mu_m, t.i0});
   expectWithin3Se(byName(set, "eta_bar"), {t.a, t.b});
