@@ -324,8 +324,9 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       bulk = profileDifference(model_y, model, dem_y, dem_v, 0.2 * (surface - base), 0.8 * (surface - base));
     }
     const double miss_eta = missAt("eta_hat", theta), miss_k = missAt("normal_stress_y", theta);
-    const double predicted =
-        std::isfinite(miss_eta + miss_k + law_n) ? 1.0 / continuum::velocityFactor(miss_eta, miss_k, law_n) : kNaN;
+    // undetermined (NaN) where the law has no layer scaling (n >= 2) or a miss is -100 % or worse
+    const bool predictable = std::isfinite(miss_eta + miss_k + law_n) && law_n < 2.0 && miss_eta > -1.0 && miss_k > -1.0;
+    const double predicted = predictable ? 1.0 / continuum::velocityFactor(miss_eta, miss_k, law_n) : kNaN;
     summary << formatNumber(theta) << "  " << formatNumber(model_top, 4) << "  " << formatNumber(dem_top, 4) << "  "
             << formatNumber(bulk.max, 3) << "  " << formatNumber(bulk.mean, 3) << "  " << formatNumber(bulk.median, 3)
             << "  " << bulk.count << "  " << formatNumber(law_se, 2) << "  " << formatNumber(miss_eta, 2) << "  "
