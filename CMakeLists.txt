@@ -39,15 +39,6 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(hwy REQUIRED)
 
-# The program version recorded in every manifest.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE GR_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT GR_GIT_DESCRIBE)
-  set(GR_GIT_DESCRIBE "unknown")
-endif()
-
 add_subdirectory(src)
 add_subdirectory(stages)
 if(GR_BUILD_TESTS)

@@ -164,12 +164,14 @@ FITS := $(B)/fits/bin.manifest.json $(B)/fits/incline.manifest.json
 fits: $(FITS)
 
 # ---------------------------------------------------------------- 4b. continuum
-# The fitted law solved as a continuum for the same bin and inclined flows (issue 9); its
+# The fitted law solved as a continuum for the same bin and inclined flows (doc/DESIGN.md Sec. 10); its
 # independent bin solves share the machine's cores (the results do not depend on it).
+# CONTINUUM_SET (profile.mk): overrides of the settings, e.g. the paper profile's finer grid.
 CONTINUUM := $(B)/continuum/continuum.manifest.json
-$(CONTINUUM): $(CONFIG_DIR)/continuum.json $(FITS) $(CONTINUUM_SOLVER)
+CONTINUUM_SET ?=
+$(CONTINUUM): $(CONFIG_DIR)/continuum.json data/$(PROFILE)/profile.mk $(FITS) $(CONTINUUM_SOLVER)
 	@mkdir -p $(@D)
-	$(CONTINUUM_SOLVER) --settings $(CONFIG_DIR)/continuum.json --fits $(B)/fits/bin.json \
+	$(CONTINUUM_SOLVER) --settings $(CONFIG_DIR)/continuum.json $(CONTINUUM_SET) --fits $(B)/fits/bin.json \
 	  --fits $(B)/fits/incline.json --threads $(NPROC) --out $(B)/continuum/continuum.h5
 continuum: $(CONTINUUM)
 
@@ -192,13 +194,22 @@ test: build
 	$(MAKE) PROFILE=smoke all
 	bash tools/check-outputs.sh build/smoke
 
+# The cluster path on a one-node Slurm cluster started here (root; about 3 minutes after
+# make test): a cancelled member resumes bit for bit, one over its time limit fails make,
+# and the smoke pipeline through srun equals the local one (tools/slurm-test.sh).
+test-slurm: build
+	@test -d build/smoke || $(MAKE) PROFILE=smoke all
+	bash tools/slurm-test.sh
+
 help:
 	@echo "targets: all spinups runs fields rheology fits continuum figures fig1..fig16 table1 paper verify smoke test"
+	@echo "         test-slurm (the cluster path through a one-node Slurm started here; root)"
 	@echo "         build clean clean-runs help"
 	@echo "profiles: PROFILE=smoke|default|paper (now $(PROFILE); outputs in build/<profile>/)"
-	@echo "  smoke:   shrunk systems, short runs (CI, a few minutes)"
-	@echo "  default: the paper's systems and protocol, $(BIN_RUNS) bin and $(INCLINE_RUNS) incline runs per case"
-	@echo "  paper:   the paper's ensemble, 100 bin and 20 incline runs per case"
+	@echo "  smoke:   shrunk systems, short runs, 2 members a case, outlets 6, 7, 8, angles 19.5-22.5 in steps of 1 (CI)"
+	@echo "  default: the steady protocol on the paper's systems (10,000 / 5000 particles) at outlets 6, 7, 8 and four"
+	@echo "           of the paper's seven angles (19.5-22.5 in steps of 1), 10 members a case"
+	@echo "  paper:   the paper's ensemble: 100 members x outlets 6, 7, 8 and 20 x angles 19.5-22.5 in steps of 0.5"
 	@echo "protocol: PROTOCOL=steady (members branched from a spin-up's steady state: one per case, or"
 	@echo "          one per member for the families in FILL_PER_MEMBER, now: $(or $(FILL_PER_MEMBER),none)) or literal"
 	@echo "          (the paper's: every member from rest, sampled from t = 50; into build/<profile>-literal/)"
@@ -209,4 +220,4 @@ clean:
 clean-runs: clean
 	rm -rf $(B)/runs $(B)/spinup
 
-.PHONY: all smoke test help clean clean-runs build spinups runs fields rheology fits continuum FORCE
+.PHONY: all smoke test test-slurm help clean clean-runs build spinups runs fields rheology fits continuum FORCE

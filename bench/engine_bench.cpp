@@ -1,5 +1,5 @@
-// engine-bench: the DEM engine's speed on the paper's two systems at steady flow
-// (issue #7): particle-steps/s per core on 1 and 2 threads (and of two 1-thread runs
+// engine-bench: the DEM engine's speed on the paper's two systems at steady flow:
+// particle-steps/s per core on 1 and 2 threads (and of two 1-thread runs
 // side by side, what the two cores can do at once), time per phase, the
 // coarse-graining cost per sample, contacts and neighbours per particle, rebuild
 // interval, memory, and the measured restitution at the run's dt. Prints; asserts nothing.

@@ -1,11 +1,11 @@
-// lammps-input: writes the LAMMPS equivalent of the bench's closed-base bin (issue #7):
+// lammps-input: writes the LAMMPS equivalent of the bench's closed-base bin:
 // a data file of the steady state's positions, diameters, velocities and angular
 // velocities, and an input with pair_style gran/hooke (k_n, k_t = 0, gamma_t = gamma_n,
 // mu_p, dampflag 1) and the base as fix wall/gran hooke ... yplane. LAMMPS cannot cut
 // a slot outlet into a wall, so both codes are compared on the closed flat base.
 //
 // LAMMPS' hooke damping is m_eff gamma_n^L v_n, ours gamma_n v_n with
-// gamma_n = 2 zeta sqrt(k_n m_eff) (DESIGN Sec. 2): gamma_n^L = 2 zeta sqrt(k_n / m_eff)
+// gamma_n = 2 zeta sqrt(k_n m_eff) (doc/DESIGN.md Sec. 2): gamma_n^L = 2 zeta sqrt(k_n / m_eff)
 // for the mean pair (two d = 1 spheres, m_eff = pi/12) gives e = 0.9 for that pair.
 #include <cmath>
 #include <fstream>

@@ -1,5 +1,5 @@
 // member-independence: are members branched from one spin-up as independent as runs
-// from rest (issue 20)? Compares the fields of the same case made both ways, point by
+// from rest (doc/DESIGN.md Sec. 9)? Compares the fields of the same case made both ways, point by
 // point inside the material (phi > 0.3, moving and slow apart): the per-run scatter of the
 // independent runs against the members' (1 when the members are independent), and
 // the z-scores of their means (rms about 1 when both agree and their errors hold).

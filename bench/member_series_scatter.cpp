@@ -1,6 +1,6 @@
 // member-series-scatter: do the members branched from one spin-up scatter, in their
 // window means of kinetic energy and mean speed, as much as blocks of the same length of
-// the spin-up's own steady window (issue 20)? A ratio well below 1 would say the members
+// the spin-up's own steady window (doc/DESIGN.md Sec. 9)? A ratio well below 1 would say the members
 // still remember the state they share; about 1, that the decorrelation time suffices for
 // these series. Fields are not tested here (member-independence does that against runs
 // from rest).

@@ -1,4 +1,4 @@
-// Measured restitution of a head-on binary collision (DESIGN Sec. 2: at dt = 1e-4 it is
+// Measured restitution of a head-on binary collision (doc/DESIGN.md Sec. 2: at dt = 1e-4 it is
 // not exactly the e_p = 0.9 the damping is set for; report it, never tune it).
 // e = -(relative normal velocity after) / (before), in free space without gravity.
 #pragma once

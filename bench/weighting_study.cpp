@@ -1,4 +1,4 @@
-// weighting-study: which error model gives the fits honest standard errors (issue 21)?
+// weighting-study: which error model gives the fits honest standard errors (doc/DESIGN.md Sec. 6)?
 // Synthetic data made like the DEM's: the power law 1/eta_hat = m I^n, pooled over
 // cases (outlets, angles) each offset from the law by a factor 1 + delta_c, delta_c ~
 // N(0, case_scatter), with per-point noise at the stated se. Four schemes fit the same

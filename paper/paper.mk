@@ -113,7 +113,7 @@ $(NUMBERS) $(FIT_VALUES) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(REPORT_DIR) $(PLOTS)
 	$(REPORT_NUMBERS) macros $(NUMBERS_INPUTS) --out $(NUMBERS) --gnuplot $(FIT_VALUES)
 
-# The continuum solution beside the DEM (issue 9): mass rates, outlet and centreline v_y,
+# The continuum solution beside the DEM (doc/DESIGN.md Sec. 10): mass rates, outlet and centreline v_y,
 # |v| maps on the DEM grid, continuum streamlines, incline profiles, and its macro file.
 CONTINUUM_MACROS := $(REPORT_DIR)/continuum_macros.tex
 CONTINUUM_NUMBERS := $(PLOTS)/continuum_vs_dem_numbers.json
@@ -128,7 +128,7 @@ $(CONTINUUM_PLOTS) $(CONTINUUM_MACROS) &: $(CONTINUUM) $(BIN_FIELDS) $(BIN_RHEOL
 	  --incline-fits $(FITS_INCLINE) --published $(PUBLISHED) --out-dir $(PLOTS) --macros $(CONTINUUM_MACROS) \
 	  --numbers $(CONTINUUM_NUMBERS)
 
-# The discharge's sensitivity to the grid, the regularisation and the base (issue 23),
+# The discharge's sensitivity to the grid, the regularisation and the base (doc/DESIGN.md Sec. 10),
 # a side output of the continuum stage.
 CONTINUUM_TABLE := $(B)/continuum/continuum_sensitivity.tex
 $(CONTINUUM_TABLE): $(CONTINUUM)
@@ -139,7 +139,7 @@ VERIFY_TABLE := $(TABLES)/verify.tex
 $(VERIFY) $(VERIFY_TABLE) &: $(NUMBERS_PREREQUISITES)
 	@mkdir -p $(TABLES)
 	$(REPORT_NUMBERS) verify $(NUMBERS_INPUTS) --out $(VERIFY) --latex $(VERIFY_TABLE)
-# What each deviating claim is due to, measured (issue 20); the incline's maxima beside
+# What each deviating claim is due to, measured (doc/DESIGN.md Sec. 7); the incline's maxima beside
 # the paper's protocol when make PROTOCOL=literal has made its rheology.
 DEVIATIONS := $(TABLES)/deviations.tex $(TABLES)/deviations.txt
 LITERAL_INCLINE_RHEOLOGY := $(if $(filter literal,$(PROTOCOL)),,$(wildcard build/$(PROFILE)-literal/rheology/incline_*.manifest.json))
@@ -147,7 +147,7 @@ $(DEVIATIONS) &: $(NUMBERS_PREREQUISITES) $(LITERAL_INCLINE_RHEOLOGY)
 	@mkdir -p $(TABLES)
 	$(REPORT_NUMBERS) deviations $(NUMBERS_INPUTS) $(addprefix --literal-incline-rheology ,$(LITERAL_INCLINE_RHEOLOGY)) \
 	  --out $(TABLES)/deviations.txt --latex $(TABLES)/deviations.tex
-# The project's own targets (data/targets.json, issue 23) beside the paper's claims.
+# The project's own targets (data/targets.json) beside the paper's claims.
 TARGETS_CLAIMS := data/targets.json
 TARGETS := $(B)/targets.txt
 TARGETS_TABLE := $(TABLES)/targets.tex
@@ -169,7 +169,7 @@ $(TABLE1) &: $(FITS) $(PUBLISHED) $(REPORT_NUMBERS)
 	  --latex $(TABLES)/phi_fit_parameters.tex --text $(TABLES)/phi_fit_parameters.txt
 table1: $(TABLE1)
 
-# The incline's correlations from the steady state beside the paper's protocol (issue 20):
+# The incline's correlations from the steady state beside the paper's protocol (doc/DESIGN.md Sec. 9):
 # each column from its own build, shown as not run until that build has made its fits.
 PROTOCOLS := $(TABLES)/protocols.tex $(TABLES)/protocols.txt
 STEADY_INCLINE_FITS := $(if $(filter literal,$(PROTOCOL)),$(wildcard build/$(PROFILE)/fits/incline.manifest.json),$(FITS_INCLINE))
@@ -179,7 +179,7 @@ $(PROTOCOLS) &: $(STEADY_INCLINE_FITS) $(LITERAL_INCLINE_FITS) $(PUBLISHED) $(RE
 	$(REPORT_NUMBERS) protocols $(addprefix --steady ,$(STEADY_INCLINE_FITS)) $(addprefix --literal ,$(LITERAL_INCLINE_FITS)) \
 	  --published $(PUBLISHED) --latex $(TABLES)/protocols.tex --text $(TABLES)/protocols.txt
 
-# Steadiness per case (issue 20): the spin-up's verdict, the members' verdicts and drifts,
+# Steadiness per case (doc/DESIGN.md Sec. 9): the spin-up's verdict, the members' verdicts and drifts,
 # and each case's approach from rest for the figure.
 STEADINESS := $(TABLES)/steadiness.tex $(TABLES)/steadiness.txt
 STEADINESS_PLOTS := $(PLOTS)/steadiness_windows.dat $(PLOTS)/steadiness_series.dat
@@ -238,14 +238,14 @@ fig16_data := $(PLOTS)/roi_phat_bin.dat
 
 FIGURE_NUMBERS := 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16
 FIGURE_FILES :=
-# Not one of the paper's figures: the continuum model against the DEM (issue 9).
+# Not one of the paper's figures: the continuum model against the DEM (doc/DESIGN.md Sec. 10).
 CONTINUUM_FIGURE := $(FIGURES)/continuum_vs_dem.pdf $(FIGURES)/continuum_vs_dem.png
 $(CONTINUUM_FIGURE): $(CONTINUUM_PLOTS) $(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat
-# Not one of the paper's figures: each case's approach to steady flow (issue 20).
+# Not one of the paper's figures: each case's approach to steady flow (doc/DESIGN.md Sec. 9).
 STEADINESS_FIGURE := $(FIGURES)/steady_state_approach.pdf $(FIGURES)/steady_state_approach.png
 $(STEADINESS_FIGURE): $(STEADINESS_PLOTS)
 FIGURE_FILES += $(STEADINESS_FIGURE)
-# Not one of the paper's figures: the residuals of every fit (issue 21).
+# Not one of the paper's figures: the residuals of every fit (doc/DESIGN.md Sec. 6).
 RESIDUALS_FIGURE := $(FIGURES)/fit_residuals.pdf $(FIGURES)/fit_residuals.png
 $(RESIDUALS_FIGURE): $(FITS) $(FIT_VALUES)
 FIGURE_FILES += $(RESIDUALS_FIGURE)

@@ -1,5 +1,5 @@
 // coarse-grain: the run manifests of one case -> FIELDS.h5 + FIELDS.manifest.json
-// (DESIGN Sec. 1 and 4). Verifies each manifest (sha256), refuses runs of
+// (doc/DESIGN.md Sec. 1 and 4). Verifies each manifest (sha256), refuses runs of
 // different configs (config minus "seed"), reads each run.h5's coarse-graining
 // sums into cg::RunSums, merges them with cg::EnsembleBuilder (equal weight per
 // run, jackknife errors) and writes the ensemble fields atomically.
@@ -28,7 +28,7 @@ using nlohmann::json;
 const char* kUsage =
     "coarse-grain RUN.manifest.json... --out FIELDS.h5 [--keep-unsteady]\n"
     "\n"
-    "Merges the independent runs of one case into ensemble fields (DESIGN Sec. 4): each run's\n"
+    "Merges the independent runs of one case into ensemble fields (doc/DESIGN.md Sec. 4): each run's\n"
     "coarse-graining moment sums (cg/moments in its run.h5) are divided by its number of\n"
     "samples, runs get equal weight, the fields (number density, phi, v, grad v, div v, the\n"
     "Artoni-Richard fluctuation tensor, collisional, streaming and total stress) are computed\n"
@@ -40,7 +40,7 @@ const char* kUsage =
     "one config apart from \"seed\", and at least 2 runs are needed. The run file is the\n"
     "manifest output ending in .h5.\n"
     "\n"
-    "Steadiness (issue 20): a member branched from a spin-up is admitted when its spin-up was\n"
+    "Steadiness (doc/DESIGN.md Sec. 9): a member branched from a spin-up is admitted when its spin-up was\n"
     "steady, a member from rest when its own window was (simulate's verdicts, extra.steadiness).\n"
     "The case is steady when every member is admitted and the members' mean drift rate of each\n"
     "series (kinetic energy, mean speed, bin discharge) is within the spin-up's limit beyond\n"

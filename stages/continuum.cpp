@@ -39,7 +39,7 @@ const char* kUsage =
     "value stands in.\n"
     "\n"
     "Writes CONTINUUM.h5 (incline/..., bin/D<D>/..., bin/mass_flow_rate, checks/...; see the\n"
-    "report of issue 9 or the code), CONTINUUM.manifest.json and beside them\n"
+    "doc/DESIGN.md Sec. 10 or the code), CONTINUUM.manifest.json and beside them\n"
     "<stem>_incline_profiles.dat, <stem>_bin_D<D>_field.dat, <stem>_bin_D<D>_outlet.dat,\n"
     "<stem>_bin_D<D>_centreline.dat, <stem>_mass_flow_rate.dat, <stem>_sensitivity.dat|tex (the\n"
     "discharge of checks.outlet as the grid, gdot_0, P_floor and the base are varied one at a time),\n"
@@ -47,6 +47,8 @@ const char* kUsage =
     "\n"
     "Options:\n"
     "  --settings PATH   continuum settings JSON\n"
+    "  --set KEY=VALUE   override one settings value, e.g. --set checks.grid_spacings=[1,0.5,0.25]\n"
+    "                    (repeatable; the manifest records the settings as used)\n"
     "  --fits PATH       a fits.json of the fit stage (repeatable: bin and incline)\n"
     "  --out PATH        output HDF5 file\n"
     "  --threads N       bin solves run side by side (default 1; results do not depend on it)\n"
@@ -56,13 +58,14 @@ const char* kUsage =
 
 int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
-  io::CommandLine cli(argc, argv, kUsage, {"--settings", "--fits", "--out", "--threads"});
+  io::CommandLine cli(argc, argv, kUsage, {"--settings", "--set", "--fits", "--out", "--threads"});
   const long long threads = cli.getInteger("--threads", 1);
   if (threads < 1 || threads > 256) cli.fail("--threads = " + std::to_string(threads) + " must be in [1, 256]");
   const std::string settings_path = cli.get("--settings");
   const std::string out = cli.get("--out");
   const std::string stem = io::pathStem(out);
-  const json settings = json::parse(io::readText(settings_path));
+  json settings = json::parse(io::readText(settings_path));
+  for (const std::string& assignment : cli.getAll("--set")) io::settings::applyOverride(settings, assignment);
 
   io::Manifest manifest;
   manifest.stage = "continuum";

@@ -1,4 +1,4 @@
-// continuum-compare: the continuum solution beside the DEM it models (issue 9) ->
+// continuum-compare: the continuum solution beside the DEM it models (doc/DESIGN.md Sec. 10) ->
 // the comparison's plot data, its summary and its macro file. The comparison is made
 // in src/plot/continuum_comparison; this file wires.
 #include <cmath>

@@ -1,5 +1,5 @@
 // fit: rheology manifests of one flow family -> FITS.json + FITS.manifest.json and
-// gnuplot-ready text files (DESIGN Sec. 1 and 6). Parses data/fit.json into
+// gnuplot-ready text files (doc/DESIGN.md Sec. 1 and 6). Parses data/fit.json into
 // fit::CorrelationSettings, reads each rheology.h5 into fit::CaseData, calls
 // fit::fitCorrelations, writes the results.
 #include <chrono>
@@ -32,7 +32,7 @@ const char* kUsage =
     "fit --settings data/fit.json --family bin|incline RHEOLOGY.manifest.json... --out FITS.json\n"
     "    [--strict] [--include-unsteady]\n"
     "\n"
-    "Fits the paper's correlations (DESIGN Sec. 6) with Ceres to the region-of-interest points\n"
+    "Fits the paper's correlations (doc/DESIGN.md Sec. 6) with Ceres to the region-of-interest points\n"
     "of every case given (bin: all outlets pooled; incline: all angles pooled): Jop mu(I),\n"
     "1/eta_bar = a I^b, u_bar^2 = g I^h, 1/eta_hat = m I^n, phi = phi_m - r I^s (per I range),\n"
     "and for the incline the velocity profile v_x(y) with m fixed and n fitted, per angle and\n"

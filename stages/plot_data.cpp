@@ -1,4 +1,4 @@
-// plot-data: the pipeline's outputs -> the figures' gnuplot-ready text (DESIGN Sec. 8),
+// plot-data: the pipeline's outputs -> the figures' gnuplot-ready text (doc/DESIGN.md Sec. 8),
 // one sub-command per kind of plot data, and verify-manifests. The text is made in
 // src/plot (figure_data, streamlines, histogram, flow_type_field); this file wires.
 #include <algorithm>

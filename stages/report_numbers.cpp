@@ -1,5 +1,5 @@
 // report-numbers: fields, rheology and fits of both families + data/published.json ->
-// the report's macro file, the verify table and Table 1 (DESIGN Sec. 7). The numbers
+// the report's macro file, the verify table and Table 1 (doc/DESIGN.md Sec. 7). The numbers
 // are made in src/plot (report_numbers, published_claims, report_tables,
 // report_macros); this file wires.
 #include <cmath>
@@ -200,7 +200,7 @@ int targets(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       "report-numbers targets --targets data/targets.json --numbers CONTINUUM_NUMBERS.json --profile NAME\n"
       "                       --out TARGETS.txt --latex TARGETS.tex\n"
-      "The project's own claims (issue 23: the continuum's discharge within 10 % of the DEM's, its\n"
+      "The project's own claims (data/targets.json: the continuum's discharge within 10 % of the DEM's, its\n"
       "inclined profile within 5 % in the bulk) against the numbers continuum-compare --numbers\n"
       "wrote; a number it could not measure (a system not solved) is MISSING here, but `make\n"
       "verify` gates only the published claims.",

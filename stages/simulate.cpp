@@ -1,4 +1,4 @@
-// simulate: one ensemble member, config + seed -> run.h5 + run.manifest.json (DESIGN Sec. 1).
+// simulate: one ensemble member, config + seed -> run.h5 + run.manifest.json (doc/DESIGN.md Sec. 1).
 #include <omp.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // steadiness-report: fields manifests -> the steadiness table (text and LaTeX), the
-// windows of each case and the time series of its approach from rest (issue 20).
+// windows of each case and the time series of its approach from rest (doc/DESIGN.md Sec. 9).
 #include <algorithm>
 #include <cmath>
 #include <iomanip>

@@ -1,5 +1,5 @@
 // transform: FIELDS.manifest.json -> RHEOLOGY.h5 + RHEOLOGY.dat + RHEOLOGY.manifest.json
-// (DESIGN Sec. 1 and 5). Every derived quantity of the paper at every grid point of the
+// (doc/DESIGN.md Sec. 1 and 5). Every derived quantity of the paper at every grid point of the
 // z-averaged fields, its jackknife standard error across runs, the free surface and
 // the region-of-interest mask. The physics is in src/rheology; this file reads,
 // calls and writes.
@@ -126,7 +126,7 @@ int run(int argc, char** argv) {
   const rheology::RegionOfInterestSettings roi_settings{
       clearanceOption(cli, "--roi-base", defaults.base_clearance),
       clearanceOption(cli, "--roi-surface", defaults.surface_clearance)};
-  const rheology::MaterialConstants constants;  // d = rho = 1: the units (DESIGN Sec. 2)
+  const rheology::MaterialConstants constants;  // d = rho = 1: the units (doc/DESIGN.md Sec. 2)
 
   const double base_height = in.readScalar("base_height");
   const double runs_value = in.readScalar("num_runs");

@@ -7,3 +7,6 @@ BIN_RUNS := 100
 INCLINE_RUNS := 20
 CONFIG_DIR := data/default
 RUN_LENGTH := data/paper/run-length.mk
+# The continuum's grid check adds dx = 0.25 to the default's 1 and 0.5: three grids give
+# the observed order of convergence (about 20 core-minutes more).
+CONTINUUM_SET := --set checks.grid_spacings=[1.0,0.5,0.25]

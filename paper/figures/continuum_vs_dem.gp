@@ -1,4 +1,4 @@
-# The continuum model (the fitted law solved as a continuum, issue 9) against the DEM:
+# The continuum model (the fitted law solved as a continuum, doc/DESIGN.md Sec. 10) against the DEM:
 # (a) continuum |v| on the DEM grid with its streamlines and (b) the DEM |v| with its
 # streamlines, on one colour scale (largest outlet); (c) v_y across the outlet (lowest DEM
 # row) and (d) along the centreline x = 0; (e) mass flow rate against D_o; (f) v_x(y) of

@@ -1,4 +1,4 @@
-# The normalised residuals (y - f)/se of every fitted correlation against its x (issue 21),
+# The normalised residuals (y - f)/se of every fitted correlation against its x (doc/DESIGN.md Sec. 6),
 # coloured by case in order of appearance; the key gives chi2/dof and the verdict of the
 # fit (good: chi2/dof <= 1 + 3 sqrt(2/dof) and no runs of one sign beyond 3 sigma).
 W = 10.0; H = 10.0

@@ -1,4 +1,4 @@
-# Each case's approach to steady flow from rest (issue 20): the mean speed against t of its
+# Each case's approach to steady flow from rest (doc/DESIGN.md Sec. 9): the mean speed against t of its
 # spin-up (or, for PROTOCOL=literal, of its first member), (a) the bin per outlet and
 # (b) the inclined layer per angle. Grey: the paper's sampling window t = 50-100; dashed: the
 # time the spin-up became steady; shaded in the case colour: the members' sampling window.

@@ -16,7 +16,7 @@ if (exists("P")) { fit_values = P."/fit_values.gp"; if (system("test -s ".fit_va
 fv(name) = exists(name) ? value(name) : NaN
 # a parameter the fit held on one of its bounds is marked as such in a key, not read as a result
 on_bound(name) = fv(name."_at_bound") == 1 ? " (on its bound)" : ""
-# how well a fit fits (issue 21): its chi2/dof, and "poor" when its verdict is
+# how well a fit fits (doc/DESIGN.md Sec. 6): its chi2/dof, and "poor" when its verdict is
 fit_quality(name) = sprintf(", {/Symbol c}^2/dof = %.3g%s", fv(name."_chi2dof"), fv(name."_poor") == 1 ? " (poor fit)" : "")
 # A file that may be absent (a fit that was not made): plotted as no data instead of failing.
 file_or_empty(f) = system("test -s ".f." && echo 1") eq "1" ? f : "/dev/null"

@@ -1,4 +1,4 @@
-// The grid of Heaviside coarse-graining boxes (paper Sec. II; DESIGN Sec. 4).
+// The grid of Heaviside coarse-graining boxes (paper Sec. II; doc/DESIGN.md Sec. 4).
 //
 // Box b of an axis has centre x_b = lo + (b + 0.5) h (spacing h) and contains the
 // points with |x - x_b| <= w/2 (width w, default w = h = d). A periodic axis of

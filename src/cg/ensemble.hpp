@@ -1,4 +1,4 @@
-// Merging the independent runs of one case (DESIGN Sec. 4, ensemble rule).
+// Merging the independent runs of one case (doc/DESIGN.md Sec. 4, ensemble rule).
 //
 // Each run r contributes its per-sample moments m_r = (moment sums) / S_r; runs
 // get equal weight, m = (1/R) sum_r m_r, and the fields are computed from m

@@ -1,4 +1,4 @@
-// Do two ensembles of one case agree, and are their standard errors alike (issue 20:
+// Do two ensembles of one case agree, and are their standard errors alike (doc/DESIGN.md Sec. 9:
 // members branched from one spin-up against fully independent runs from rest)?
 // Per point, each ensemble's per-run scatter is se sqrt(N); if the branched members
 // were not independent, their scatter would fall short of the independent runs'.

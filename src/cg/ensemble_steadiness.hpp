@@ -1,4 +1,4 @@
-// A case's steadiness from its members together (issue 20): is the members' mean
+// A case's steadiness from its members together (doc/DESIGN.md Sec. 9): is the members' mean
 // drift over their sampling windows distinguishable from a drift below the limit?
 //
 // A member's own window (15 time units on the incline) is shorter than a few of the

@@ -1,12 +1,12 @@
-// Coarse-grained fields from pooled box moments (paper Sec. II; DESIGN Sec. 4).
+// Coarse-grained fields from pooled box moments (paper Sec. II; doc/DESIGN.md Sec. 4).
 //
 // With S samples, box volume V_b and the moment sums of cg/moments.hpp:
-//   n = N / (S V_b),  phi = sum V_j / (S V_b)                (DESIGN typo 2),
+//   n = N / (S V_b),  phi = sum V_j / (S V_b)                (doc/DESIGN.md typo 2),
 //   v = sum c / N                                            (number average),
 //   (grad v)_ij = dv_i/dx_j by central differences between neighbouring boxes,
 //     one-sided where a neighbour is missing (bounded edge or empty box),
 //     periodic wrap on periodic axes, zero along an axis with a single box
-//     (the z-averaged grid: z-derivatives vanish),             (DESIGN typo 5)
+//     (the z-averaged grid: z-derivatives vanish),      (doc/DESIGN.md typo 5)
 //   C = c - v' with v' = v + (grad v) dr, dr = r - r_b         (Artoni & Richard),
 //   <C_i C_k> = (1/N) sum C_i C_k,  u_i = sqrt(<C_i C_i>),
 //   sigma_s = (1/(S V_b)) sum m C (x) C,

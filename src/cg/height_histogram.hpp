@@ -1,6 +1,6 @@
 // Fine histogram of particle-centre heights y, summed over samples, for the
 // number density profile n(y) = counts_k / (S dy A) with A the periodic x-z
-// area and S the number of samples (DESIGN fig8; layering at theta = 22.5).
+// area and S the number of samples (doc/DESIGN.md Sec. 8, fig8; layering at theta = 22.5).
 // Bin k covers [y_lo + k dy, y_lo + (k+1) dy); heights outside are skipped.
 #pragma once
 #include <cstddef>

@@ -1,5 +1,5 @@
 // Per-box coarse-graining moments, accumulated in one pass over the samples
-// (DESIGN Sec. 4; paper Sec. II, Eqs. for v, phi, u, sigma_c, sigma_s).
+// (doc/DESIGN.md Sec. 4; paper Sec. II, Eqs. for v, phi, u, sigma_c, sigma_s).
 //
 // For each Heaviside box b, summed over the particles j in the box and over the
 // samples, with c_j the velocity, m_j the mass, V_j = (4/3) pi R_j^3 the volume

@@ -1,4 +1,4 @@
-// The run protocol of one ensemble member (DESIGN Sec. 4): from sample_start_time on,
+// The run protocol of one ensemble member (doc/DESIGN.md Sec. 4 and 9): from sample_start_time on,
 // every sample_interval_steps the particles and contacts of the simulation are added
 // to the coarse-graining moments and the n(y) histogram; every
 // timeseries_interval_steps the diagnostics (kinetic energy, discharged mass, free

@@ -1,4 +1,4 @@
-// Steadiness, measured (DESIGN Sec. 4; issue 20): is a diagnostic's trend over a
+// Steadiness, measured (doc/DESIGN.md Sec. 9): is a diagnostic's trend over a
 // window distinguishable from a drift below a stated limit?
 //
 // The trend is the least-squares slope through K batch means of the window (batch

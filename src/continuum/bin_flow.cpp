@@ -74,7 +74,7 @@ double baseNodeViscosity(const StokesProblem& p, int i) {
   return 2.0 / (1.0 / p.viscosity[g.cell(g.west(i), 0)] + 1.0 / p.viscosity[g.cell(i, 0)]);
 }
 // The law's P = tr(sigma)/3 from the solver's in-plane mean normal stress p (D is
-// traceless in the plane): 3P = 2p + P_z with P_z = k_z(I) P, so P = 2p/(3 - k_z) (issue 23),
+// traceless in the plane): 3P = 2p + P_z with P_z = k_z(I) P, so P = 2p/(3 - k_z) (doc/DESIGN.md Sec. 10),
 // k_z taken at the last iterate's I.
 double lawPressure(const ContinuumLaw& law, double in_plane_pressure, double inertial_number) {
   return 2.0 * in_plane_pressure / (3.0 - stressRatio(law.normal_stress_z, inertial_number));

@@ -1,10 +1,10 @@
 // Steady 2D (x-y) flow of the power-law fluid in the bin (paper Eqs. be1-be2 with the
-// constitutive law of its conclusions, power_law_fluid.hpp; DESIGN Sec. 2 geometry):
+// constitutive law of its conclusions, power_law_fluid.hpp; doc/DESIGN.md Sec. 2 geometry):
 //   div v = 0,   rho phi v . grad v = -div sigma + rho phi g,   sigma = P I - 2 eta D,
 //   eta = rho d^2 gdot_reg / (m I^n),  I = gdot_reg d / sqrt(P_eff/rho),
 //   gdot_reg = sqrt(gdot^2 + gdot_0^2),  P_eff = max(P, P_floor),  phi = phi(I(gdot, P_eff)),
 // where P in the law is tr(sigma)/3 = 2 p / (3 - P_z/P(I)) of the solver's in-plane p (the
-// fitted normal-stress ratio; issue 23); the result's pressure is that P.
+// fitted normal-stress ratio; doc/DESIGN.md Sec. 10); the result's pressure is that P.
 // Domain x in one period of width W (periodic), y in [0, H], H the DEM's mean free-surface
 // height. Base y = 0: the slot |x| < D_o/2 is open (sigma . n = 0), the rest a wall, no-slip
 // free-slip or Coulomb (the wall's slip lagged in the Picard loop). Top y = H: the re-inserted flux enters as v_y = -Q/W with tau_xy = 0, and Q is

@@ -1,9 +1,9 @@
 // Steady, fully developed flow of the power-law fluid down a rough incline
-// (paper Appendix; DESIGN Sec. 6 "profile", typo 4). x down-slope, y normal to the base,
+// (paper Appendix; doc/DESIGN.md Sec. 6 "profile" and 10, typo 4). x down-slope, y normal to the base,
 // free surface at y = H. The momentum balance gives, for any phi(y),
 //   tau_xy(y) = rho g sin(theta) int_y^H phi dy',   sigma_yy(y) = rho g cos(theta) int_y^H phi dy'.
 // The law's pressure is P = tr(sigma)/3 = sigma_yy / k_y(I), k_y = P_y'/P the fitted
-// normal-stress ratio (the shear plane's normal is k2 = e_y), so (issue 23)
+// normal-stress ratio (the shear plane's normal is k2 = e_y), so (doc/DESIGN.md Sec. 10)
 //   mu = tau/P = tan(theta) k_y(I),   mu(I) = I^(2-n)/m  (or Jop's),
 // fix one I and phi = phi(I), both constant across the layer, and
 //   gdot(y) = I sqrt(P(y)/rho)/d,  v_x(y) = int_0^y gdot dy'.
@@ -54,7 +54,7 @@ double inertialNumberFactor(double relative_miss, double n);
 // so F(r_eta) F(r_k) / sqrt(1 + r_k), F = inertialNumberFactor.
 double velocityFactor(double miss_inverse_eta_hat, double miss_normal_stress_y, double n);
 
-// The appendix's closed form (corrected, DESIGN typo 4), for a constant phi.
+// The appendix's closed form (corrected, doc/DESIGN.md typo 4), for a constant phi.
 double appendixVelocity(const ContinuumLaw& law, double angle_deg, double layer_height,
                         double solid_fraction, double height);
 

@@ -1,7 +1,7 @@
 // How well the fits determine a continuum prediction: the delta method on the fitted
 // law's parameters, var f = J C J^T, J_i = df/dp_i by central differences and C the
 // fits' covariance (one block per fit; the fits are made independently). It says
-// whether a miss against the DEM is beyond what the law itself can resolve (issue 23):
+// whether a miss against the DEM is beyond what the law itself can resolve (doc/DESIGN.md Sec. 10):
 // v_x on the incline goes as I = (m k_y tan theta)^(1/(2-n)), so small errors of m and n
 // are amplified 1/(2-n) ~ 12 times.
 #pragma once

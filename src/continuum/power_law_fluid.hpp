@@ -1,5 +1,5 @@
 // The continuum model of the paper's conclusions: an isochoric, slightly compressible
-// power-law fluid (paper Eqs. sig1, eta_I_1, phi; DESIGN Sec. 5-6):
+// power-law fluid (paper Eqs. sig1, eta_I_1, phi; doc/DESIGN.md Sec. 6 and 10):
 //   sigma = P I - 2 eta D,                     D = (grad v + grad v^T)/2,
 //   1/eta_hat = m I^n,  eta_hat = eta/(rho gdot d^2),  I = gdot d / sqrt(P/rho),
 //   so eta = rho d^2 gdot / (m I^n) = (rho d^2 / m) gdot^(1-n) (P/(rho d^2))^(n/2),
@@ -37,7 +37,7 @@ struct SolidFractionBranch {
 
 // phi(I): `low` for I <= split, `high` above (a single branch: low == high). Above
 // `held_above`, the largest I the phi fits saw, phi is held at phi(held_above): the
-// power law phi_m - r I^s is not extrapolated to the outlet's I ~ 1 (issue 23).
+// power law phi_m - r I^s is not extrapolated to the outlet's I ~ 1 (doc/DESIGN.md Sec. 10).
 struct SolidFractionLaw {
   SolidFractionBranch low;
   SolidFractionBranch high;
@@ -46,7 +46,7 @@ struct SolidFractionLaw {
 };
 
 // A normal-stress ratio P_y'/P or P_z/P (P = tr(sigma)/3) of the fitted law:
-// k(I) = k_0 + (k_inf - k_0)/(1 + I_k/I), the fit stage's normal_stress_y/_z (issue 23),
+// k(I) = k_0 + (k_inf - k_0)/(1 + I_k/I), the fit stage's normal_stress_y/_z (doc/DESIGN.md Sec. 10),
 // held at its ends outside [held_below, held_above], the I range of the fit's points: its
 // k_0 and k_inf may lie far outside what the data saw. The default, k = 1, is isotropic.
 struct StressRatioLaw {
@@ -59,7 +59,7 @@ inline double stressRatio(const StressRatioLaw& k, double inertial_number) {
   return k.k_0 + (k.k_inf - k.k_0) / (1.0 + k.I_k / i);
 }
 
-// The alternative law of issue 23: Jop's mu(I) = mu_s + (mu_m - mu_s) / (1 + I0/I), which
+// The alternative law (doc/DESIGN.md Sec. 10): Jop's mu(I) = mu_s + (mu_m - mu_s) / (1 + I0/I), which
 // saturates at mu_m where the power law's mu = I^(2-n)/m keeps rising; eta = mu(I) P / gdot.
 struct JopLaw {
   double mu_s = 0.38, mu_m = 0.65, I0 = 0.3;

@@ -1,5 +1,6 @@
 #include "continuum/sensitivity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -75,6 +76,49 @@ std::vector<SensitivityRow> sensitivityRows(const std::vector<SensitivityVariant
   }
   for (SensitivityRow& row : rows) row.relative_change = row.mass_flow_rate / rows.front().mass_flow_rate - 1.0;
   return rows;
+}
+
+std::vector<SensitivityRow> gridLimitRows(const std::vector<SensitivityVariant>& variants,
+                                          const std::vector<SensitivityRow>& rows) {
+  if (rows.size() != variants.size() || rows.empty()) {
+    throw std::invalid_argument("gridLimitRows: " + std::to_string(rows.size()) + " rows for " +
+                                std::to_string(variants.size()) + " variants");
+  }
+  std::vector<std::pair<double, double>> grids;  // (h, Q), coarsest first
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if ((k == 0 || rows[k].parameter == "grid_spacing") && rows[k].converged && std::isfinite(rows[k].mass_flow_rate))
+      grids.push_back({variants[k].settings.grid_spacing, rows[k].mass_flow_rate});
+  std::sort(grids.begin(), grids.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<SensitivityRow> out;
+  const double reference = rows.front().mass_flow_rate;
+  auto limit = [&](const std::string& value, double q0) {
+    out.push_back(SensitivityRow{"grid_limit", value, q0, q0 / reference - 1.0, 0, std::isfinite(q0), 0.0, ""});
+  };
+  const std::size_t n = grids.size();
+  if (n < 2) return out;
+  if (n == 2) {
+    const auto [h_c, q_c] = grids[0];
+    const auto [h_f, q_f] = grids[1];
+    const double r = h_c / h_f;
+    limit("Richardson p = 1", q_f + (q_f - q_c) / (r - 1.0));
+    limit("Richardson p = 2", q_f + (q_f - q_c) / (r * r - 1.0));
+    return out;
+  }
+  const auto [h_c, q_c] = grids[n - 3];
+  const auto [h_m, q_m] = grids[n - 2];
+  const auto [h_f, q_f] = grids[n - 1];
+  const double r = h_c / h_m, ratio = (q_c - q_m) / (q_m - q_f);
+  if (std::fabs(h_m / h_f - r) > 1e-9 * r) {
+    limit("grids not at one ratio", std::nan(""));
+    return out;
+  }
+  if (!(ratio > 1.0)) {
+    limit("not monotone", std::nan(""));
+    return out;
+  }
+  const double p = std::log(ratio) / std::log(r);
+  limit("Richardson, observed p = " + number(std::round(100.0 * p) / 100.0), q_f + (q_f - q_m) / (std::pow(r, p) - 1.0));
+  return out;
 }
 
 }  // namespace continuum

@@ -1,4 +1,4 @@
-// How much the bin's discharge depends on what the model leaves to the solver (issue 23):
+// How much the bin's discharge depends on what the model leaves to the solver (doc/DESIGN.md Sec. 10):
 // the grid spacing, the regularisation gdot_0 and the pressure floor, each scaled, and the
 // base condition, each varied alone from the reference settings of one outlet.
 #pragma once
@@ -41,5 +41,17 @@ std::vector<SensitivityVariant> sensitivityVariants(const BinFlowSettings& refer
 // reference every change is relative to).
 std::vector<SensitivityRow> sensitivityRows(const std::vector<SensitivityVariant>& variants,
                                             const std::vector<const BinSolveOutcome*>& outcomes);
+
+// Richardson's estimate of the discharge as dx -> 0, from the converged solves of the
+// grid rows (the reference and each "grid_spacing" row of `rows`, whose spacings are the
+// variants'), as rows "grid_limit" relative to the reference:
+//  - three grids or more, the finest three h_c > h_m > h_f at one ratio r: the observed
+//    order p = ln((Q_c - Q_m) / (Q_m - Q_f)) / ln r and Q_0 = Q_f + (Q_f - Q_m) / (r^p - 1);
+//  - two grids: Q_0 for p = 1 and for p = 2, which bracket the limit of a monotone
+//    convergence of order 1 to 2 (two grids cannot tell the order).
+// No row when fewer than two grids converged; one of discharge NaN when three are not at
+// one ratio or do not converge monotonically (value "not monotone").
+std::vector<SensitivityRow> gridLimitRows(const std::vector<SensitivityVariant>& variants,
+                                          const std::vector<SensitivityRow>& rows);
 
 }  // namespace continuum

@@ -1,4 +1,4 @@
-// Members branched from one steady state (issue 20): each adds its own small
+// Members branched from one steady state (doc/DESIGN.md Sec. 9): each adds its own small
 // Gaussian noise to the velocities, keyed by (seed, particle id), so that the chaos
 // of the collisions makes the members' microstates independent within a few
 // collision times while their mean flow starts steady.

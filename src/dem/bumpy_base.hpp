@@ -1,4 +1,4 @@
-// The inclined flow's bumpy base (DESIGN Sec. 2): a slice of thickness 1.2 d of a
+// The inclined flow's bumpy base (doc/DESIGN.md Sec. 2): a slice of thickness 1.2 d of a
 // random close packing of d = 1 spheres, held fixed. The packing is made here, by
 // settling frictionless, strongly damped spheres under gravity onto a floor in the
 // periodic box; the slice is taken well above the floor (where the floor orders

@@ -1,5 +1,5 @@
 // Contact law of the paper (Sec. II, Eqs. for f^n_ij, f^t_ij and the Coulomb cap),
-// with DESIGN typo 1 corrected (the normal part of c is (c.n)n):
+// with doc/DESIGN.md typo 1 corrected (the normal part of c is (c.n)n):
 //
 //   n_ij  = (r_j - r_i)/|r_j - r_i|,        delta = R_i + R_j - |r_j - r_i|
 //   c_ij  = c_i - c_j + (R_i w_i + R_j w_j) x n_ij

@@ -1,5 +1,5 @@
 // The bin's flat frictional base, the plane y = y0, with a slot outlet |x - x_c| < D_o/2
-// spanning z (DESIGN Sec. 2). A particle touches the nearest point of the solid part:
+// spanning z (doc/DESIGN.md Sec. 2). A particle touches the nearest point of the solid part:
 // the plane itself above the solid, the slot's edge line above the slot, so the
 // outlet edges act as edges. With no slot (D_o = 0) it is a plain floor.
 #pragma once

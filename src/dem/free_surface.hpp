@@ -1,5 +1,5 @@
-// Free-surface height from the particle heights (DESIGN Sec. 4 asks for the definition
-// beside the code): the solid fraction is binned in horizontal slabs of thickness
+// Free-surface height from the particle heights (doc/DESIGN.md Sec. 4; the definition
+// is given here, beside the code): the solid fraction is binned in horizontal slabs of thickness
 // `slab` over the whole x-z area; scanning up from y_start, the free surface is the
 // first height where the slab solid fraction falls below `threshold` (half a dense
 // packing by default), linearly interpolated between slab centres. Freely falling

@@ -1,4 +1,4 @@
-// A fresh random, non-overlapping loose fill for each seed (issue: no stored initial
+// A fresh random, non-overlapping loose fill for each seed (no stored initial
 // state is shared between ensemble members): the sites of a simple cubic lattice of
 // spacing a >= d_max above y_bottom, taken in a random order, each jittered by up to
 // (a - d)/2 per axis so no two spheres touch, with diameters uniform in [d_min, d_max]

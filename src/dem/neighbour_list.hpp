@@ -1,4 +1,4 @@
-// Half Verlet neighbour list built from a cell list (DESIGN Sec. 2, issue #7). Each
+// Half Verlet neighbour list built from a cell list (src/dem/README.md). Each
 // pair appears once, in the list of its "owner" i: the mobile member of lower index,
 // or the mobile member when the other is fixed. The force loop computes a pair once
 // and adds it to both spheres at once.

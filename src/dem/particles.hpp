@@ -1,5 +1,5 @@
 // Particle state as structure of arrays (contiguous per component) for the
-// vectorisable loops. Spheres: m = rho pi d^3/6, I = (2/5) m R^2 (DESIGN Sec. 2).
+// vectorisable loops. Spheres: m = rho pi d^3/6, I = (2/5) m R^2 (doc/DESIGN.md Sec. 2).
 // Fixed particles (the bumpy base) have inv_mass = inv_inertia = 0 and are never moved.
 #pragma once
 #include <cmath>

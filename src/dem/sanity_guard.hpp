@@ -1,4 +1,4 @@
-// Blow-up guards (issue: reliability): a run stops with the step, the particle and the
+// Blow-up guards: a run stops with the step, the particle and the
 // value when a position or velocity is not finite, two spheres (or a sphere and the
 // base) overlap by more than a fraction of the mean diameter, or a particle is where
 // none can be (below the base by more than the outlet's exit depth, or far above the

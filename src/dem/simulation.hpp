@@ -53,7 +53,7 @@ struct PhaseTimers {
   double neighbour = 0.0, forces = 0.0, integrate = 0.0, outlet = 0.0;
 };
 
-// Everything a run needs to continue bit for bit (issue: checkpoints). Taken only
+// Everything a run needs to continue bit for bit (a checkpoint). Taken only
 // right after a neighbour-list rebuild (justRebuilt()), when the positions are
 // wrapped, no exit is pending and the list follows from the positions alone.
 struct SimulationState {

@@ -1,4 +1,4 @@
-// The typed configuration of one ensemble member (DESIGN Sec. 2 and 4). io/ turns
+// The typed configuration of one ensemble member (doc/DESIGN.md Sec. 2, 4 and 9). io/ turns
 // JSON into it; validate() checks every range once and names the offending key.
 #pragma once
 #include <cstdint>
@@ -39,7 +39,7 @@ struct RunConfig {
   double gravity = 1.0;
   double skin = 0.2;
   double fill_spacing = 1.25;        // lattice spacing of the initial loose fill
-  double sample_start_time = 50.0;   // steady state from here (DESIGN Sec. 4)
+  double sample_start_time = 50.0;   // steady state from here (doc/DESIGN.md Sec. 9)
   int sample_interval_steps = 100;   // t = 0.01
   int timeseries_interval_steps = 1000;
   int frame_interval_steps = 0;      // 0: no particle frames

@@ -1,4 +1,4 @@
-// Particles re-ordered by position at each neighbour-list rebuild (issue #7): sorted by
+// Particles re-ordered by position at each neighbour-list rebuild: sorted by
 // the cell of a grid of spacing ~ the list's cut-off, y slowest, x fastest, so that
 // particles near in space are near in memory and the pair loop reads neighbours from
 // cache. A stable counting sort: an ordered array stays as it is (a state taken right

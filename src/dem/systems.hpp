@@ -1,4 +1,4 @@
-// Set-up of the paper's two systems from a config and a seed (DESIGN Sec. 2):
+// Set-up of the paper's two systems from a config and a seed (doc/DESIGN.md Sec. 2):
 // the bin (flat base with a slot outlet, re-insertion above the free surface) and
 // the inclined surface (tilted gravity over the fixed bumpy base).
 #pragma once

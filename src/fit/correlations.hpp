@@ -1,5 +1,5 @@
 // The paper's whole set of rheological fits for one flow family (Sec. III.C,
-// appendix; DESIGN Sec. 6), on the region-of-interest points of all its cases pooled
+// appendix; doc/DESIGN.md Sec. 6), on the region-of-interest points of all its cases pooled
 // (bin: all outlets; incline: all angles):
 //   jop      mu = mu_s + (mu_m - mu_s)/(1 + I_0/I)          (Eq. jop)
 //   eta_bar  1/eta_bar = a I^b                              (Eq. eta_I)
@@ -7,7 +7,7 @@
 //   eta_hat  1/eta_hat = m I^n                              (Eq. eta_I_1)
 //   phi_*    phi = phi_m - r I^s, one fit per I range        (Eq. phi, Table 1)
 //   normal_stress_y, _z  P_y'/P, P_z/P = k_0 + (k_inf - k_0)/(1 + I_k/I): the normal
-//            stresses beside mu that the continuum needs (issue 23; not in the paper)
+//            stresses beside mu that the continuum needs (doc/DESIGN.md Sec. 10; not in the paper)
 //   profile  v_x(y) of the appendix, m fixed, n fitted, per angle and jointly (Eq. xvel_fit)
 // and the predictions the paper draws from them: mu = I^(2-n)/m (Eq. mu_I_2),
 // the range of Re_G = 1/eta_hat and the bound on Re = rho v L / eta.
@@ -41,7 +41,7 @@ struct Measured {
   double se = std::numeric_limits<double>::quiet_NaN();
 };
 
-// One grid point of the region of interest, in the transformed frame (DESIGN Sec. 5).
+// One grid point of the region of interest, in the transformed frame (doc/DESIGN.md Sec. 5).
 struct RheologyPoint {
   Measured inertial_number;  // I
   Measured friction;         // mu

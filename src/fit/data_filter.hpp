@@ -1,4 +1,4 @@
-// Which points enter a fit (paper Sec. III.C, DESIGN Sec. 5-6): a range in x (the
+// Which points enter a fit (paper Sec. III.C, doc/DESIGN.md Sec. 5-6): a range in x (the
 // paper's "I > 0.02", "I <= 0.03": lower bound exclusive, upper inclusive) and the
 // standard-error filter se/|mean| < limit (2 %, 5 % for eta_hat). The limits are data
 // (PointFilter, parsed from data/fit.json), never constants here.

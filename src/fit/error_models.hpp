@@ -1,4 +1,4 @@
-// Error models beyond the points' own standard errors (issue 21). The fits pool points
+// Error models beyond the points' own standard errors (doc/DESIGN.md Sec. 6). The fits pool points
 // of several cases (outlets, angles) whose offsets from one law are real (paper Sec.
 // III.C: the spread is larger than the standard error), so neighbouring points of one
 // case are not independent and 1/se^2 weights alone understate the parameter errors.

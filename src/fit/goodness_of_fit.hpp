@@ -1,4 +1,4 @@
-// How well a fitted curve describes its points (issue 21), from the normalised
+// How well a fitted curve describes its points (doc/DESIGN.md Sec. 6), from the normalised
 // residuals z_k = (y_k - f(x_k)) / se_k of the points used:
 //   - chi2/dof against its own spread: chi2/dof is 1 +- sqrt(2/dof) for a right model
 //     with right errors, so a fit is poor when chi2/dof > 1 + k sqrt(2/dof);

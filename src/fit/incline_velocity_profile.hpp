@@ -1,5 +1,5 @@
 // Velocity profile of a steady, fully developed inclined-surface flow that obeys
-// 1/eta_hat = m I^n (paper appendix, Eq. xvel_fit, DESIGN typo 4):
+// 1/eta_hat = m I^n (paper appendix, Eq. xvel_fit, doc/DESIGN.md typo 4):
 //   tau_xy = -rho g phi sin(th) (H - y),  P = rho g phi cos(th) (H - y)  =>  mu = tan(th);
 //   mu = I^(2-n)/m (Eq. mu_I_2)  =>  I = (m tan th)^(1/(2-n));
 //   gdot = I sqrt(P/rho)/d = (1/d) (m tan th)^(1/(2-n)) (g phi cos th)^(1/2) (H - y)^(1/2);

@@ -1,4 +1,4 @@
-// Weighted least squares for the correlations of DESIGN Sec. 6.
+// Weighted least squares for the correlations of doc/DESIGN.md Sec. 6.
 //
 //   chi^2(p) = sum_k ((f(x_k; p) - y_k) / se_k)^2
 //

@@ -1,4 +1,4 @@
-// The power laws of the paper's scaling relations (Sec. III.C, DESIGN Sec. 6):
+// The power laws of the paper's scaling relations (Sec. III.C, doc/DESIGN.md Sec. 6):
 //   1/eta_bar = a I^b   (Eq. eta_I),   u_bar^2 = g I^h   (Eq. PI),
 //   1/eta_hat = m I^n   (Eq. eta_I_1),
 // all of the form y = A x^B with p = (A, B); the names of A and B are the paper's.

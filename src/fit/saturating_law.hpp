@@ -1,8 +1,8 @@
 // A quantity that rises (or falls) from y_0 at I -> 0 to y_inf at I -> inf:
 //   y(I) = y_0 + (y_inf - y_0) / (1 + I_0 / I),   p = (y_0, y_inf, I_0), x = I.
-// Jop et al.'s mu(I) (paper Eq. jop, DESIGN Sec. 6) is this form with the names
+// Jop et al.'s mu(I) (paper Eq. jop, doc/DESIGN.md Sec. 6) is this form with the names
 // (mu_s, mu_m, I0); the normal-stress ratios P_y'/P and P_z/P the continuum needs
-// (issue 23) take it with (k_0, k_inf, I_k).
+// (doc/DESIGN.md Sec. 10) take it with (k_0, k_inf, I_k).
 #pragma once
 #include <string>
 #include <vector>

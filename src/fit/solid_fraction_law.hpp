@@ -1,4 +1,4 @@
-// Solid fraction against inertial number (paper Eq. phi, Table 1, DESIGN Sec. 6):
+// Solid fraction against inertial number (paper Eq. phi, Table 1, doc/DESIGN.md Sec. 6):
 //   phi(I) = phi_m - r I^s,
 // parameters p = (phi_m, r, s); x = I.
 #pragma once

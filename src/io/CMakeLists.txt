@@ -10,7 +10,7 @@ add_library(gr_io STATIC atomic_file.cpp h5_file.cpp manifest.cpp sha256.cpp num
             stage_inputs.cpp settings_reader.cpp fit_points.cpp)
 target_include_directories(gr_io PUBLIC ${CMAKE_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gr_io PUBLIC nlohmann_json::nlohmann_json OpenSSL::Crypto CLI11::CLI11 ${HDF5_C_LIBRARIES})
-target_compile_definitions(gr_io PRIVATE GR_GIT_DESCRIBE="${GR_GIT_DESCRIBE}")
+target_compile_definitions(gr_io PRIVATE GR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_library(gr_io_runs STATIC config_json.cpp run_file.cpp checkpoint.cpp branch_origin.cpp steadiness_json.cpp
             ensemble_files.cpp)

@@ -1,4 +1,4 @@
-// Outputs are written to "<final>.tmp" and renamed when complete (DESIGN Sec. 1),
+// Outputs are written to "<final>.tmp" and renamed when complete (doc/DESIGN.md Sec. 1),
 // so an interrupted stage never leaves a file that looks finished.
 #pragma once
 #include <string>

@@ -1,4 +1,4 @@
-// The steady state a member branches from (issue 20): a spin-up's final state, read
+// The steady state a member branches from (doc/DESIGN.md Sec. 9): a spin-up's final state, read
 // through its verified manifest, with the spin-up's verdict.
 #pragma once
 #include <nlohmann/json.hpp>

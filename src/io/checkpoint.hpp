@@ -1,4 +1,4 @@
-// Restart files of `simulate` (issue: checkpoints): everything a run needs to go on
+// Restart files of `simulate`: everything a run needs to go on
 // bit for bit (the simulation state taken right after a neighbour-list rebuild, the
 // coarse-graining sums, the n(y) histogram, the time series and the frames so far),
 // written atomically to <run>.checkpoint.h5 and tagged with the resolved config and

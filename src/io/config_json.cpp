@@ -3,6 +3,7 @@
 #include <set>
 
 #include "io/atomic_file.hpp"
+#include "io/settings_reader.hpp"
 
 namespace io {
 namespace {
@@ -196,25 +197,10 @@ json loadConfigJson(const std::string& path) {
 }
 
 void applyOverride(json& config, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError("override \"" + assignment + "\" must read section.key=value");
-  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  json* node = &config;
-  std::size_t start = 0;
-  while (true) {
-    const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node->is_object() || !node->contains(part))
-      throw ConfigError("override of unknown key " + key + " (no \"" + part + "\" in the config)");
-    node = &(*node)[part];
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
   try {
-    *node = json::parse(text);
-  } catch (const json::parse_error&) {
-    *node = text;
+    settings::applyOverride(config, assignment);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
   }
 }
 

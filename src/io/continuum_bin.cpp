@@ -130,7 +130,8 @@ json writeBinSolves(const Laws& laws, const BinSolvePlan& plan, const std::vecto
   // Sensitivity on one outlet: grid, gdot_0, P_floor and base, each varied alone.
   std::vector<const continuum::BinSolveOutcome*> variant_outcomes;
   for (std::size_t job : plan.variant_jobs) variant_outcomes.push_back(&outcomes[job]);
-  const std::vector<continuum::SensitivityRow> rows = continuum::sensitivityRows(plan.variants, variant_outcomes);
+  std::vector<continuum::SensitivityRow> rows = continuum::sensitivityRows(plan.variants, variant_outcomes);
+  for (const continuum::SensitivityRow& r : continuum::gridLimitRows(plan.variants, rows)) rows.push_back(r);
   writeSensitivity(*h5, rows);
   for (const auto& [suffix, text] : sensitivityTexts(rows, plan.check_outlet)) writeText(stem + suffix, text, written);
   json cost = json::array();  // each solve's own wall time: the manifest's record, not a result

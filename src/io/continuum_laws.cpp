@@ -125,7 +125,7 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   const std::string phi_high_name = family == "incline" ? "phi" : "phi_high_I";
   const json* phi = family == "incline" ? usableParams(fits, "phi") : usableParams(fits, "phi_low_I");
   const json* phi_high = usableParams(fits, phi_high_name);
-  // the law's pressure P = tr(sigma)/3: the incline needs P_y'/P, the bin P_z/P (issue 23)
+  // the law's pressure P = tr(sigma)/3: the incline needs P_y'/P, the bin P_z/P (doc/DESIGN.md Sec. 10)
   const std::string ratio_name = family == "incline" ? "normal_stress_y" : "normal_stress_z";
   const json* ratio = usableParams(fits, ratio_name);
   if (!eta || !phi || !phi_high || !ratio) {
@@ -153,7 +153,7 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   if (std::isfinite(ratio_lo)) k.held_below = ratio_lo;
   if (std::isfinite(ratio_hi)) k.held_above = ratio_hi;
   (family == "incline" ? law.normal_stress_y : law.normal_stress_z) = k;
-  // the alternative: the same phi(I) with the family's own Jop mu(I) fit (issue 23)
+  // the alternative: the same phi(I) with the family's own Jop mu(I) fit (doc/DESIGN.md Sec. 10)
   SystemLaw& alternative = family == "bin" ? laws->bin_jop : laws->incline_jop;
   alternative.layer_heights = target.layer_heights;
   if (const json* jop = usableParams(fits, "jop")) {

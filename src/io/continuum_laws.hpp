@@ -1,4 +1,4 @@
-// The continuum stage's inputs (DESIGN Sec. 9): each system's law from that system's
+// The continuum stage's inputs (doc/DESIGN.md Sec. 10): each system's law from that system's
 // own fits.json (eta_hat m, n and the phi branches), or the reason it is not solved,
 // and the bin solver's settings from data/<profile>/continuum.json.
 #pragma once
@@ -17,7 +17,7 @@
 namespace io {
 
 // The law of each system comes from that system's own fits, or the system is not
-// solved: no published value stands in (issue 20). `why` says what is missing.
+// solved: no published value stands in. `why` says what is missing.
 struct SystemLaw {
   std::optional<continuum::ContinuumLaw> law;
   nlohmann::json sources = nlohmann::json::object();

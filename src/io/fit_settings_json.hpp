@@ -1,4 +1,4 @@
-// data/fit.json -> fit::CorrelationSettings of one flow family (DESIGN Sec. 6): each
+// data/fit.json -> fit::CorrelationSettings of one flow family (doc/DESIGN.md Sec. 6): each
 // fit's I range, standard-error filter, initial guess and bounds; errors name the key.
 #pragma once
 #include <nlohmann/json.hpp>

@@ -24,7 +24,7 @@ std::string formatTable(const std::string& header, const std::vector<std::vector
   return text.str();
 }
 
-// chi2/dof against its limit, the runs test and the residuals by case (issue 21).
+// chi2/dof against its limit, the runs test and the residuals by case (doc/DESIGN.md Sec. 6).
 json goodnessToJson(const fit::FitOutcome& f) {
   if (!f.goodness) return nullptr;
   const fit::GoodnessOfFit& g = *f.goodness;

@@ -31,7 +31,7 @@ void writeDataset(hid_t file, const std::string& path, const std::string& name, 
   std::vector<hsize_t> dims(shape.begin(), shape.end());
   hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
   hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-  // Chunked + deflate for the large arrays keeps a run file small (DESIGN: tens of MB).
+  // Chunked + deflate for the large arrays keeps a run file small (tens of MB).
   if (data.size() > 4096 && !dims.empty()) {
     std::vector<hsize_t> chunk = dims;
     const hsize_t max_chunk = 262144;

@@ -3,6 +3,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -28,7 +29,27 @@ FileRecord recordFile(const std::string& path) {
   return FileRecord{path, sha256File(path), std::filesystem::file_size(path)};
 }
 
-std::string programVersion() { return GR_GIT_DESCRIBE; }
+// Read when the stage runs, not when it was configured: a CMake reconfigure then changes
+// no executable, and make reruns only the stages whose executables the build changed.
+std::string programVersion() {
+  const std::string command = "git -C '" + std::string(GR_SOURCE_DIR) + "' describe --always --dirty --tags 2>/dev/null";
+  std::string out;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+    if (pclose(pipe) != 0) out.clear();
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+std::string executableSha256() {
+  try {
+    return sha256File("/proc/self/exe");
+  } catch (const std::runtime_error&) {
+    return "unknown";
+  }
+}
 
 std::string machineDescription() {
   utsname u{};
@@ -56,6 +77,7 @@ nlohmann::json toJson(const Manifest& m) {
   nlohmann::json j;
   j["stage"] = m.stage;
   j["version"] = m.version;
+  j["executable_sha256"] = m.executable_sha256;
   j["config"] = m.config;
   j["inputs"] = nlohmann::json::array();
   for (const auto& f : m.inputs) j["inputs"].push_back(toJson(f));
@@ -71,6 +93,7 @@ nlohmann::json toJson(const Manifest& m) {
 
 void writeManifest(const std::string& path, Manifest manifest) {
   if (manifest.version.empty()) manifest.version = programVersion();
+  if (manifest.executable_sha256.empty()) manifest.executable_sha256 = executableSha256();
   if (manifest.machine.empty()) manifest.machine = machineDescription();
   writeTextAtomically(path, toJson(manifest).dump(2) + "\n");
 }
@@ -86,6 +109,7 @@ Manifest readVerifiedManifest(const std::string& path) {
   try {
     m.stage = j.at("stage").get<std::string>();
     m.version = j.at("version").get<std::string>();
+    m.executable_sha256 = j.value("executable_sha256", "");
     m.config = j.at("config");
     for (const auto& f : j.at("inputs")) m.inputs.push_back(fileFromJson(f));
     for (const auto& f : j.at("outputs")) m.outputs.push_back(fileFromJson(f));

@@ -1,4 +1,4 @@
-// The manifest beside every stage output (DESIGN Sec. 1): stage, program version,
+// The manifest beside every stage output (doc/DESIGN.md Sec. 1): stage, program version,
 // the resolved config, inputs and outputs with sha256 and size, seed, threads,
 // wall time, machine, per-phase timers. A stage reads its inputs through their
 // manifests and refuses any whose recorded hash does not match the file.
@@ -18,7 +18,8 @@ struct FileRecord {
 
 struct Manifest {
   std::string stage;
-  std::string version;       // git describe of the build
+  std::string version;       // git describe of the source tree when the stage ran
+  std::string executable_sha256;  // the stage's own executable: which build wrote it
   nlohmann::json config;     // fully resolved config
   std::vector<FileRecord> inputs;
   std::vector<FileRecord> outputs;
@@ -31,7 +32,8 @@ struct Manifest {
 
 std::string sha256File(const std::string& path);
 FileRecord recordFile(const std::string& path);  // hashes it now
-std::string programVersion();
+std::string programVersion();     // git describe of the source tree, now
+std::string executableSha256();   // sha256 of the running executable
 std::string machineDescription();
 
 // Fills version and machine, writes atomically as pretty JSON.

@@ -44,4 +44,27 @@ std::pair<double, double> numberPair(const json& j, const std::string& where) {
   return {j[0].get<double>(), j[1].get<double>()};
 }
 
+void applyOverride(nlohmann::json& j, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("override \"" + assignment + "\" must read section.key=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  nlohmann::json* node = &j;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(part))
+      throw std::invalid_argument("override of unknown key " + key + " (no \"" + part + "\" in the config)");
+    node = &(*node)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  try {
+    *node = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    *node = text;
+  }
+}
+
 }  // namespace io::settings

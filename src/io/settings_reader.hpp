@@ -18,5 +18,8 @@ double requiredNumber(const nlohmann::json& j, const std::string& key, const std
 bool optionalFlag(const nlohmann::json& j, const std::string& key, bool fallback, const std::string& where);
 // [lower, upper] of two numbers.
 std::pair<double, double> numberPair(const nlohmann::json& j, const std::string& where);
+// `section.key=value` applied to j (value parsed as JSON, else taken as a string); the
+// key must already exist, so a typo is an error (std::invalid_argument naming it).
+void applyOverride(nlohmann::json& j, const std::string& assignment);
 
 }  // namespace io::settings

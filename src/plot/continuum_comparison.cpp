@@ -82,7 +82,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     if (caseControl(rheology) != d)
       throw std::runtime_error(bin_fields[c] + " and " + bin_rheology[c] + " are different outlets");
     const std::string group = "bin/D" + formatNumber(d), name = io::caseName(bin_fields[c]);
-    {  // the alternative law, the fitted Jop mu(I) (issue 23)
+    {  // the alternative law, the fitted Jop mu(I) (doc/DESIGN.md Sec. 10)
       const std::string jop = "bin_jop/D" + formatNumber(d) + "/mass_flow_rate";
       const double jop_rate = continuum.has(jop) ? continuum.readScalar(jop) : kNaN;
       command("JopMassRateD" + formatNumber(d), jop_rate, 4);
@@ -125,7 +125,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     write("speed_map_dem_" + name + ".dat",
           formatMap(g.x, g.y, dem_speed, "x y |v| DEM mean/speed, D_o = " + formatNumber(d)));
     const RelativeDifference diff = relativeDifference(on_dem.speed, dem_speed, roi);
-    // the law's P = tr(sigma)/3 on both sides (issue 23)
+    // the law's P = tr(sigma)/3 on both sides (doc/DESIGN.md Sec. 10)
     const std::vector<double> p_on_dem =
         resampleVelocity(continuumBinField(continuum, group, "pressure", 1), g.x, g.y).v_x;
     const RelativeDifference p_diff = relativeDifference(p_on_dem, rheology.readDoubles("mean/P"), roi);
@@ -142,7 +142,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
              << formatNumber(v_se[3 * i + 1]) << "\n";
     write("continuum_vs_dem_outlet_" + name + ".dat", outlet.str());
     // Which term of the discharge, rho phi (-v_y) summed over the slot at the lowest DEM row,
-    // differs: the flux, phi and -v_y, each continuum over DEM (issue 23). The continuum is
+    // differs: the flux, phi and -v_y, each continuum over DEM. The continuum is
     // read at that row, or at its own lowest cell centre where a coarse grid puts it higher.
     const double y_row = std::max(g.y[0], model.grid.y_first);
     const std::vector<double> phi_c =
@@ -225,7 +225,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     }
     result.numbers["continuum.mass_rate_ratio_" + key] = rate / dem_rate;
     command("MaxRelSpeedDiff" + key, diff.max, 2);
-    // where the law runs beyond the I it was fitted on (issue 23)
+    // where the law runs beyond the I it was fitted on (doc/DESIGN.md Sec. 10)
     const std::string beyond = group + "/outflow_share_beyond_fit", largest = group + "/max_inertial_number";
     command("OutflowShareBeyondFit" + key, continuum.has(beyond) ? continuum.readScalar(beyond) : kNaN, 2);
     command("MaxInertialNumber" + key, continuum.has(largest) ? continuum.readScalar(largest) : kNaN, 3);
@@ -260,7 +260,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     return std::vector<double>(ys.begin() + first, ys.begin() + first + samples);
   };
   // Why a layer misses: the law's own miss of this angle's points, in 1/eta_hat and in
-  // P_y'/P, predicts the continuum's v_s over the DEM's as 1/velocityFactor (issue 23).
+  // P_y'/P, predicts the continuum's v_s over the DEM's as 1/velocityFactor.
   std::map<std::string, std::map<double, double>> miss;  // fit -> theta -> r
   double law_n = kNaN;
   if (!in.incline_fits.empty()) {

@@ -1,6 +1,6 @@
 // The continuum solution (the `continuum` stage) beside the DEM it models: mass
 // rates, v_y at the outlet and on the centreline, |v| maps on the DEM grid and
-// streamlines per outlet, and the incline v_x profiles (issue 9, issue 23). A system
+// streamlines per outlet, and the incline v_x profiles (doc/DESIGN.md Sec. 10). A system
 // the continuum stage did not solve gets files that say why.
 #pragma once
 #include <map>

@@ -1,4 +1,4 @@
-// What each deviating claim is due to, measured on the data (issue 20): never by a
+// What each deviating claim is due to, measured on the data (doc/DESIGN.md Sec. 7): never by a
 // parameter moved toward the published value. Three measurements and the rule each
 // applies:
 //  - an ROI maximum (I_max, Re_max): the maximum left when the k lowest (or highest)

@@ -1,4 +1,4 @@
-// A continuum solution set beside the DEM fields it models (issue 9, the continuum figure):
+// A continuum solution set beside the DEM fields it models (doc/DESIGN.md Sec. 10, the continuum figure):
 // the continuum velocity resampled onto the DEM grid by bilinear interpolation between its
 // nodes (periodic in x, as the DEM boxes are), the relative difference of two speed maps
 // over a mask, |v_c - v_d| / |v_d|, and the x-average of a map as a profile in y.

@@ -1,4 +1,4 @@
-// gnuplot-ready text of the figures' data (DESIGN Sec. 8): maps as 'x y value'
+// gnuplot-ready text of the figures' data (doc/DESIGN.md Sec. 8): maps as 'x y value'
 // blocks, a run's particles, the region-of-interest points of several cases, the
 // density profile, and the velocity planes the streamlines are traced in.
 #pragma once

@@ -1,5 +1,5 @@
 // The planar linear flows of a given flow type psi (paper Sec. II, Fig. 6): in the
-// local frame v_x' = gdot y', v_y' = psi gdot x' (DESIGN Sec. 5), so psi = -1 is a
+// local frame v_x' = gdot y', v_y' = psi gdot x' (doc/DESIGN.md Sec. 5), so psi = -1 is a
 // rotation, 0 simple shear and 1 pure extension. Streamlines are the level sets of
 // y^2 - psi x^2, seeded here on both axes of the square [-half_width, half_width]^2.
 #pragma once

@@ -1,6 +1,6 @@
 // The normalised distribution f(q) of a field over the region of interest, for
 // f(eps) (Fig. 3) and f(alpha) (Fig. 4): with N values in range and n_k of them in
-// bin k of width dq, f_k = n_k / (N dq), so that sum_k f_k dq = 1 (DESIGN Sec. 8).
+// bin k of width dq, f_k = n_k / (N dq), so that sum_k f_k dq = 1 (doc/DESIGN.md Sec. 8).
 #pragma once
 #include <cstdint>
 #include <string>

@@ -1,4 +1,4 @@
-// The claims of data/published.json (DESIGN Sec. 7) and each one beside the
+// The claims of data/published.json (doc/DESIGN.md Sec. 7) and each one beside the
 // reproduced number it names by its "source".
 #pragma once
 #include <map>

@@ -1,4 +1,4 @@
-// `make verify` (DESIGN Sec. 7, STYLE "a verify step"): one reproduced number against
+// `make verify` (doc/DESIGN.md Sec. 7, STYLE "a verify step"): one reproduced number against
 // the published one, within a stated tolerance. Four kinds of claim:
 //   value        |x - x_pub| <= abs + rel |x_pub|
 //   upper_bound  x < x_pub (+ abs + rel |x_pub| of slack), e.g. I < 0.15

@@ -19,7 +19,7 @@ namespace {
 // gnuplot's text for a number: NaN when missing.
 std::string gnuplotNumber(double x) { return std::isfinite(x) ? formatNumber(x) : "NaN"; }
 
-// Per fit: how well it fits (issue 21), its range and filter, a parameter it held at
+// Per fit: how well it fits (doc/DESIGN.md Sec. 6), its range and filter, a parameter it held at
 // a given value, and "\pm se" after each fitted value or why there is none.
 void fitMacros(const std::string& family, const json& fits, std::ostringstream& gp,
                const std::function<void(const std::string&, const std::string&)>& command) {
@@ -35,7 +35,7 @@ void fitMacros(const std::string& family, const json& fits, std::ostringstream& 
     command(macroName("rep", family + "." + name + ".verdict"),
             atPath(fit, "goodness.verdict").is_string() ? latexEscape(atPath(fit, "goodness.verdict").get<std::string>())
                                                         : "not assessed");
-    // why a fit has no parameters (issue 20: an undetermined fit says why), empty otherwise
+    // why a fit has no parameters (an undetermined fit says why), empty otherwise
     const json status = atPath(fit, "status"), reason = atPath(fit, "reason");
     command(macroName("rep", family + "." + name + ".note"),
             status.is_string() && status.get<std::string>() == "failed"

@@ -1,7 +1,7 @@
 // Every reproduced number that a claim of data/published.json can name (its "source"):
 // mass rates and free surfaces per outlet, every fit parameter with its se, bound and
 // fit quality, and statistics over the region-of-interest points of the rheology
-// (DESIGN Sec. 7). Pure functions of data already read (plot/report_inputs reads it).
+// (doc/DESIGN.md Sec. 7). Pure functions of data already read (plot/report_inputs reads it).
 #pragma once
 #include <cstdint>
 #include <functional>

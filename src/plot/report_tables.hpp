@@ -1,5 +1,5 @@
 // The report's tables as text and LaTeX: the verify table (every claim beside its
-// reproduced number, DESIGN Sec. 7), Table 1 (phi = phi_m - r I^s per system) and the
+// reproduced number, doc/DESIGN.md Sec. 7), Table 1 (phi = phi_m - r I^s per system) and the
 // incline's correlations under the two protocols.
 #pragma once
 #include <nlohmann/json.hpp>
@@ -27,7 +27,7 @@ TextAndLatex phiTable(const nlohmann::json& fits_bin, const nlohmann::json& fits
 
 // The incline's correlations from its steady state beside those from the paper's
 // protocol (PROTOCOL=literal: members from rest, sampled from t = 50), each value +- se
-// with its fit's chi2/dof, and the published value (issue 20). Either is null when that
+// with its fit's chi2/dof, and the published value (doc/DESIGN.md Sec. 9). Either is null when that
 // protocol was not run; a column whose fit used cases not steady says how many.
 TextAndLatex protocolTable(const nlohmann::json& steady, const nlohmann::json& literal,
                            const std::vector<Claim>& claims);

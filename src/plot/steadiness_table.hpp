@@ -1,4 +1,4 @@
-// The report's steadiness table (issue 20): per case, when its spin-up, or each member's
+// The report's steadiness table (doc/DESIGN.md Sec. 9): per case, when its spin-up, or each member's
 // own fill, became steady (or that it never did within its cap), how many members were admitted, how many
 // own windows judged alone were steady (a diagnostic), their largest drifts, the
 // members' mean drift rate of each series with its standard error, and coarse-grain's

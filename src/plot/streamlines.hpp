@@ -1,5 +1,5 @@
 // Streamlines of a steady 2D velocity field, for the flow maps of Figs. 2 and 6
-// (DESIGN Sec. 8). A streamline solves dr/ds = v(r)/|v(r)| (arc length s), so its
+// (doc/DESIGN.md Sec. 8). A streamline solves dr/ds = v(r)/|v(r)| (arc length s), so its
 // points are evenly spaced whatever the local speed; it is integrated by classical
 // fourth-order Runge-Kutta and stops at the domain edge, where v is not finite, where
 // |v| falls below a threshold, when it closes on itself, or after a maximum length.

@@ -1,4 +1,4 @@
-// Standard errors of the derived quantities by the jackknife over runs (DESIGN Sec. 4
+// Standard errors of the derived quantities by the jackknife over runs (doc/DESIGN.md Sec. 4
 // ensemble rule; fields.h5 jackknife/F replicas). Each derived quantity theta is
 // computed from the full-ensemble fields (the reported mean) and from each of the R
 // leave-one-run-out replicas theta_r; then

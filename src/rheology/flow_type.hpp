@@ -1,5 +1,5 @@
 // Local flow type and the transformed frame of a planar flow (paper Sec. III.A,
-// Eqs. G, lam1, lam2, 2dflow; DESIGN Sec. 5, typo 5).
+// Eqs. G, lam1, lam2, 2dflow; doc/DESIGN.md Sec. 5, typo 5).
 //
 // Convention: (grad v)_ij = dv_i/dx_j, so simple shear v_x = gdot y has
 // grad v = [[0, gdot], [0, 0]].

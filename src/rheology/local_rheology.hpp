@@ -1,5 +1,5 @@
 // Local rheology at one grid point in the transformed frame (paper Sec. III.B-D;
-// DESIGN Sec. 5, typo 3). Frame (k1, k2, e_z) from flow_type.hpp. Stress sigma is
+// doc/DESIGN.md Sec. 5, typo 3). Frame (k1, k2, e_z) from flow_type.hpp. Stress sigma is
 // compressive-positive, 3x3, sigma_ij row-major; <CC> the fluctuation tensor.
 //
 //   P_x' = k1.sigma.k1, P_y' = k2.sigma.k2, P_z = sigma_zz, P = tr(sigma)/3
@@ -9,7 +9,7 @@
 //   u^2 = tr<CC>,  u_bar2 = u^2/(P/rho),  eta_bar = eta/(rho u d)
 //   eta_hat = eta/(rho gdot d^2),  Re_G = 1/eta_hat
 //   N1 = (sigma_x'x' - sigma_y'y')/P,  N2 = (sigma_y'y' - sigma_zz)/P
-//   P_i/P: the normal-stress ratios the continuum needs beside mu (issue 23)
+//   P_i/P: the normal-stress ratios the continuum needs beside mu (doc/DESIGN.md Sec. 10)
 //   u_x' = sqrt(k1.<CC>.k1), u_y' = sqrt(k2.<CC>.k2), u_z = sqrt(<CC>_zz)
 //   Pbar_i = P_i/(rho gdot^2 d^2), ubar_i = u_i/(gdot d), Phat_i = P_i/(rho u_i^2)
 //   alpha: angle between the principal directions of tau and D (in-plane), deg

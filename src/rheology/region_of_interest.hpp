@@ -1,4 +1,4 @@
-// Free surface and region of interest (paper Sec. III.A and III.C; DESIGN Sec. 5).
+// Free surface and region of interest (paper Sec. III.A and III.C; doc/DESIGN.md Sec. 4 and 5).
 //
 // Free surface, from the fields: the x-averaged solid fraction profile
 // phi_bar(y_j) = (1/n_x) sum_i phi(y_j, x_i) (finite values only) has its bulk value

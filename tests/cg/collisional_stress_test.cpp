@@ -1,5 +1,5 @@
 // sigma_c = (1/(S V_b)) sum f_ij (x) (r_i - r_j) over the contacts whose
-// contact point lies in the box (paper Sec. II; DESIGN Sec. 4).
+// contact point lies in the box (paper Sec. II; doc/DESIGN.md Sec. 4).
 #include <gtest/gtest.h>
 
 #include "cg/fields.hpp"

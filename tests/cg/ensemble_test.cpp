@@ -1,4 +1,4 @@
-// Equal weight per run and the jackknife standard error across runs (DESIGN Sec. 4).
+// Equal weight per run and the jackknife standard error across runs (doc/DESIGN.md Sec. 4).
 #include <gtest/gtest.h>
 
 #include <cmath>

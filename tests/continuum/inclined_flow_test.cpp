@@ -1,4 +1,4 @@
-// The incline's fully developed profile against the appendix's closed form (DESIGN typo 4).
+// The incline's fully developed profile against the appendix's closed form (doc/DESIGN.md typo 4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,7 +118,7 @@ TEST(InclinedFlow, TheJopLawGivesBagnoldsProfileInsideItsFrictionRange) {
   EXPECT_THROW(validate(law), std::invalid_argument);
 }
 
-// The law's P is tr(sigma)/3 = sigma_yy / k_y (issue 23): with a constant k_y,
+// The law's P is tr(sigma)/3 = sigma_yy / k_y (doc/DESIGN.md Sec. 10): with a constant k_y,
 // mu = k_y tan(theta), I = (m k_y tan theta)^(1/(2-n)) and gdot ~ I sqrt(P), so the
 // surface speed is the closed form's with I and a pressure k_y times smaller.
 TEST(InclinedFlow, ANormalStressRatioRaisesMuAndLowersThePressure) {

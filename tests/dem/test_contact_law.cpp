@@ -1,4 +1,4 @@
-// The contact law alone and in binary collisions (DESIGN Sec. 2): restitution,
+// The contact law alone and in binary collisions (doc/DESIGN.md Sec. 2): restitution,
 // friction cap, Newton's third law, rolling without slipping.
 #include <gtest/gtest.h>
 
@@ -49,8 +49,8 @@ Simulation sphereFallingOnBase(double dt, double height) {
 
 }  // namespace
 
-TEST(ContactLaw, DampingForRestitutionMatchesTheBriefsValue) {
-  // m_eff of two d = 1 spheres = (pi/6)/2; the brief quotes gamma_n ~ 34.3
+TEST(ContactLaw, DampingForRestitutionMatchesTheDesignValue) {
+  // m_eff of two d = 1 spheres = (pi/6)/2; doc/DESIGN.md Sec. 2 quotes gamma_n ~ 34.3
   EXPECT_NEAR(dampingForRestitution(0.9, M_PI / 12.0, 1e6), 34.3, 0.05);
   EXPECT_DOUBLE_EQ(dampingForRestitution(1.0, 1.0, 1e6), 0.0);  // e = 1: no damping
 }

@@ -69,7 +69,7 @@ TEST(ModelRecovery, JopFriction) {
 }
 
 TEST(ModelRecovery, NormalStressRatioFallingAndRising) {
-  // P_z/P falls and P_y'/P rises with I in the DEM (issue 23); the same form fits both,
+  // P_z/P falls and P_y'/P rises with I in the DEM (doc/DESIGN.md Sec. 10); the same form fits both,
   // here over I = 0.003..1 (k_inf is set only well above I_k = 0.03) with 0.3 % noise.
   checkRecovery(fit::normalStressRatio(), {{0.95, 0.90, 0.03}, {1.0, 0.85, 0.1},
                                            fit_test::logspace(0.003, 1.0, 40), {}, 0.003, 21});

@@ -1,4 +1,4 @@
-// The closed-form inclined velocity profile (appendix, DESIGN typo 4) against a
+// The closed-form inclined velocity profile (appendix, doc/DESIGN.md typo 4) against a
 // numerical integral of the constitutive law it comes from.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Config errors (issue: every bad input names the key, its value and the allowed
+// Config errors (every bad input names the key, its value and the allowed
 // range, and stops): a table of mutations of a valid config, each refused.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The offline path: coarse-graining the stored frames of a run again, with the run's
 // own box width and frames at its sampling steps, gives the in-simulation sums to
-// round-off (issue: coarse-graining).
+// round-off.
 #include <gtest/gtest.h>
 
 #include "scratch_dir.hpp"

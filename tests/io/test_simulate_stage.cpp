@@ -66,6 +66,11 @@ TEST(SimulateStage, ASmallRunWritesVerifiedOutputsIndependentOfThreads) {
   EXPECT_EQ(m.stage, "simulate");
   EXPECT_EQ(m.seed, 4);
   EXPECT_EQ(m.config.at("bin").at("outlet_width"), 4.0);
+  // which build wrote it: the executable's own hash, and the tree's commit read as it ran
+  EXPECT_EQ(m.executable_sha256, io::sha256File(kSimulate));
+  EXPECT_FALSE(m.version.empty());
+  const json extra = m.extra;
+  EXPECT_EQ(extra.at("simd_path").get<std::string>().empty(), false) << "the kernels' path is recorded";
   io::H5Reader one(dir + "/one.h5"), two(dir + "/two.h5");
   EXPECT_EQ(one.readDoubles("final/position"), two.readDoubles("final/position"));
   EXPECT_EQ(one.readDoubles("cg/moments"), two.readDoubles("cg/moments"));

@@ -1,5 +1,5 @@
 // The report's macro file on a small known input: a fit that could not be determined
-// says why in its note macro (issue 20), a determined fit's note is empty.
+// says why in its note macro, a determined fit's note is empty.
 #include "plot/report_macros.hpp"
 
 #include <gtest/gtest.h>
