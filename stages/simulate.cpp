@@ -55,11 +55,12 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
                     overlaps > 0.05 d, particles where none can be
   --quiet           no progress line
 
-Every run's manifest holds extra.steadiness: the drifts and verdict over its sampling
-window (own_window_steady) and, for a branched member, its spin-up's verdict, which
-admits it ("steady"); coarse-grain judges the members' drifts together. Writes the per-run coarse-graining sums, the n(y) histogram, the time series (kinetic
-energy, discharged mass, free surface, contacts), particle frames every run.frame_interval_steps and
-the final state. The manifest names the kernels' instruction set. Files appear only when complete.)";
+Every run's manifest holds extra.steadiness: the drifts and verdict over its sampling window
+(own_window_steady) and, for a branched member, its spin-up's verdict, which admits it ("steady");
+coarse-grain judges the members' drifts together. Writes the per-run coarse-graining sums, the n(y)
+histogram, the time series (kinetic energy, discharged mass, free surface, contacts), particle frames
+every run.frame_interval_steps and the final state; a spin-up says what its last judged window
+measured. The manifest names the kernels' instruction set. Files appear only when complete.)";
 
 }  // namespace
 
@@ -199,8 +200,9 @@ int run(int argc, char** argv) {
   m.config = resolved;
   m.inputs = {io::recordFile(cli.get("--config"))};
   nlohmann::json steadiness;
+  const cg::RunVerdict verdict =  // a spin-up's last judged window (it samples none), or its cap's
+      until_steady && !monitor.steady() ? monitor.judge(sampler.series(), sim.time()) : monitor.lastVerdict();
   if (until_steady) {
-    const cg::RunVerdict verdict = monitor.steady() ? monitor.lastVerdict() : monitor.judge(sampler.series(), sim.time());
     steadiness = io::toJson(verdict, config.steady);
     steadiness["steady"] = monitor.steady();
     steadiness["steady_time"] = monitor.steady() ? nlohmann::json(monitor.steadyTime()) : nlohmann::json(nullptr);
@@ -238,12 +240,10 @@ int run(int argc, char** argv) {
              {"overrides", cli.getAll("--set")}, {"simd_path", dem::simdPath()}};
   io::writeManifest(stem + ".manifest.json", m);
   std::filesystem::remove(checkpoint_path);  // the run is complete
-  if (until_steady)
-    std::cerr << "simulate: spin-up " << (monitor.steady() ? "steady at t = " + std::to_string(monitor.steadyTime())
-                                                           : std::string("NOT steady by the cap")) << "\n";
-  std::cerr << "simulate: wrote " << out << " (mass rate " << sampler.massRate() << ", "
-            << m.extra["particle_steps_per_second"].get<double>() << " particle-steps/s, kernels on "
-            << dem::simdPath() << ")\n";
+  if (until_steady) std::cerr << "simulate: " << io::spinUpSummary(verdict, monitor.steadyTime(), sim.time()) << "\n";
+  const std::string rate = until_steady ? "" : "mass rate " + std::to_string(sampler.massRate()) + ", ";
+  std::cerr << "simulate: wrote " << out << " (" << rate << m.extra["particle_steps_per_second"].get<double>()
+            << " particle-steps/s, kernels on " << dem::simdPath() << ")\n";
   return 0;
 }
 

@@ -2,7 +2,8 @@
 # slurm-test.sh: the cluster path tested end to end on a one-node Slurm cluster started
 # here (tools/slurm-cluster.sh; needs root). Needs the local smoke run (make test makes it).
 #  1. a member cancelled mid-run (scancel) leaves no finished-looking file, resumes from its
-#     checkpoint when run again, and ends bit for bit equal to an uninterrupted member;
+#     checkpoint when run again, and ends bit for bit equal to an uninterrupted member; one
+#     killed outright (SIGKILL, as on a failed node) fails and leaves no finished-looking file;
 #  2. a member over its time limit (srun --time) is reported by make as failed, its outputs
 #     absent;
 #  3. the smoke pipeline with each member placed by srun equals the local smoke run
@@ -47,6 +48,16 @@ srun -n1 -c1 --quiet "${member[@]}" --out "$work/cut.h5" 2> "$work/resume.log"
 check "the member resumed from its checkpoint" "grep -q 'resuming from' $work/resume.log"
 check "the resumed member equals the uninterrupted one bit for bit" "h5diff -q $work/whole.h5 $work/cut.h5"
 echo "slurm-test: cancel and resume in $(( $(date +%s) - s )) s"
+
+# 1b: a member whose process dies at once, as on a node that fails (SIGKILL: no handler runs)
+srun -n1 -c1 --job-name=gr-lost --quiet "${member[@]}" --out "$work/lost.h5" 2> "$work/lost.log" &
+lost_pid=$!
+for _ in $(seq 600); do [ -s "$work/lost.h5.checkpoint.h5" ] && break; sleep 0.1; done
+pkill -9 -f -- "--out $work/lost.h5" || true
+lost_rc=0
+wait "$lost_pid" || lost_rc=$?
+check "srun reports a member killed by SIGKILL as failed" "[ $lost_rc -ne 0 ]"
+check "a killed member left no finished-looking file" "[ ! -e $work/lost.h5 ] && [ ! -e $work/lost.manifest.json ]"
 
 s=$(date +%s)
 wait "$limit_pid" || true

@@ -108,16 +108,22 @@ bool isSteady(const DriftEstimate& d, const dem::SteadyConfig& c) {
 }
 
 RunVerdict assessSteadiness(const TimeSeries& s, double t_start, double t_end, const dem::SteadyConfig& c,
-                            bool with_discharge) {
+                            bool with_discharge, double approach_start) {
   RunVerdict verdict{t_start, t_end, {}, true};
+  const double a0 = std::isfinite(approach_start) ? approach_start : t_start;
   auto add = [&](const std::string& name, const std::vector<double>& t, const std::vector<double>& y) {
-    SeriesVerdict v{name, {}, 0.0, false, ""};
+    SeriesVerdict v{name, {}, 0.0, false, "", {}, ""};
     try {
       v.drift = measureDrift(t, y, t_start, t_end);
       v.correlation_time = correlationTime(t, y, t_start, t_end);
       v.steady = isSteady(v.drift, c);
     } catch (const std::invalid_argument& e) {
       v.undetermined = e.what();
+    }
+    try {
+      v.approach = estimateApproach(t, y, a0, t_end);
+    } catch (const std::invalid_argument& e) {
+      v.approach_undetermined = e.what();
     }
     verdict.steady = verdict.steady && v.steady;
     verdict.series.push_back(v);
@@ -144,8 +150,9 @@ SpinUpMonitor::SpinUpMonitor(const dem::SteadyConfig& criterion, bool with_disch
       next_check_(origin_time + 2.0 * criterion.window) {}
 
 RunVerdict SpinUpMonitor::judge(const TimeSeries& series, double now) const {
-  return assessSteadiness(series, std::max(origin_time_, now - criterion_.window), now, criterion_,
-                          with_discharge_);
+  const double w = criterion_.window;
+  return assessSteadiness(series, std::max(origin_time_, now - w), now, criterion_, with_discharge_,
+                          std::max(origin_time_ + w, now - 4.0 * w));
 }
 
 bool SpinUpMonitor::check(const TimeSeries& series, double now) {

@@ -9,10 +9,12 @@
 // limit beyond k standard errors. The limit, k and the window are stated in the
 // config (steady block) and recorded with every verdict.
 #pragma once
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "cg/approach.hpp"
 #include "cg/run_sampler.hpp"
 #include "dem/simulation_config.hpp"
 
@@ -43,6 +45,10 @@ struct SeriesVerdict {
   double correlation_time = 0.0;
   bool steady = false;
   std::string undetermined;  // why no drift could be measured (then not steady)
+  // a diagnostic, judged by nothing: how far the series still has to go over the
+  // approach span (cg/approach.hpp), or why it could not be estimated
+  ApproachEstimate approach;
+  std::string approach_undetermined;
 };
 
 struct RunVerdict {
@@ -54,14 +60,17 @@ struct RunVerdict {
 // The kinetic energy and mean speed over [t_start, t_end] and, with
 // `with_discharge`, the discharge rate (the discharged mass differenced between
 // consecutive records). A window too short to measure a drift is not steady, and
-// the series' `undetermined` says why.
+// the series' `undetermined` says why. Each series' remaining approach is estimated
+// over [approach_start, t_end] (NaN: the window itself).
 RunVerdict assessSteadiness(const TimeSeries& series, double t_start, double t_end,
-                            const dem::SteadyConfig& criterion, bool with_discharge);
+                            const dem::SteadyConfig& criterion, bool with_discharge,
+                            double approach_start = std::nan(""));
 
 // The stop rule of a spin-up: every steady.check_interval the trailing window is
 // judged, the first time two windows after `origin_time`: the start-up transient (a
 // fill falling and collapsing) is never inside a judged window, whose residual
-// scatter it would inflate into a lenient standard error.
+// scatter it would inflate into a lenient standard error. The remaining approach is
+// estimated over up to four trailing windows, never the first after `origin_time`.
 class SpinUpMonitor {
  public:
   SpinUpMonitor(const dem::SteadyConfig& criterion, bool with_discharge, double origin_time);

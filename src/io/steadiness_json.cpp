@@ -1,9 +1,23 @@
 #include "io/steadiness_json.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace io {
+
+namespace {
+
+// The series' remaining approach (a diagnostic: cg/approach.hpp).
+nlohmann::json approachJson(const cg::SeriesVerdict& s) {
+  if (!s.approach_undetermined.empty()) return {{"undetermined", s.approach_undetermined}};
+  const cg::ApproachEstimate& a = s.approach;
+  return {{"remaining", a.remaining}, {"remaining_upper", a.remaining_upper}, {"relaxation_time", a.relaxation_time},
+          {"unbounded", a.unbounded}, {"span", {a.t_start, a.t_end}}};
+}
+
+}  // namespace
 
 nlohmann::json toJson(const cg::RunVerdict& v, const dem::SteadyConfig& c) {
   nlohmann::json series = nlohmann::json::object();
@@ -19,6 +33,7 @@ nlohmann::json toJson(const cg::RunVerdict& v, const dem::SteadyConfig& c) {
                       {"records", s.drift.samples},
                       {"correlation_time", s.correlation_time},
                       {"steady", s.steady}};
+    series[s.name]["approach"] = approachJson(s);
   }
   return {{"steady", v.steady},
           {"window", {v.t_start, v.t_end}},
@@ -77,6 +92,28 @@ MemberSteadiness readMemberSteadiness(const Manifest& m, const std::string& path
     s.criterion.significance = m.config["steady"].value("significance", s.criterion.significance);
   }
   return s;
+}
+
+std::string spinUpSummary(const cg::RunVerdict& verdict, double steady_time, double now) {
+  std::ostringstream line;
+  const bool steady = steady_time >= 0.0;
+  line << std::setprecision(4) << "spin-up " << (steady ? "steady at t = " : "NOT steady by the cap, t = ")
+       << (steady ? steady_time : now)
+       << "; over t = " << verdict.t_start << "-" << verdict.t_end << ":";
+  for (const cg::SeriesVerdict& v : verdict.series) {
+    line << " " << v.name;
+    if (!v.undetermined.empty()) {
+      line << " undetermined (" << v.undetermined << ")";
+      continue;
+    }
+    line << " " << v.drift.mean << " (drift " << std::showpos << std::setprecision(2) << 100.0 * 100.0 * v.drift.rate
+         << std::noshowpos << " %/100";
+    if (v.approach_undetermined.empty())
+      line << ", " << 100.0 * v.approach.remaining << " % to go, at most " << 100.0 * v.approach.remaining_upper
+           << " %" << (v.approach.unbounded ? " unless slower" : "");
+    line << ")" << std::setprecision(4);
+  }
+  return line.str();
 }
 
 }  // namespace io

@@ -14,6 +14,12 @@ namespace io {
 nlohmann::json toJson(const cg::RunVerdict& verdict, const dem::SteadyConfig& criterion);
 nlohmann::json toJson(const cg::EnsembleVerdict& verdict, const dem::SteadyConfig& criterion);
 
+// A spin-up's verdict in one line for its log: steady at steady_time (negative: not
+// steady by the cap, at `now`) and, over its last judged window, each series' mean and
+// drift ("discharge_rate 80.6 (drift +0.4 %/100)"). A spin-up samples no fields, so this
+// is the discharge it measured.
+std::string spinUpSummary(const cg::RunVerdict& verdict, double steady_time, double now);
+
 // The member's manifest's extra.steadiness.steady; throws naming the manifest when it
 // has no verdict (a run of an older program).
 bool isSteadyRun(const Manifest& manifest, const std::string& manifest_path);
