@@ -58,6 +58,7 @@ std::vector<std::string> namesOf(std::int64_t mask) {
 }
 
 std::int64_t forced_target = 0;  // the path useSimdPath() set; 0: the best
+std::int64_t runnable = 0;       // what this CPU runs of what was built, read once
 bool environment_read = false;   // GR_SIMD, read once before the first choice
 
 // Highway's choice follows its supported set: one target forced, or the CPU's (0).
@@ -66,45 +67,15 @@ void choose(std::int64_t target) {
   hwy::GetChosenTarget().Update(hwy::SupportedTargets());
 }
 
-// GR_SIMD=NAME in the environment forces a path for a whole process (a stage run by
-// make), as useSimdPath(NAME) would.
-void readEnvironment() {
-  if (environment_read) return;
-  environment_read = true;
-  if (const char* name = std::getenv("GR_SIMD")) {
-    try {
-      useSimdPath(name);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("GR_SIMD: ") + e.what());
-    }
-  }
-}
-
-// What this CPU runs of what was built, whatever is forced now.
+// Read before any path is forced, so the CPU's own set (Highway's follows the forcing).
 std::int64_t runnableTargets() {
-  readEnvironment();
-  if (forced_target == 0) return hwy::SupportedTargets() & HWY_TARGETS;
-  choose(0);
-  const std::int64_t all = hwy::SupportedTargets() & HWY_TARGETS;
-  choose(forced_target);
-  return all;
+  if (runnable == 0) runnable = hwy::SupportedTargets() & HWY_TARGETS;
+  return runnable;
 }
 
-}  // namespace
-
-std::vector<std::string> availableSimdPaths() { return namesOf(runnableTargets()); }
-
-std::vector<std::string> builtSimdPaths() { return namesOf(HWY_TARGETS); }
-
-std::string simdPath() {
-  const std::int64_t all = runnableTargets();  // reads GR_SIMD first
-  return pathName(forced_target != 0 ? forced_target : targetsOf(all).front());
-}
-
-void useSimdPath(const std::string& name) {
-  const std::int64_t all = runnableTargets();
+void force(const std::string& name) {
   std::string allowed = "best";
-  for (const std::int64_t t : targetsOf(all)) {
+  for (const std::int64_t t : targetsOf(runnableTargets())) {
     if (name == "best" || pathName(t) == name) {
       forced_target = name == "best" ? 0 : t;
       choose(forced_target);
@@ -113,6 +84,38 @@ void useSimdPath(const std::string& name) {
     allowed += ", " + pathName(t);
   }
   throw std::invalid_argument("SIMD path '" + name + "' is not one this CPU and build can run; allowed: " + allowed);
+}
+
+// GR_SIMD=NAME in the environment forces a path for a whole process (a stage run by
+// make), as useSimdPath(NAME) would; an explicit useSimdPath() comes after it and wins.
+void readEnvironment() {
+  if (environment_read) return;
+  environment_read = true;
+  runnableTargets();
+  if (const char* name = std::getenv("GR_SIMD")) {
+    try {
+      force(name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("GR_SIMD: ") + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> availableSimdPaths() {
+  readEnvironment();
+  return namesOf(runnableTargets());
+}
+
+std::string simdPath() {
+  readEnvironment();
+  return pathName(forced_target != 0 ? forced_target : targetsOf(runnableTargets()).front());
+}
+
+void useSimdPath(const std::string& name) {
+  readEnvironment();
+  force(name);
 }
 
 }  // namespace dem

@@ -13,9 +13,6 @@ namespace dem {
 // avx512, avx2, sse4 and scalar (the compiler's baseline); on ARM sve, neon, scalar.
 std::vector<std::string> availableSimdPaths();
 
-// Every path this binary was built with, whether this CPU runs it or not.
-std::vector<std::string> builtSimdPaths();
-
 // The path the kernels run now.
 std::string simdPath();
 
