@@ -94,12 +94,24 @@ spinup_of = $(B)/spinup/$(call spinup_name,$(1),$(2)).manifest.json
 # a case's spin-ups: one per member seed $(2), or the case's one
 spinups_of = $(if $(call fill_per_member,$(1)),$(foreach S,$(2),$(call spinup_of,$(1),$(S))),$(call spinup_of,$(1)))
 
-# spin-up: case, config, the case's overrides, seed (0 when its members share it)
+# spin-up: case, config, the case's overrides, seed (0 when its members share it), and
+# the spin-up whose steady state it continues (none: from rest)
 define spinup_rule
-$(call spinup_of,$(1),$(4)): $(2) $(RUN_LENGTH) | $(SIMULATE)
+$(call spinup_of,$(1),$(4)): $(2) $(RUN_LENGTH) $(5) | $(SIMULATE)
 	@mkdir -p $$(@D)
-	$(LAUNCH) $(SIMULATE) --config $(2) $(3) --until-steady --seed $(if $(call fill_per_member,$(1)),$(4),0) --threads $(THREADS) --out $(B)/spinup/$(call spinup_name,$(1),$(4)).h5
+	$(LAUNCH) $(SIMULATE) --config $(2) $(3) --until-steady $(if $(5),--from $(5) )--seed $(if $(call fill_per_member,$(1)),$(4),0) --threads $(THREADS) --out $(B)/spinup/$(call spinup_name,$(1),$(4)).h5
 endef
+# INCLINE_START (profile.mk): rest, each inclined spin-up from a fill of its own; or
+# continuation, each from the steady state of the angle before it in ANGLES, the first
+# from rest (simulate --until-steady --from), which chains them.
+INCLINE_START ?= rest
+ifeq ($(filter $(INCLINE_START),rest continuation),)
+$(error INCLINE_START=$(INCLINE_START) is not one of: rest continuation)
+endif
+# the spin-up rules of the angles $(2), each continuing the angle before it ($(1))
+incline_spinup_chain = $(if $(2),$(eval $(call spinup_rule,incline_A$(firstword $(2)),$(CONFIG_DIR)/incline.json,\
+  --set incline.angle_deg=$(firstword $(2)) $(INCLINE_SPINUP_SET),0,$(if $(1),$(call spinup_of,incline_A$(1)))))\
+  $(call incline_spinup_chain,$(firstword $(2)),$(wordlist 2,$(words $(2)),$(2))))
 # member: case, seed, config, the case's overrides
 ifeq ($(PROTOCOL),literal)
 BIN_MEMBER_SET := $(LITERAL_SET)
@@ -118,8 +130,15 @@ $(B)/runs/$(1)/seed$(2).manifest.json: $(3) $(RUN_LENGTH) $(call spinup_of,$(1),
 endef
 $(foreach D,$(OUTLETS),$(foreach S,$(if $(call fill_per_member,bin),$(BIN_SEEDS),0),\
   $(eval $(call spinup_rule,bin_D$(D),$(CONFIG_DIR)/bin.json,--set bin.outlet_width=$(D) $(BIN_SPINUP_SET),$(S)))))
+ifeq ($(INCLINE_START),continuation)
+ifneq ($(call fill_per_member,incline),)
+$(error INCLINE_START=continuation chains one spin-up per angle: incline cannot be in FILL_PER_MEMBER)
+endif
+$(call incline_spinup_chain,,$(ANGLES))
+else
 $(foreach A,$(ANGLES),$(foreach S,$(if $(call fill_per_member,incline),$(INCLINE_SEEDS),0),\
   $(eval $(call spinup_rule,incline_A$(A),$(CONFIG_DIR)/incline.json,--set incline.angle_deg=$(A) $(INCLINE_SPINUP_SET),$(S)))))
+endif
 # the steepest angle first: its spin-up is the longest (make -j starts them in this order)
 SPINUPS := $(foreach C,$(call reverse,$(INCLINE_CASES)),$(call spinups_of,$(C),$(INCLINE_SEEDS))) \
            $(foreach C,$(BIN_CASES),$(call spinups_of,$(C),$(BIN_SEEDS)))
@@ -213,6 +232,8 @@ help:
 	@echo "protocol: PROTOCOL=steady (members branched from a spin-up's steady state: one per case, or"
 	@echo "          one per member for the families in FILL_PER_MEMBER, now: $(or $(FILL_PER_MEMBER),none)) or literal"
 	@echo "          (the paper's: every member from rest, sampled from t = 50; into build/<profile>-literal/)"
+	@echo "          INCLINE_START=rest (default) or continuation (each inclined spin-up from the steady state of the"
+	@echo "          angle before it; its destination against from-rest runs is not yet measured)"
 	@echo "options: THREADS=N (per member, default 1), LAUNCH='srun -n1' (cluster prefix), make -j N"
 
 clean:

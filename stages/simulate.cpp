@@ -36,17 +36,17 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
   --out RUN.h5      output; RUN.manifest.json and RUN.xdmf are written beside it
   --threads N       OpenMP threads (default 1; results do not depend on it)
   --steps N         override run.steps (for quick looks)
-  --until-steady    a spin-up: stop at the first neighbour rebuild after the time series
-                    (kinetic energy, mean speed; for the bin the discharge rate) is steady
-                    over the trailing steady.window, judged every steady.check_interval
-                    (cg/steadiness.hpp), or after run.steps (the cap) when it never is.
-                    No coarse-graining; RUN.h5 gets the state (state/) and the manifest
-                    the verdict and the time it became steady
+  --until-steady    a spin-up: stop at the first neighbour rebuild after the time series (kinetic
+                    energy, mean speed; for the bin the discharge rate) is steady over the trailing
+                    steady.window, judged every steady.check_interval (cg/steadiness.hpp), or after
+                    run.steps (the cap) when it never is. No coarse-graining; RUN.h5 gets the
+                    state (state/) and the manifest the verdict and the time it became steady
   --from SPIN.manifest.json
-                    a member branched from a spin-up's final state (its manifest is
-                    verified; particles, contact and system must equal this config's):
-                    velocities perturbed by run.branch_velocity_noise with this seed;
-                    run.steps and run.sample_start_time count from the state's time
+                    a member branched from a spin-up's final state (its manifest is verified;
+                    particles, contact and system must equal this config's): velocities perturbed
+                    by run.branch_velocity_noise with this seed; run.steps and run.sample_start_time
+                    count from the state's time. With --until-steady: a spin-up continued from
+                    another's state, whose incline.angle_deg alone may differ
   --checkpoint-interval N
                     write RUN.checkpoint.h5 at the first neighbour rebuild after every N
                     steps (default 100000; 0: never). Re-running the same command after a
@@ -87,9 +87,8 @@ int run(int argc, char** argv) {
   const long checkpoint_interval = cli.getInteger("--checkpoint-interval", 100000);
   const long guard_interval = cli.getInteger("--guard-interval", 500);
   const bool until_steady = cli.has("--until-steady");
-  if (until_steady && cli.has("--from")) cli.fail("--until-steady and --from exclude each other");
   std::optional<io::BranchOrigin> origin;
-  if (cli.has("--from")) origin = io::readBranchOrigin(cli.get("--from"), resolved);
+  if (cli.has("--from")) origin = io::readBranchOrigin(cli.get("--from"), resolved, until_steady);
   if (checkpoint_interval < 0) cli.fail("--checkpoint-interval must be >= 0");
   if (guard_interval < 1) cli.fail("--guard-interval must be >= 1");
 
@@ -207,6 +206,7 @@ int run(int argc, char** argv) {
     steadiness["steady"] = monitor.steady();
     steadiness["steady_time"] = monitor.steady() ? nlohmann::json(monitor.steadyTime()) : nlohmann::json(nullptr);
     steadiness["cap_time"] = config.run.steps * config.run.dt;
+    if (origin) for (const io::FileRecord& f : origin->files) m.inputs.push_back(f);  // continued from it
   } else {
     steadiness = io::toJson(cg::assessSteadiness(sampler.series(), sampler.windowStart(), sampler.windowEnd(),
                                                  config.steady, with_discharge),

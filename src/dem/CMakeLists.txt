@@ -4,7 +4,9 @@ gr_library(dem OpenMP::OpenMP_CXX hwy::hwy)
 target_compile_options(gr_dem PRIVATE -fno-math-errno)
 # The kernels built once per instruction set (simd_path.hpp): the paths the compiler
 # check allows (cmake/CompilerChecks.cmake), with the flags it asks for.
-target_compile_definitions(gr_dem PRIVATE "HWY_DISABLED_TARGETS=${GR_SIMD_DISABLED_TARGETS}")
+if(GR_SIMD_DISABLED_TARGETS)
+  target_compile_definitions(gr_dem PRIVATE "HWY_DISABLED_TARGETS=${GR_SIMD_DISABLED_TARGETS}")
+endif()
 set(GR_SIMD_KERNELS contact_block.cpp touching_pairs.cpp verlet.cpp)
 if(GR_SIMD_KERNEL_FLAGS)
   set_source_files_properties(${GR_SIMD_KERNELS} PROPERTIES COMPILE_OPTIONS "${GR_SIMD_KERNEL_FLAGS}")

@@ -8,11 +8,18 @@
 
 namespace io {
 
-BranchOrigin readBranchOrigin(const std::string& manifest_path, const nlohmann::json& member_config) {
+BranchOrigin readBranchOrigin(const std::string& manifest_path, const nlohmann::json& member_config,
+                              bool continuation) {
   const Manifest m = readVerifiedManifest(manifest_path);
+  // the blocks as compared: a continuation's angle is its own
+  auto block = [&](const nlohmann::json& config, const std::string& key) {
+    nlohmann::json b = config[key];
+    if (continuation && key == "incline" && b.is_object()) b.erase("angle_deg");
+    return b;
+  };
   for (const char* key : {"system", "particles", "contact", "bin", "incline"}) {
     const bool in_member = member_config.contains(key), in_origin = m.config.contains(key);
-    if (in_member != in_origin || (in_member && member_config[key] != m.config[key]))
+    if (in_member != in_origin || (in_member && block(member_config, key) != block(m.config, key)))
       throw std::runtime_error("--from " + manifest_path + ": its config's \"" + key + "\" block differs from " +
                                "this member's (" + (in_origin ? m.config[key].dump() : "none") + " against " +
                                (in_member ? member_config[key].dump() : "none") + ")");

@@ -19,7 +19,9 @@ struct BranchOrigin {
 };
 
 // Throws naming the manifest when it is not a spin-up (no state), or when its
-// particles, contact or system block differ from `member_config`'s.
-BranchOrigin readBranchOrigin(const std::string& manifest_path, const nlohmann::json& member_config);
+// particles, contact or system block differ from `member_config`'s. A continuation (a
+// spin-up started from another's steady state) may differ in incline.angle_deg alone.
+BranchOrigin readBranchOrigin(const std::string& manifest_path, const nlohmann::json& member_config,
+                              bool continuation = false);
 
 }  // namespace io

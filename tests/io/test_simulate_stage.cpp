@@ -148,3 +148,50 @@ TEST(SimulateStage, ASpinUpStopsSteadyAndMembersBranchFromItsState) {
                     dir + "/other.h5", &err), 1);
   EXPECT_NE(err.find("\"contact\" block differs"), std::string::npos) << err;
 }
+
+// A spin-up continued from another angle's steady state (simulate --until-steady --from):
+// the angle alone may differ; it starts from that state and lists it among its inputs.
+TEST(SimulateStage, ASpinUpContinuesFromANeighbouringAnglesState) {
+  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
+  j["particles"]["count"] = 300;
+  j["incline"]["length"] = 8.0;
+  j["incline"]["width"] = 5.0;
+  j["incline"]["angle_deg"] = 20.5;
+  j["run"]["steps"] = 20000;
+  j["run"]["sample_start_time"] = 0.2;
+  j["run"]["timeseries_interval_steps"] = 200;
+  j["steady"]["window"] = 0.5;
+  j["steady"]["check_interval"] = 0.1;
+  j["steady"]["max_drift_rate"] = 1.0;  // 100 % per unit time: the test is about the start
+  j["coarse_grain"]["y_max"] = 20.0;
+  const std::string dir = scratch();
+  std::string err;
+  const std::string first = writeConfig(j, "first.json");
+  ASSERT_EQ(run(kSimulate + " --quiet --until-steady --config " + first + " --seed 0 --out " + dir + "/a.h5", &err), 0)
+      << err;
+  const std::string from = " --from " + dir + "/a.manifest.json";
+  ASSERT_EQ(run(kSimulate + " --quiet --until-steady --config " + first + " --set incline.angle_deg=21.5" + from +
+                    " --seed 0 --out " + dir + "/b.h5", &err), 0)
+      << err;
+  const io::Manifest a = io::readVerifiedManifest(dir + "/a.manifest.json");
+  const io::Manifest b = io::readVerifiedManifest(dir + "/b.manifest.json");
+  EXPECT_EQ(b.config.at("incline").at("angle_deg"), 21.5);
+  io::H5Reader fa(dir + "/a.h5"), fb(dir + "/b.h5");
+  // it starts where the first ended, and records from there (every 200 steps, 0.02)
+  const double t0 = fa.readScalar("final/time");
+  EXPECT_EQ(b.extra.at("origin_time").get<double>(), t0);
+  EXPECT_GE(fb.readDoubles("flow/time").front(), t0 - 1e-9);
+  EXPECT_LE(fb.readDoubles("flow/time").front(), t0 + 0.02 + 1e-9);
+  bool lists_origin = false;
+  for (const io::FileRecord& f : b.inputs) lists_origin = lists_origin || f.path == dir + "/a.h5";
+  EXPECT_TRUE(lists_origin);
+  EXPECT_NE(b.extra.at("steadiness").at("steady_time").get<double>(), a.extra.at("steadiness").at("steady_time").get<double>());
+  // anything but the angle must match: a member's particles differ, it is refused by name
+  EXPECT_NE(run(kSimulate + " --quiet --until-steady --config " + first + " --set particles.count=301" + from +
+                    " --seed 0 --out " + dir + "/c.h5", &err), 0);
+  EXPECT_NE(err.find("\"particles\" block differs"), std::string::npos) << err;
+  // and a member (no --until-steady) may not change the angle
+  EXPECT_NE(run(kSimulate + " --quiet --config " + first + " --set incline.angle_deg=21.5" + from + " --seed 1 --out " +
+                    dir + "/d.h5", &err), 0);
+  EXPECT_NE(err.find("\"incline\" block differs"), std::string::npos) << err;
+}
