@@ -101,6 +101,13 @@ $(eval $(call roi_rule,phi_incline,$(INCLINE_RHEOLOGY),I$(,)phi,--filter phi:0.0
 $(eval $(call roi_rule,normal_stress_bin,$(BIN_RHEOLOGY),I$(,)N1$(,)N2,))
 $(eval $(call roi_rule,scaled_components_$(BIN_SHOWN),$(B)/rheology/$(BIN_SHOWN).manifest.json,I$(,)Pbar_x$(,)Pbar_y$(,)Pbar_z$(,)ubar_x$(,)ubar_y$(,)ubar_z,))
 $(eval $(call roi_rule,phat_bin,$(BIN_RHEOLOGY),I$(,)Phat_x$(,)Phat_y$(,)Phat_z,))
+# The trend under a scatter's cloud (Figs. 7, 13): mean and standard error of the points of each of
+# 12 bins equal in log I (presentation only: no fit reads it).
+define binned_rule
+$(PLOTS)/binned_$(1).dat: $(PLOTS)/roi_$(1).dat $(PLOT_DATA)
+	$(PLOT_DATA) binned-mean $$< --x-column 1 --y-column 3 --bins 12 --names I$(,)$(2) --out $$@
+endef
+$(foreach S,bin incline,$(eval $(call binned_rule,mu_$(S),mu)) $(eval $(call binned_rule,phi_$(S),phi)))
 
 # The report's numbers (LaTeX macros) and the fitted values for the figure keys (gnuplot).
 NUMBERS_INPUTS := $(foreach F,$(BIN_FIELDS),--bin-fields $(F)) $(foreach F,$(INCLINE_FIELDS),--incline-fields $(F)) \
@@ -221,17 +228,19 @@ fig1_data := $(PLOTS)/snapshot_bin.dat $(PLOTS)/snapshot_incline.dat
 fig2_data := $(PLOTS)/map_speed_$(BIN_SHOWN).dat $(PLOTS)/streamlines_xy_$(BIN_SHOWN).dat \
   $(PLOTS)/speed_yz_$(BIN_SHOWN).dat $(PLOTS)/streamlines_yz_$(BIN_SHOWN).dat \
   $(PLOTS)/map_u_$(BIN_SHOWN).dat $(PLOTS)/map_phi_$(BIN_SHOWN).dat $(PLOTS)/roi_$(BIN_SHOWN).gp
-fig3_data := $(PLOTS)/map_eps_$(BIN_SHOWN).dat $(foreach C,$(BIN_CASES),$(PLOTS)/hist_eps_$(C).dat)
-fig4_data := $(PLOTS)/map_alpha_$(BIN_SHOWN).dat $(foreach C,$(BIN_CASES),$(PLOTS)/hist_alpha_$(C).dat)
+fig3_data := $(PLOTS)/map_eps_$(BIN_SHOWN).dat $(foreach C,$(BIN_CASES),$(PLOTS)/hist_eps_$(C).dat) $(PLOTS)/roi_$(BIN_SHOWN).gp
+fig4_data := $(PLOTS)/map_alpha_$(BIN_SHOWN).dat $(foreach C,$(BIN_CASES),$(PLOTS)/hist_alpha_$(C).dat) $(PLOTS)/roi_$(BIN_SHOWN).gp
 fig5_data := $(PLOTS)/roi_tau_bin.dat
 fig6_data := $(PLOTS)/flow_type_psi_done
-fig7_data := $(PLOTS)/roi_mu_bin.dat $(PLOTS)/roi_mu_incline.dat $(FITS) $(FIT_VALUES)
+fig7_data := $(PLOTS)/roi_mu_bin.dat $(PLOTS)/roi_mu_incline.dat $(PLOTS)/binned_mu_bin.dat $(PLOTS)/binned_mu_incline.dat \
+  $(FITS) $(FIT_VALUES)
 fig8_data := $(PLOTS)/density_profile_$(INCLINE_SHOWN).dat
 fig9_data := $(PLOTS)/roi_eta_bar_bin.dat $(PLOTS)/roi_eta_bar_incline.dat $(FITS) $(FIT_VALUES)
 fig10_data := $(PLOTS)/roi_u_bar2_bin.dat $(PLOTS)/roi_u_bar2_incline.dat $(FITS) $(FIT_VALUES)
 fig11_data := $(PLOTS)/roi_eta_hat_bin.dat $(PLOTS)/roi_eta_hat_incline.dat $(FITS) $(FIT_VALUES)
 fig12_data := $(FITS) $(FIT_VALUES)
-fig13_data := $(PLOTS)/roi_phi_bin.dat $(PLOTS)/roi_phi_incline.dat $(FITS) $(FIT_VALUES)
+fig13_data := $(PLOTS)/roi_phi_bin.dat $(PLOTS)/roi_phi_incline.dat $(PLOTS)/binned_phi_bin.dat \
+  $(PLOTS)/binned_phi_incline.dat $(FITS) $(FIT_VALUES)
 fig14_data := $(PLOTS)/roi_normal_stress_bin.dat
 fig15_data := $(PLOTS)/roi_scaled_components_$(BIN_SHOWN).dat
 fig16_data := $(PLOTS)/roi_phat_bin.dat

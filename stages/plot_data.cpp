@@ -13,9 +13,11 @@
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
+#include "io/fit_points.hpp"
 #include "io/manifest.hpp"
 #include "io/number_text.hpp"
 #include "io/stage_inputs.hpp"
+#include "plot/binned_mean.hpp"
 #include "plot/figure_data.hpp"
 #include "plot/flow_type_field.hpp"
 #include "plot/histogram.hpp"
@@ -36,6 +38,7 @@ const char* const kUsage =
     "  flow-types        streamlines of v_x = y, v_y = psi x for psi = -1 ... 1 (fig6)\n"
     "  histogram         f(q) of a rheology quantity over the region of interest (fig3, fig4)\n"
     "  roi-table         ROI points of several cases: Q Q_se ... case (scatter figures)\n"
+    "  binned-mean       mean and se of a table's y in bins equal in log x (fig7, fig13 trends)\n"
     "  density-profile   n(y) of fields.h5 profile/ (fig8)\n"
     "  verify-manifests  every *.manifest.json under a folder verifies (sha256)\n"
     "(the report's numbers, verify and Table 1 are report-numbers'; the continuum comparison\n"
@@ -157,6 +160,37 @@ int roiTable(int argc, char** argv) {
   return 0;
 }
 
+int binnedMean(int argc, char** argv) {
+  const io::CommandLine cli = parseSub(argc, argv,
+      "plot-data binned-mean TABLE.dat --x-column I --y-column J --out FILE.dat [--bins N] [--min-count M]\n"
+      "                      [--names X,Y]\n"
+      "Pools every row of a text table (a roi-table output: '#' comments, blank lines) and writes\n"
+      "'x_mean y_mean y_se n x_lower x_upper' for N bins (default 12) equal in log x over the\n"
+      "table's x range, leaving out bins with fewer than M points (default 3). Columns count from 1;\n"
+      "X, Y name them in the header (default x,y).",
+      {"--x-column", "--y-column", "--out", "--bins", "--min-count", "--names"});
+  if (cli.positional().size() != 1) cli.fail("give one table file");
+  const long long x_column = cli.getInteger("--x-column"), y_column = cli.getInteger("--y-column");
+  if (x_column < 1 || y_column < 1) cli.fail("--x-column and --y-column count from 1");
+  const long long bins = cli.getInteger("--bins", 12), min_count = cli.getInteger("--min-count", 3);
+  if (bins < 1) cli.fail("--bins = " + std::to_string(bins) + " must be >= 1");
+  if (min_count < 2) cli.fail("--min-count = " + std::to_string(min_count) + " must be >= 2");
+  const std::vector<std::vector<double>> rows =
+      io::numericRows(cli.positional()[0], static_cast<std::size_t>(std::max(x_column, y_column)));
+  std::vector<double> x, y;
+  for (const std::vector<double>& r : rows) {
+    x.push_back(r[static_cast<std::size_t>(x_column - 1)]);
+    y.push_back(r[static_cast<std::size_t>(y_column - 1)]);
+  }
+  const std::vector<std::string> names = io::splitList(cli.get("--names", "x,y"));
+  if (names.size() != 2) cli.fail("--names = \"" + cli.get("--names") + "\": must be X,Y");
+  io::writeTextAtomically(cli.get("--out"),
+                          plot::formatBinnedMeans(plot::binnedMeansLogX(x, y, static_cast<std::size_t>(bins),
+                                                                        static_cast<std::size_t>(min_count)),
+                                                  names[0], names[1]));
+  return 0;
+}
+
 int densityProfile(int argc, char** argv) {
   const io::CommandLine cli = parseSub(argc, argv,
       "plot-data density-profile FIELDS.h5|.manifest.json --out FILE.dat\n"
@@ -198,6 +232,6 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(int, char**)>> commands = {
       {"snapshot", snapshot},       {"map", map},           {"yz-map", yzMap},
       {"streamlines", streamlines}, {"flow-types", flowTypes}, {"histogram", histogram},
-      {"roi-table", roiTable},      {"density-profile", densityProfile}, {"verify-manifests", verifyManifests}};
+      {"roi-table", roiTable},      {"binned-mean", binnedMean}, {"density-profile", densityProfile}, {"verify-manifests", verifyManifests}};
   return io::runSubCommand("plot-data", kUsage, commands, argc, argv);
 }

@@ -3,7 +3,7 @@
 # (b) the inclined layer per angle. Grey: the paper's sampling window t = 50-100; dashed: the
 # time the spin-up became steady; shaded in the case colour: the members' sampling window.
 # A case whose spin-up never became steady within its cap is marked "NOT steady" in the key.
-W = 7.5; H = 3.4
+W = 7.5; H = 3.9
 load 'paper/figures/style.gp'
 series = P."/steadiness_series.dat"
 windows = P."/steadiness_windows.dat"
@@ -19,7 +19,9 @@ sampled(row, i) = sprintf("set object rect from %g, graph 0 to %g, graph 1 fc rg
 set multiplot layout 1,2
 set xlabel "t/(d/g)^{1/2}"
 set ylabel "mean speed/(gd)^{1/2}"
-set key bottom right font ",7"
+# keys below the panels (the curves may pass through any corner), in margins of one height
+set key below horizontal font ",8"
+set bmargin 6
 set object 1 rect from 50, graph 0 to 100, graph 1 fc rgb "#cccccc" fs solid 0.5 noborder behind
 # each panel spans t = 0 to the end of its last sampling window
 span(first, n) = real(system(sprintf("awk '!/^#/ && $1 >= %d && $1 < %d {if ($7 > m) m = $7} END {print m * 1.02}' %s", \
@@ -34,7 +36,6 @@ unset object
 set object 1 rect from 50, graph 0 to 100, graph 1 fc rgb "#cccccc" fs solid 0.5 noborder behind
 set xrange [0:span(nb, ni)]
 set title "(b) inclined layer, per angle"
-set key top left
 do for [i=1:ni] { eval sampled(nb+i-1, i); if (cell(nb+i-1, 4) > 0) { eval steady_at(nb+i-1, i) } }
 plot for [i=1:ni] series index (nb+i-1) using 1:3 with lines lc rgb case_colour(i) lw 1.2 \
        title "{/Symbol q} = ".word(ANGLES, i).steady_word(nb+i-1)
