@@ -31,8 +31,12 @@ start() {
   host=$(hostname -s)
   cpus=$(nproc)
   memory=$(awk '/MemTotal/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
+  # a new cluster starts empty: no job of an earlier one comes back from its saved state
+  rm -rf "$dir/state" "$dir/spool"
   mkdir -p "$dir/state" "$dir/spool"
   : > "$dir/pids"
+  # from here on, a failure stops what was started before it reports
+  abort() { stop > /dev/null 2>&1; fail "$@"; }
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=gr
 SlurmctldHost=$host
@@ -64,24 +68,24 @@ CONF
   echo "export SLURM_CONF=$dir/slurm.conf" > "$dir/env"
   # munge: its own socket folder, as its own user, unless one already answers
   if ! munge -n > /dev/null 2>&1; then
-    [ -s /etc/munge/munge.key ] || fail "/etc/munge/munge.key is missing (reinstall munge)"
+    [ -s /etc/munge/munge.key ] || abort "/etc/munge/munge.key is missing (reinstall munge)"
     mkdir -p /run/munge && chown munge:munge /run/munge
-    runuser -u munge -- /usr/sbin/munged || fail "munged did not start"
+    runuser -u munge -- /usr/sbin/munged || abort "munged did not start"
     sleep 0.5
     [ -s /run/munge/munged.pid ] && cat /run/munge/munged.pid >> "$dir/pids"
-    munge -n > /dev/null 2>&1 || fail "munged runs but does not answer"
+    munge -n > /dev/null 2>&1 || abort "munged runs but does not answer"
   fi
-  slurmctld -f "$dir/slurm.conf" || fail "slurmctld did not start: $(tail -3 "$dir/slurmctld.log" 2>/dev/null)"
+  slurmctld -f "$dir/slurm.conf" || abort "slurmctld did not start: $(tail -3 "$dir/slurmctld.log" 2>/dev/null)"
   for _ in $(seq 50); do [ -s "$dir/slurmctld.pid" ] && break; sleep 0.1; done
   cat "$dir/slurmctld.pid" >> "$dir/pids"
-  slurmd -f "$dir/slurm.conf" || fail "slurmd did not start: $(tail -3 "$dir/slurmd.log" 2>/dev/null)"
+  slurmd -f "$dir/slurm.conf" || abort "slurmd did not start: $(tail -3 "$dir/slurmd.log" 2>/dev/null)"
   for _ in $(seq 50); do [ -s "$dir/slurmd.pid" ] && break; sleep 0.1; done
   cat "$dir/slurmd.pid" >> "$dir/pids"
   local waited=0
   until [ "$(SLURM_CONF=$dir/slurm.conf sinfo -h -o %T 2>/dev/null)" = "idle" ]; do
     waited=$((waited + 1))
     if [ "$waited" -gt 60 ]; then
-      fail "the node is not idle after 30 s: $(SLURM_CONF=$dir/slurm.conf sinfo -h 2>&1 | head -2); $(tail -2 "$dir/slurmctld.log")"
+      abort "the node is not idle after 30 s: $(SLURM_CONF=$dir/slurm.conf sinfo -h 2>&1 | head -2); $(tail -2 "$dir/slurmctld.log")"
     fi
     sleep 0.5
   done

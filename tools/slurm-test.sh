@@ -53,10 +53,12 @@ echo "slurm-test: cancel and resume in $(( $(date +%s) - s )) s"
 srun -n1 -c1 --job-name=gr-lost --quiet "${member[@]}" --out "$work/lost.h5" 2> "$work/lost.log" &
 lost_pid=$!
 for _ in $(seq 600); do [ -s "$work/lost.h5.checkpoint.h5" ] && break; sleep 0.1; done
-pkill -9 -f -- "--out $work/lost.h5" || true
+# the task itself (its command line starts with the program), not srun, whose arguments are the same
+pkill -9 -f -- "^${member[0]} .*--out $work/lost.h5" || true
 lost_rc=0
 wait "$lost_pid" || lost_rc=$?
 check "srun reports a member killed by SIGKILL as failed" "[ $lost_rc -ne 0 ]"
+check "the killed member's process is gone" "! pgrep -f -- '^${member[0]} .*--out $work/lost.h5' > /dev/null"
 check "a killed member left no finished-looking file" "[ ! -e $work/lost.h5 ] && [ ! -e $work/lost.manifest.json ]"
 
 s=$(date +%s)
