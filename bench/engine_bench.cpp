@@ -12,11 +12,12 @@
 #include <sstream>
 
 #include "cg/run_sampler.hpp"
+#include "dem/simd_path.hpp"
 #include "io/cli.hpp"
 #include "io/config_json.hpp"
+#include "io/number_text.hpp"
 #include "restitution_probe.hpp"
 #include "core_latency.hpp"
-#include "dem/simd_path.hpp"
 #include "steady_state_cache.hpp"
 
 namespace {
@@ -177,13 +178,6 @@ double timeSystem(const std::string& name, const bench::SteadySystem& sys, long 
   return one_thread_per_core;
 }
 
-std::vector<std::string> splitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream s(list);
-  std::string item;
-  while (std::getline(s, item, ',')) out.push_back(item);
-  return out;
-}
 
 std::vector<int> parseThreads(const std::string& list) {
   std::vector<int> out;
@@ -210,7 +204,8 @@ int main(int argc, char** argv) {
     const double settle = std::stod(cli.get("--settle-time", "20"));
     const std::vector<int> threads = parseThreads(cli.get("--threads", "1,2"));
     const int settle_threads = omp_get_max_threads();
-    const std::vector<std::string> paths = splitList(cli.get("--simd", "best"));
+    const std::vector<std::string> paths = io::splitList(cli.get("--simd", "best"));
+    if (paths.empty()) cli.fail("--simd names no path");
     const long long rounds = cli.getInteger("--rounds", 1);
     if (rounds < 1 || rounds > 100) cli.fail("--rounds = " + std::to_string(rounds) + " must be in [1, 100]");
     std::string runnable;

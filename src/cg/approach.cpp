@@ -41,7 +41,8 @@ TwoTermFit fitTwoTerms(const std::vector<double>& f, const std::vector<double>& 
 
 ApproachEstimate estimateApproach(const std::vector<double>& time, const std::vector<double>& values, double t_start,
                                   double t_end, std::size_t batches) {
-  if (batches < 6) throw std::invalid_argument("estimateApproach: batches = " + std::to_string(batches) + ", need >= 6");
+  if (batches < 6)
+    throw std::invalid_argument("estimateApproach: batches = " + std::to_string(batches) + ", need >= 6");
   std::vector<double> t, y;
   for (std::size_t k = 0; k < time.size() && k < values.size(); ++k)
     if (time[k] >= t_start && time[k] <= t_end) t.push_back(time[k]), y.push_back(values[k]);

@@ -22,7 +22,8 @@ namespace {
 inline void kick(Lanes8* __restrict motion, const Lanes8* __restrict load, const double* __restrict inv_mass,
                  const double* __restrict inv_inertia, const double* __restrict mobile, double h,
                  const Lanes8& hg, std::size_t i) {
-  motion[i] = mulAdd(splat(h * inv_mass[i], h * inv_inertia[i]), load[i], mulAdd(hg, splat(mobile[i], 0.0), motion[i]));
+  motion[i] =
+      mulAdd(splat(h * inv_mass[i], h * inv_inertia[i]), load[i], mulAdd(hg, splat(mobile[i], 0.0), motion[i]));
 }
 
 Lanes8 halfGravity(const VerletConstants& c) {
