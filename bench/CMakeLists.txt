@@ -25,3 +25,8 @@ set_target_properties(member-independence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_executable(member-series-scatter member_series_scatter.cpp)
 target_link_libraries(member-series-scatter PRIVATE gr_io_runs gr_io gr_cg)
 set_target_properties(member-series-scatter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The spin-up stop rule replayed on stored runs: drift and remaining approach per check.
+add_executable(approach-replay approach_replay.cpp)
+target_link_libraries(approach-replay PRIVATE gr_io_runs gr_io gr_cg)
+set_target_properties(approach-replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -1,0 +1,93 @@
+// approach-replay: the spin-up stop rule replayed on stored time series, check by check
+// (doc/DESIGN.md Sec. 9): at each check, the trailing window's drift of the mean speed and
+// kinetic energy and how far each still has to go (cg/approach.hpp). Runs given in time
+// order are joined (a spin-up continued in segments), so that one criterion can be tried
+// on a long run without running it again.
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cg/steadiness.hpp"
+#include "io/cli.hpp"
+#include "io/h5_file.hpp"
+#include "io/run_file.hpp"
+
+namespace {
+
+const char* kUsage = R"(approach-replay: the spin-up stop rule replayed on stored time series.
+
+usage: approach-replay RUN.h5... [--window W] [--check C] [--span K] [--origin T]
+
+  RUN.h5      run files in time order (a spin-up and its continuations); their time
+              series are joined, a record earlier than the last one read is dropped
+  --window W  the judged trailing window (default 100)
+  --check C   judged every C time units (default 20)
+  --span K    the approach is fitted over K trailing windows, never the first after the
+              origin (default 4)
+  --origin T  the start-up time (default: the first record); the first check is at T + 2 W
+
+Prints per check: t, then for mean speed and kinetic energy the window mean, the drift
+rate and its standard error (% per 100 time units), the remaining approach and its upper
+bound (%), the fitted relaxation time and U where a slower approach fits as well.)";
+
+double number(const io::CommandLine& cli, const std::string& option, double fallback) {
+  if (!cli.has(option)) return fallback;
+  const std::string v = cli.get(option);
+  try {
+    return std::stod(v);
+  } catch (const std::exception&) {
+    cli.fail(option + " = " + v + " is not a number");
+  }
+  return fallback;
+}
+
+int run(int argc, char** argv) {
+  const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin"});
+  if (cli.positional().empty()) cli.fail("give at least one run file");
+  cg::TimeSeries s;
+  for (const std::string& path : cli.positional()) {
+    const cg::TimeSeries part = io::readTimeSeries(io::H5Reader(path));
+    for (std::size_t k = 0; k < part.time.size(); ++k) {
+      if (!s.time.empty() && part.time[k] <= s.time.back()) continue;
+      s.time.push_back(part.time[k]);
+      s.kinetic_energy.push_back(part.kinetic_energy[k]);
+      s.mean_speed.push_back(part.mean_speed[k]);
+      s.discharged_mass.push_back(part.discharged_mass[k]);
+    }
+  }
+  if (s.time.size() < 2) cli.fail("the runs hold fewer than 2 records");
+  const double w = number(cli, "--window", 100.0), c = number(cli, "--check", 20.0);
+  const double span = number(cli, "--span", 4.0), origin = number(cli, "--origin", s.time.front());
+  if (!(w > 0.0 && c > 0.0 && span >= 1.0)) cli.fail("--window and --check must be > 0, --span >= 1");
+  dem::SteadyConfig criterion;
+  criterion.window = w;
+  criterion.check_interval = c;
+  std::printf("#     t | mean speed: mean  drift%%  se%%  to-go%%  upper%%  tau | kinetic energy: same\n");
+  for (double t = origin + 2.0 * w; t <= s.time.back() + 1e-9; t += c) {
+    const cg::RunVerdict v =
+        cg::assessSteadiness(s, t - w, t, criterion, false, std::max(origin + w, t - span * w));
+    std::printf("%7.1f", t);
+    for (const std::string name : {"mean_speed", "kinetic_energy"})
+      for (const cg::SeriesVerdict& x : v.series) {
+        if (x.name != name) continue;
+        const cg::ApproachEstimate& a = x.approach;
+        std::printf(" | %9.4g %6.2f %5.2f %6.2f %6.2f %6.0f%s", x.drift.mean, 1e4 * x.drift.rate,
+                    1e4 * x.drift.standard_error, 100.0 * a.remaining, 100.0 * a.remaining_upper, a.relaxation_time,
+                    a.unbounded ? " U" : "  ");
+      }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "approach-replay: %s\n", e.what());
+    return 1;
+  }
+}
