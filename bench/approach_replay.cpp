@@ -18,6 +18,7 @@ namespace {
 const char* kUsage = R"(approach-replay: the spin-up stop rule replayed on stored time series.
 
 usage: approach-replay RUN.h5... [--window W] [--check C] [--span K] [--origin T]
+                      [--max-drift R] [--max-remaining G] [--significance k]
 
   RUN.h5      run files in time order (a spin-up and its continuations); their time
               series are joined, a record earlier than the last one read is dropped
@@ -26,10 +27,13 @@ usage: approach-replay RUN.h5... [--window W] [--check C] [--span K] [--origin T
   --span K    the approach is fitted over K trailing windows, never the first after the
               origin (default 4)
   --origin T  the start-up time (default: the first record); the first check is at T + 2 W
+  --max-drift R, --max-remaining G, --significance k
+              the criterion (default 2e-4, 0.01, 3; steady.* of the configs)
 
 Prints per check: t, then for mean speed and kinetic energy the window mean, the drift
-rate and its standard error (% per 100 time units), the remaining approach and its upper
-bound (%), the fitted relaxation time and U where a slower approach fits as well.)";
+rate and its standard error (% per 100 time units), the fitted asymptote, the remaining
+approach and its standard error (%), the fitted relaxation time, D where the drift passes and G where the
+remaining approach does; then S where the whole verdict is steady.)";
 
 double number(const io::CommandLine& cli, const std::string& option, double fallback) {
   if (!cli.has(option)) return fallback;
@@ -43,7 +47,7 @@ double number(const io::CommandLine& cli, const std::string& option, double fall
 }
 
 int run(int argc, char** argv) {
-  const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin"});
+  const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin", "--max-drift", "--max-remaining", "--significance"});
   if (cli.positional().empty()) cli.fail("give at least one run file");
   cg::TimeSeries s;
   for (const std::string& path : cli.positional()) {
@@ -63,7 +67,11 @@ int run(int argc, char** argv) {
   dem::SteadyConfig criterion;
   criterion.window = w;
   criterion.check_interval = c;
-  std::printf("#     t | mean speed: mean  drift%%  se%%  to-go%%  upper%%  tau | kinetic energy: same\n");
+  criterion.approach_windows = span;
+  criterion.max_drift_rate = number(cli, "--max-drift", 2e-4);
+  criterion.max_remaining = number(cli, "--max-remaining", 0.01);
+  criterion.significance = number(cli, "--significance", 3.0);
+  std::printf("#     t | mean speed: mean  drift%%  se%%  asymptote  to-go%%  se%%  tau | kinetic energy: same\n");
   for (double t = origin + 2.0 * w; t <= s.time.back() + 1e-9; t += c) {
     const cg::RunVerdict v =
         cg::assessSteadiness(s, t - w, t, criterion, false, std::max(origin + w, t - span * w));
@@ -72,11 +80,13 @@ int run(int argc, char** argv) {
       for (const cg::SeriesVerdict& x : v.series) {
         if (x.name != name) continue;
         const cg::ApproachEstimate& a = x.approach;
-        std::printf(" | %9.4g %6.2f %5.2f %6.2f %6.2f %6.0f%s", x.drift.mean, 1e4 * x.drift.rate,
-                    1e4 * x.drift.standard_error, 100.0 * a.remaining, 100.0 * a.remaining_upper, a.relaxation_time,
-                    a.unbounded ? " U" : "  ");
+        const bool drift_ok = x.undetermined.empty() && cg::isSteady(x.drift, criterion);
+        std::printf(" | %9.4g %6.2f %5.2f %9.4g %6.2f %5.2f %6.0f %s%s", x.drift.mean, 1e4 * x.drift.rate,
+                    1e4 * x.drift.standard_error, a.asymptote, 100.0 * a.remaining, 100.0 * a.remaining_se,
+                    a.relaxation_time,
+                    drift_ok ? "D" : "-", x.close_enough ? "G" : "-");
       }
-    std::printf("\n");
+    std::printf(" | %s\n", v.steady ? "S" : "-");
   }
   return 0;
 }

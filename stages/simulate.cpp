@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
+#include <climits>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -38,15 +38,18 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
   --steps N         override run.steps (for quick looks)
   --until-steady    a spin-up: stop at the first neighbour rebuild after the time series (kinetic
                     energy, mean speed; for the bin the discharge rate) is steady over the trailing
-                    steady.window, judged every steady.check_interval (cg/steadiness.hpp), or after
-                    run.steps (the cap) when it never is. No coarse-graining; RUN.h5 gets the
-                    state (state/) and the manifest the verdict and the time it became steady
+                    steady.window (drift, and remaining approach where steady.max_remaining > 0),
+                    judged every steady.check_interval, or after run.steps (the cap); with
+                    steady.extrapolate_at, its flow is scaled once to where its mean speed is heading
+                    (cg/steadiness.hpp). No coarse-graining; RUN.h5 gets the state (state/), the
+                    manifest the verdict, the time it became steady and any extrapolation
   --from SPIN.manifest.json
                     a member branched from a spin-up's final state (its manifest is verified;
                     particles, contact and system must equal this config's): velocities perturbed
                     by run.branch_velocity_noise with this seed; run.steps and run.sample_start_time
                     count from the state's time. With --until-steady: a spin-up continued from
                     another's state, whose incline.angle_deg alone may differ
+  --scale-flow F    with --until-steady --from: the state's velocities and spins times F first
   --checkpoint-interval N
                     write RUN.checkpoint.h5 at the first neighbour rebuild after every N
                     steps (default 100000; 0: never). Re-running the same command after a
@@ -55,24 +58,20 @@ usage: simulate --config CONFIG.json --seed S --out RUN.h5 [options]
                     overlaps > 0.05 d, particles where none can be
   --quiet           no progress line
 
-Every run's manifest holds extra.steadiness: the drifts and verdict over its sampling window
-(own_window_steady) and, for a branched member, its spin-up's verdict, which admits it ("steady");
-coarse-grain judges the members' drifts together. Writes the per-run coarse-graining sums, the n(y)
-histogram, the time series (kinetic energy, discharged mass, free surface, contacts), particle frames
-every run.frame_interval_steps and the final state; a spin-up says what its last judged window
-measured. The manifest names the kernels' instruction set. Files appear only when complete.)";
+A member's manifest holds its own window's verdict (own_window_steady) and its spin-up's, which
+admits it ("steady"; coarse-grain judges the members' drifts together), and the kernels'
+instruction set. Writes the coarse-graining sums, the n(y) histogram, the time series, frames
+every run.frame_interval_steps and the final state. Files appear only when complete.)";
 
 }  // namespace
 
 int run(int argc, char** argv) {
   io::CommandLine cli(argc, argv, kUsage, {"--config", "--set", "--seed", "--out", "--threads", "--steps",
-                       "--checkpoint-interval", "--guard-interval", "--from"},
+                       "--checkpoint-interval", "--guard-interval", "--from", "--scale-flow"},
                       {"--quiet", "--until-steady"});
   const std::string out = cli.get("--out");
-  const long long seed = cli.getInteger("--seed");
-  if (seed < 0) cli.fail("--seed = " + std::to_string(seed) + " must be >= 0");
-  const long long threads = cli.getInteger("--threads", 1);
-  if (threads < 1 || threads > 256) cli.fail("--threads = " + std::to_string(threads) + " must be in [1, 256]");
+  const long long seed = cli.getInteger("--seed", 0, LLONG_MAX);
+  const long long threads = cli.getInteger("--threads", 1, 1, 256);
   omp_set_num_threads(static_cast<int>(threads));
   const std::filesystem::path out_dir = std::filesystem::path(out).parent_path();
   if (!out_dir.empty() && !std::filesystem::is_directory(out_dir))
@@ -84,13 +83,13 @@ int run(int argc, char** argv) {
   const dem::SimulationConfig config = io::simulationConfigFromJson(config_json);
   const nlohmann::json resolved = io::toJson(config);
 
-  const long checkpoint_interval = cli.getInteger("--checkpoint-interval", 100000);
-  const long guard_interval = cli.getInteger("--guard-interval", 500);
+  const long checkpoint_interval = cli.getInteger("--checkpoint-interval", 100000, 0, LONG_MAX);
+  const long guard_interval = cli.getInteger("--guard-interval", 500, 1, LONG_MAX);
   const bool until_steady = cli.has("--until-steady");
   std::optional<io::BranchOrigin> origin;
   if (cli.has("--from")) origin = io::readBranchOrigin(cli.get("--from"), resolved, until_steady);
-  if (checkpoint_interval < 0) cli.fail("--checkpoint-interval must be >= 0");
-  if (guard_interval < 1) cli.fail("--guard-interval must be >= 1");
+  const double flow_scale = cli.has("--scale-flow") ? cli.getNumber("--scale-flow", 0.1, 10.0) : 1.0;
+  if (cli.has("--scale-flow") && !(origin && until_steady)) cli.fail("--scale-flow needs --until-steady --from");
 
   const auto start = std::chrono::steady_clock::now();
   dem::BuiltSystem system = dem::buildSystem(config, static_cast<std::uint64_t>(seed));
@@ -110,11 +109,14 @@ int run(int argc, char** argv) {
     frames = std::move(checkpoint->frames);
     sim_holder.emplace(system.spec, std::move(checkpoint->state));
     if (until_steady)  // the checks the run made before it stopped, again
-      for (double t : sampler.series().time)
+      for (double t : sampler.series().time) {
         if (monitor.check(sampler.series(), t)) break;
+        monitor.takeExtrapolation();  // made before the checkpoint: in its state already
+      }
   } else if (origin) {
     dem::perturbVelocities(origin->state.particles, origin->state.active, static_cast<std::uint64_t>(seed),
                            config.run.branch_velocity_noise);
+    dem::scaleVelocities(origin->state.particles, origin->state.active, flow_scale);
     sim_holder.emplace(system.spec, std::move(origin->state));
     sampler.observe(*sim_holder);
   } else {
@@ -155,7 +157,8 @@ int run(int argc, char** argv) {
     sim.advance(target - now);
     sampler.observe(sim);
     const long step = sim.stepCount();
-    if (until_steady && step % config.run.timeseries_interval_steps == 0) monitor.check(sampler.series(), sim.time());
+    if (until_steady && step % config.run.timeseries_interval_steps == 0 && !monitor.check(sampler.series(), sim.time()))
+      if (const double f = monitor.takeExtrapolation(); f != 1.0) sim.scaleFlow(f);
     if (config.run.frame_interval_steps > 0 && step % config.run.frame_interval_steps == 0)
       frames.push_back(io::captureFrame(sim));
     if (step % guard_interval == 0) dem::checkSanity(sim, dem::GuardLimits{}, mean_diameter);
@@ -202,10 +205,7 @@ int run(int argc, char** argv) {
   const cg::RunVerdict verdict =  // a spin-up's last judged window (it samples none), or its cap's
       until_steady && !monitor.steady() ? monitor.judge(sampler.series(), sim.time()) : monitor.lastVerdict();
   if (until_steady) {
-    steadiness = io::toJson(verdict, config.steady);
-    steadiness["steady"] = monitor.steady();
-    steadiness["steady_time"] = monitor.steady() ? nlohmann::json(monitor.steadyTime()) : nlohmann::json(nullptr);
-    steadiness["cap_time"] = config.run.steps * config.run.dt;
+    steadiness = io::spinUpJson(monitor, verdict, config.steady, config.run.steps * config.run.dt);
     if (origin) for (const io::FileRecord& f : origin->files) m.inputs.push_back(f);  // continued from it
   } else {
     steadiness = io::toJson(cg::assessSteadiness(sampler.series(), sampler.windowStart(), sampler.windowEnd(),
@@ -235,7 +235,7 @@ int run(int argc, char** argv) {
              {"resumed_from_step", checkpoint ? last_checkpoint_at_resume : -1},
              {"steadiness", steadiness},
              {"branched_from", origin ? nlohmann::json(origin->run_file) : nlohmann::json(nullptr)},
-             {"origin_time", origin ? origin->time : 0.0},
+             {"origin_time", origin ? origin->time : 0.0}, {"flow_scale", flow_scale},
              {"neighbour_rebuilds", sim.rebuildCount()},
              {"overrides", cli.getAll("--set")}, {"simd_path", dem::simdPath()}};
   io::writeManifest(stem + ".manifest.json", m);

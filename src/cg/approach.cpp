@@ -59,38 +59,58 @@ ApproachEstimate estimateApproach(const std::vector<double>& time, const std::ve
     by[b] /= static_cast<double>(hi - lo);
   }
   const double span = bt.back() - bt.front();
-  // tau from a twentieth of the span to 50 spans, 40 points a decade
+  // tau from a twentieth of the span to 50 spans, 200 points a decade (finer than the gap resolves)
   const double tau_min = span / 20.0, tau_max = 50.0 * span;
-  const int points = static_cast<int>(std::ceil(40.0 * std::log10(tau_max / tau_min))) + 1;
+  const int points = static_cast<int>(std::ceil(200.0 * std::log10(tau_max / tau_min))) + 1;
   std::vector<double> taus;
   std::vector<TwoTermFit> fits;
   std::vector<double> f(batches);
   for (int p = 0; p < points; ++p) {
     const double tau = tau_min * std::pow(tau_max / tau_min, static_cast<double>(p) / (points - 1));
-    for (std::size_t b = 0; b < batches; ++b) f[b] = std::exp(-(bt[b] - bt.back()) / tau);
+    for (std::size_t b = 0; b < batches; ++b) f[b] = std::exp(-(bt[b] - t_end) / tau);
     taus.push_back(tau);
     fits.push_back(fitTwoTerms(f, by));
   }
-  std::size_t best = 0;
-  double best_rss = std::numeric_limits<double>::infinity();
-  for (std::size_t p = 0; p < fits.size(); ++p)
-    if (fits[p].ok && fits[p].rss < best_rss) best_rss = fits[p].rss, best = p;
-  if (!std::isfinite(best_rss)) throw std::invalid_argument("estimateApproach: no tau gives a fit");
-  const TwoTermFit& fb = fits[best];
+  // the best fit over the tau the span resolves, and over every tau (the scale of chi^2)
+  std::size_t best_resolved = 0;
+  double best_rss = std::numeric_limits<double>::infinity(), resolved_rss = best_rss;
+  for (std::size_t p = 0; p < fits.size(); ++p) {
+    if (!fits[p].ok) continue;
+    best_rss = std::min(best_rss, fits[p].rss);
+    if (taus[p] <= span * (1.0 + 1e-12) && fits[p].rss < resolved_rss) resolved_rss = fits[p].rss, best_resolved = p;
+  }
+  if (!std::isfinite(resolved_rss)) throw std::invalid_argument("estimateApproach: no tau gives a fit");
+  const TwoTermFit& fb = fits[best_resolved];
   if (fb.a == 0.0) throw std::invalid_argument("estimateApproach: the fitted asymptote is zero");
   // the scale of chi^2: the scatter of the batch means about the best fit (3 parameters)
   const double sigma2 = std::max(best_rss / static_cast<double>(batches - 3), 1e-300);
   ApproachEstimate e;
   e.t_start = t_start;
   e.t_end = t_end;
-  e.relaxation_time = taus[best];
+  e.relaxation_time = taus[best_resolved];
+  e.asymptote = fb.a;
+  e.end_value = fb.a + fb.b;
   e.remaining = std::fabs(fb.b) / std::fabs(fb.a);
+  // its error: at the best tau, and the spread of the gap over the tau up to the span
+  // whose chi^2 is within 1 of that fit's (the scatter about it sets the scale)
+  const double resolved_sigma2 = std::max(resolved_rss / static_cast<double>(batches - 3), 1e-300);
+  for (std::size_t p = 0; p < fits.size(); ++p) {
+    if (!fits[p].ok || taus[p] > span * (1.0 + 1e-12) || (fits[p].rss - resolved_rss) / resolved_sigma2 > 1.0)
+      continue;
+    const double shift = std::fabs(fits[p].b) / std::fabs(fits[p].a) - e.remaining;
+    const double se = std::sqrt(shift * shift + resolved_sigma2 * fits[p].var_b / (fits[p].a * fits[p].a));
+    e.remaining_se = std::max(e.remaining_se, se);
+  }
+  // and the grid's own resolution: half the gap's step to the neighbouring tau
+  for (std::size_t p : {best_resolved - 1, best_resolved + 1})
+    if (p < fits.size() && fits[p].ok)
+      e.remaining_se = std::hypot(e.remaining_se, 0.5 * (std::fabs(fits[p].b) / std::fabs(fits[p].a) - e.remaining));
   // the bound over the tau the span resolves (tau <= span); a slower approach the data
   // admit as well, heading further, is flagged
   for (std::size_t p = 0; p < fits.size(); ++p) {
     if (!fits[p].ok || (fits[p].rss - best_rss) / sigma2 > 1.0) continue;
     const double upper = (std::fabs(fits[p].b) + std::sqrt(sigma2 * fits[p].var_b)) / std::fabs(fits[p].a);
-    if (taus[p] <= span) e.remaining_upper = std::max(e.remaining_upper, upper);
+    if (taus[p] <= span * (1.0 + 1e-12)) e.remaining_upper = std::max(e.remaining_upper, upper);
     else if (upper > e.remaining_upper) e.unbounded = true;
   }
   return e;

@@ -107,12 +107,16 @@ bool isSteady(const DriftEstimate& d, const dem::SteadyConfig& c) {
   return std::fabs(d.rate) <= c.max_drift_rate + c.significance * d.standard_error;
 }
 
+bool isCloseEnough(const ApproachEstimate& a, const dem::SteadyConfig& c) {
+  return c.max_remaining <= 0.0 || a.remaining <= c.max_remaining + c.significance * a.remaining_se;
+}
+
 RunVerdict assessSteadiness(const TimeSeries& s, double t_start, double t_end, const dem::SteadyConfig& c,
                             bool with_discharge, double approach_start) {
   RunVerdict verdict{t_start, t_end, {}, true};
   const double a0 = std::isfinite(approach_start) ? approach_start : t_start;
   auto add = [&](const std::string& name, const std::vector<double>& t, const std::vector<double>& y) {
-    SeriesVerdict v{name, {}, 0.0, false, "", {}, ""};
+    SeriesVerdict v{name, {}, 0.0, false, "", {}, "", true};
     try {
       v.drift = measureDrift(t, y, t_start, t_end);
       v.correlation_time = correlationTime(t, y, t_start, t_end);
@@ -122,9 +126,12 @@ RunVerdict assessSteadiness(const TimeSeries& s, double t_start, double t_end, c
     }
     try {
       v.approach = estimateApproach(t, y, a0, t_end);
+      v.close_enough = isCloseEnough(v.approach, c);
     } catch (const std::invalid_argument& e) {
       v.approach_undetermined = e.what();
+      v.close_enough = c.max_remaining <= 0.0;
     }
+    v.steady = v.steady && v.close_enough;
     verdict.steady = verdict.steady && v.steady;
     verdict.series.push_back(v);
   };
@@ -152,7 +159,7 @@ SpinUpMonitor::SpinUpMonitor(const dem::SteadyConfig& criterion, bool with_disch
 RunVerdict SpinUpMonitor::judge(const TimeSeries& series, double now) const {
   const double w = criterion_.window;
   return assessSteadiness(series, std::max(origin_time_, now - w), now, criterion_, with_discharge_,
-                          std::max(origin_time_ + w, now - 4.0 * w));
+                          std::max(origin_time_ + w, now - criterion_.approach_windows * w));
 }
 
 bool SpinUpMonitor::check(const TimeSeries& series, double now) {
@@ -160,8 +167,30 @@ bool SpinUpMonitor::check(const TimeSeries& series, double now) {
   if (now + 1e-9 < next_check_) return false;
   next_check_ = now + criterion_.check_interval;
   last_ = judge(series, now);
-  if (last_.steady) steady_time_ = now;
-  return steady();
+  if (last_.steady) {
+    steady_time_ = now;
+    return true;
+  }
+  const double w = criterion_.window;
+  if (criterion_.extrapolate_at > 0.0 && !extrapolation_tried_ &&
+      now + 1e-9 >= origin_time_ + criterion_.extrapolate_at * w) {
+    extrapolation_tried_ = true;
+    for (const SeriesVerdict& v : last_.series) {
+      if (v.name != "mean_speed" || !v.approach_undetermined.empty() || v.close_enough) continue;
+      const double factor = v.approach.asymptote / v.approach.end_value;
+      if (!(factor >= 0.5 && factor <= 2.0)) continue;  // no fit to trust that far
+      pending_factor_ = extrapolation_factor_ = factor;
+      extrapolation_time_ = origin_time_ = now;
+      next_check_ = now + 2.0 * w;
+    }
+  }
+  return false;
+}
+
+double SpinUpMonitor::takeExtrapolation() {
+  const double f = pending_factor_;
+  pending_factor_ = 1.0;
+  return f;
 }
 
 }  // namespace cg

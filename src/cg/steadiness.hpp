@@ -38,6 +38,9 @@ double correlationTime(const std::vector<double>& time, const std::vector<double
                        double t_end);
 
 bool isSteady(const DriftEstimate& drift, const dem::SteadyConfig& criterion);
+// The remaining approach within steady.max_remaining + significance * se (always, when
+// max_remaining is 0).
+bool isCloseEnough(const ApproachEstimate& approach, const dem::SteadyConfig& criterion);
 
 struct SeriesVerdict {
   std::string name;  // kinetic_energy, mean_speed, discharge_rate
@@ -45,10 +48,11 @@ struct SeriesVerdict {
   double correlation_time = 0.0;
   bool steady = false;
   std::string undetermined;  // why no drift could be measured (then not steady)
-  // a diagnostic, judged by nothing: how far the series still has to go over the
-  // approach span (cg/approach.hpp), or why it could not be estimated
+  // how far the series still has to go over the approach span (cg/approach.hpp), or
+  // why it could not be estimated; judged where steady.max_remaining > 0
   ApproachEstimate approach;
   std::string approach_undetermined;
+  bool close_enough = true;  // isCloseEnough (false where undetermined and judged)
 };
 
 struct RunVerdict {
@@ -61,7 +65,8 @@ struct RunVerdict {
 // `with_discharge`, the discharge rate (the discharged mass differenced between
 // consecutive records). A window too short to measure a drift is not steady, and
 // the series' `undetermined` says why. Each series' remaining approach is estimated
-// over [approach_start, t_end] (NaN: the window itself).
+// over [approach_start, t_end] (NaN: the window itself); where steady.max_remaining > 0
+// a series is steady only when it is close enough as well.
 RunVerdict assessSteadiness(const TimeSeries& series, double t_start, double t_end,
                             const dem::SteadyConfig& criterion, bool with_discharge,
                             double approach_start = std::nan(""));
@@ -70,7 +75,11 @@ RunVerdict assessSteadiness(const TimeSeries& series, double t_start, double t_e
 // judged, the first time two windows after `origin_time`: the start-up transient (a
 // fill falling and collapsing) is never inside a judged window, whose residual
 // scatter it would inflate into a lenient standard error. The remaining approach is
-// estimated over up to four trailing windows, never the first after `origin_time`.
+// estimated over up to steady.approach_windows trailing windows, never the first after
+// `origin_time`. With steady.extrapolate_at > 0, a spin-up not steady that many windows
+// after its origin is extrapolated once: where the mean speed's remaining approach is
+// determined and too far, the caller scales the flow by asymptote / fitted value (taken
+// with takeExtrapolation), and the monitor judges afresh from that time, as from a start.
 class SpinUpMonitor {
  public:
   SpinUpMonitor(const dem::SteadyConfig& criterion, bool with_discharge, double origin_time);
@@ -82,12 +91,18 @@ class SpinUpMonitor {
   const RunVerdict& lastVerdict() const { return last_; }
   // The trailing-window verdict at `now`, whether a check is due or not.
   RunVerdict judge(const TimeSeries& series, double now) const;
+  // The flow's scale factor decided by the last check (1: none); cleared by the call.
+  double takeExtrapolation();
+  double extrapolationTime() const { return extrapolation_time_; }  // -1: none
+  double extrapolationFactor() const { return extrapolation_factor_; }
 
  private:
   dem::SteadyConfig criterion_;
   bool with_discharge_;
   double origin_time_, next_check_;
   double steady_time_ = -1.0;
+  bool extrapolation_tried_ = false;
+  double extrapolation_time_ = -1.0, extrapolation_factor_ = 1.0, pending_factor_ = 1.0;
   RunVerdict last_;
 };
 

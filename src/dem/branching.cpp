@@ -14,4 +14,11 @@ void perturbVelocities(Particles& p, const std::vector<std::uint8_t>& active, st
   }
 }
 
+void scaleVelocities(Particles& p, const std::vector<std::uint8_t>& active, double factor) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i] || (i < active.size() && !active[i])) continue;
+    for (auto* v : {&p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}) (*v)[i] *= factor;
+  }
+}
+
 }  // namespace dem

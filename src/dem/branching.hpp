@@ -14,4 +14,8 @@ namespace dem {
 void perturbVelocities(Particles& particles, const std::vector<std::uint8_t>& active, std::uint64_t seed,
                        double noise);
 
+// v *= factor and w *= factor, for every active mobile particle: a continued spin-up
+// started nearer a faster (or slower) steady flow of the same shape.
+void scaleVelocities(Particles& particles, const std::vector<std::uint8_t>& active, double factor);
+
 }  // namespace dem

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dem/branching.hpp"
 #include "dem/simd_path.hpp"
 #include "dem/spatial_order.hpp"
 
@@ -356,6 +357,12 @@ std::size_t Simulation::contactCount() const { return forces_.contactCount(list_
 
 void Simulation::contactsByChunk(std::vector<ContactList>& lists) const {
   forces_.contactsByChunk(list_, spheres(nullptr), schedule_, lists);
+}
+
+void Simulation::scaleFlow(double factor) {
+  integrator_.publish(p_);  // the integrator holds the motion between steps
+  scaleVelocities(p_, active_, factor);
+  integrator_.pull(p_);
 }
 
 }  // namespace dem

@@ -83,6 +83,9 @@ class Simulation {
   // `steps` steps with no look at the state in between: the same result as as many
   // calls of step(), bit for bit, faster (one pass over the particles fewer per step).
   void advance(long steps);
+  // Every mobile particle's velocity and spin times `factor` (a spin-up extrapolated
+  // to where its flow is heading: cg::SpinUpMonitor).
+  void scaleFlow(double factor);
 
   double time() const { return time_; }
   long stepCount() const { return steps_; }

@@ -62,6 +62,12 @@ void validate(const SimulationConfig& c) {
   require(s.significance >= 0.0 && s.significance <= 10.0, "steady.significance", s.significance, "[0, 10]");
   require(s.check_interval > 0.0 && s.check_interval <= s.window, "steady.check_interval", s.check_interval,
           "(0, steady.window]");
+  require(s.max_remaining >= 0.0 && s.max_remaining <= 1.0, "steady.max_remaining", s.max_remaining,
+          "[0, 1] (0: the remaining approach is not judged)");
+  require(s.approach_windows >= 1.0 && s.approach_windows <= 20.0, "steady.approach_windows", s.approach_windows,
+          "[1, 20]");
+  require(s.extrapolate_at == 0.0 || (s.extrapolate_at >= 2.0 && s.extrapolate_at <= 100.0), "steady.extrapolate_at",
+          s.extrapolate_at, "0 (never) or [2, 100] windows");
 
   const auto& g = c.coarse_grain;
   require(g.width > 0.0 && g.width <= 5.0, "coarse_grain.width", g.width, "(0, 5]");

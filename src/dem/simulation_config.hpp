@@ -55,6 +55,14 @@ struct SteadyConfig {
   double max_drift_rate = 2e-4;  // relative change per unit time (2e-4: 2 % per 100)
   double significance = 3.0;     // standard errors allowed beyond the limit
   double check_interval = 10.0;  // a spin-up is judged this often, time units
+  // The remaining approach (cg/approach.hpp), fitted over approach_windows trailing
+  // windows: steady also needs gap <= max_remaining + significance * se (0: not judged).
+  double max_remaining = 0.0;
+  double approach_windows = 4.0;
+  // A spin-up not steady this many windows after its start has its flow scaled once to
+  // the asymptote its mean speed's approach heads to, and is judged afresh from there
+  // (cg/steadiness.hpp, SpinUpMonitor; 0: never).
+  double extrapolate_at = 0.0;
 };
 
 struct CoarseGrainConfig {

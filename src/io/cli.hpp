@@ -70,11 +70,34 @@ class CommandLine {
   long long getInteger(const std::string& option, long long fallback) const {
     return has(option) ? getInteger(option) : fallback;
   }
+  // ... and in [lo, hi], refused with its name, value and range.
+  long long getInteger(const std::string& option, long long lo, long long hi) const {
+    return inRange(option, getInteger(option), lo, hi);
+  }
+  long long getInteger(const std::string& option, long long fallback, long long lo, long long hi) const {
+    return inRange(option, getInteger(option, fallback), lo, hi);
+  }
+  long long inRange(const std::string& option, long long v, long long lo, long long hi) const {
+    if (v < lo || v > hi)
+      fail(option + " = " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
   long long wholeInteger(const std::string& option, const std::string& text) const {
     char* end = nullptr;
     errno = 0;
     const long long v = std::strtoll(text.c_str(), &end, 10);
     if (text.empty() || errno != 0 || *end != '\0') fail(option + " = '" + text + "' is not a whole integer");
+    return v;
+  }
+  // The option's value as a number in [lo, hi], refused with its name, value and range.
+  double getNumber(const std::string& option, double lo, double hi) const {
+    const std::string text = get(option);
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || errno != 0 || *end != '\0') fail(option + " = '" + text + "' is not a number");
+    if (!(v >= lo && v <= hi))
+      fail(option + " = " + text + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
   const std::vector<std::string>& positional() const { return positional_; }

@@ -124,6 +124,9 @@ dem::SimulationConfig simulationConfigFromJson(const json& j) {
     c.steady.max_drift_rate = s.number("max_drift_rate");
     c.steady.significance = s.number("significance");
     c.steady.check_interval = s.number("check_interval");
+    c.steady.max_remaining = s.number("max_remaining");
+    c.steady.approach_windows = s.number("approach_windows");
+    c.steady.extrapolate_at = s.number("extrapolate_at");
     s.finish();
   }
   {
@@ -178,7 +181,10 @@ json toJson(const dem::SimulationConfig& c) {
   j["steady"] = {{"window", c.steady.window},
                  {"max_drift_rate", c.steady.max_drift_rate},
                  {"significance", c.steady.significance},
-                 {"check_interval", c.steady.check_interval}};
+                 {"check_interval", c.steady.check_interval},
+                 {"max_remaining", c.steady.max_remaining},
+                 {"approach_windows", c.steady.approach_windows},
+                 {"extrapolate_at", c.steady.extrapolate_at}};
   j["coarse_grain"] = {{"width", c.coarse_grain.width},
                        {"spacing", c.coarse_grain.spacing},
                        {"y_max", c.coarse_grain.y_max},

@@ -9,12 +9,15 @@ namespace io {
 
 namespace {
 
-// The series' remaining approach (a diagnostic: cg/approach.hpp).
+// The series' remaining approach (cg/approach.hpp) and whether it is close enough.
 nlohmann::json approachJson(const cg::SeriesVerdict& s) {
-  if (!s.approach_undetermined.empty()) return {{"undetermined", s.approach_undetermined}};
+  if (!s.approach_undetermined.empty())
+    return {{"undetermined", s.approach_undetermined}, {"close_enough", s.close_enough}};
   const cg::ApproachEstimate& a = s.approach;
-  return {{"remaining", a.remaining}, {"remaining_upper", a.remaining_upper}, {"relaxation_time", a.relaxation_time},
-          {"unbounded", a.unbounded}, {"span", {a.t_start, a.t_end}}};
+  return {{"remaining", a.remaining},       {"remaining_se", a.remaining_se}, {"asymptote", a.asymptote},
+          {"remaining_upper", a.remaining_upper}, {"relaxation_time", a.relaxation_time},
+          {"unbounded", a.unbounded},       {"span", {a.t_start, a.t_end}},
+          {"close_enough", s.close_enough}};
 }
 
 }  // namespace
@@ -38,7 +41,11 @@ nlohmann::json toJson(const cg::RunVerdict& v, const dem::SteadyConfig& c) {
   return {{"steady", v.steady},
           {"window", {v.t_start, v.t_end}},
           {"criterion", {{"max_drift_rate", c.max_drift_rate}, {"significance", c.significance},
-                         {"rule", "|drift_rate| <= max_drift_rate + significance * drift_rate_se"}}},
+                         {"max_remaining", c.max_remaining}, {"approach_windows", c.approach_windows},
+                         {"rule", c.max_remaining > 0.0
+                                      ? "|drift_rate| <= max_drift_rate + significance * drift_rate_se and "
+                                        "remaining <= max_remaining + significance * remaining_se"
+                                      : "|drift_rate| <= max_drift_rate + significance * drift_rate_se"}}},
           {"series", series}};
 }
 
@@ -94,6 +101,19 @@ MemberSteadiness readMemberSteadiness(const Manifest& m, const std::string& path
   return s;
 }
 
+nlohmann::json spinUpJson(const cg::SpinUpMonitor& monitor, const cg::RunVerdict& verdict,
+                          const dem::SteadyConfig& criterion, double cap_time) {
+  nlohmann::json j = toJson(verdict, criterion);
+  j["steady"] = monitor.steady();
+  j["steady_time"] = monitor.steady() ? nlohmann::json(monitor.steadyTime()) : nlohmann::json(nullptr);
+  j["cap_time"] = cap_time;
+  j["extrapolated"] = monitor.extrapolationTime() < 0.0
+                          ? nlohmann::json(nullptr)
+                          : nlohmann::json{{"time", monitor.extrapolationTime()},
+                                           {"flow_scale", monitor.extrapolationFactor()}};
+  return j;
+}
+
 std::string spinUpSummary(const cg::RunVerdict& verdict, double steady_time, double now) {
   std::ostringstream line;
   const bool steady = steady_time >= 0.0;
@@ -109,8 +129,8 @@ std::string spinUpSummary(const cg::RunVerdict& verdict, double steady_time, dou
     line << " " << v.drift.mean << " (drift " << std::showpos << std::setprecision(2) << 100.0 * 100.0 * v.drift.rate
          << std::noshowpos << " %/100";
     if (v.approach_undetermined.empty())
-      line << ", " << 100.0 * v.approach.remaining << " % to go, at most " << 100.0 * v.approach.remaining_upper
-           << " %" << (v.approach.unbounded ? " unless slower" : "");
+      line << ", " << 100.0 * v.approach.remaining << " +- " << 100.0 * v.approach.remaining_se << " % to go"
+           << (v.close_enough ? "" : " (too far)");
     line << ")" << std::setprecision(4);
   }
   return line.str();

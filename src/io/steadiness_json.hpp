@@ -13,6 +13,10 @@ namespace io {
 
 nlohmann::json toJson(const cg::RunVerdict& verdict, const dem::SteadyConfig& criterion);
 nlohmann::json toJson(const cg::EnsembleVerdict& verdict, const dem::SteadyConfig& criterion);
+// A spin-up's: its last judged window (or its cap's), whether and when it became steady,
+// its cap and the extrapolation it made (null: none).
+nlohmann::json spinUpJson(const cg::SpinUpMonitor& monitor, const cg::RunVerdict& verdict,
+                          const dem::SteadyConfig& criterion, double cap_time);
 
 // A spin-up's verdict in one line for its log: steady at steady_time (negative: not
 // steady by the cap, at `now`) and, over its last judged window, each series' mean and

@@ -31,7 +31,8 @@ TEST(Approach, NearItsAsymptoteTheGapAndTheRelaxationTimeAreRecovered) {
   const ApproachEstimate e = estimateApproach(s.t, s.y, 100.0, 400.0);
   const double truth = 2.0 * std::exp(-4.0) / 10.0;
   EXPECT_NEAR(e.remaining, truth, 0.2 * truth);
-  EXPECT_GE(e.remaining_upper, truth);
+  EXPECT_NEAR(e.remaining, truth, 3.0 * e.remaining_se);
+  EXPECT_LT(e.remaining_se, 0.2 * truth);
   EXPECT_LT(e.remaining_upper, 2.0 * truth);
   EXPECT_NEAR(e.relaxation_time, 100.0, 20.0);
   EXPECT_FALSE(e.unbounded);
@@ -52,6 +53,29 @@ TEST(Approach, ADriftThatDoesNotSlowIsUnbounded) {
   const Series s = approach(10.0, 0.0, 1.0, 1e-3, 0.01, 100.0, 400.0, 7);
   const ApproachEstimate e = estimateApproach(s.t, s.y, 100.0, 400.0);
   EXPECT_TRUE(e.unbounded);
+}
+
+TEST(Approach, ADriftThatDoesNotSlowHasAtLeastItsDriftTimesTheSpanToGo) {
+  // 1 % per 100 over a span of 300 (batch centres 292.5 apart): what the span resolves
+  // is about half the drift times the span, 1.4 %, with a small error
+  const Series s = approach(10.0, 0.0, 1.0, 1e-3, 0.01, 100.0, 400.0, 7);
+  const ApproachEstimate e = estimateApproach(s.t, s.y, 100.0, 400.0);
+  const double mean_at_end = 10.0 + 0.4;
+  EXPECT_GT(e.remaining, 0.4 * 1e-3 * 292.5 / mean_at_end);
+  EXPECT_LT(e.remaining_se, 0.2 * e.remaining);
+}
+
+TEST(Approach, TheGapsStandardErrorCoversTheTruth) {
+  // 10 - 1 exp(-t/80) over t = 100-300 with noise 0.02: the gap at t = 300, 0.24 %,
+  // recovered within 3 standard errors in most of 40 series
+  const double truth = std::exp(-300.0 / 80.0) / 10.0;
+  int covered = 0;
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    const Series s = approach(10.0, 1.0, 80.0, 0.0, 0.02, 100.0, 300.0, 100 + seed);
+    const ApproachEstimate e = estimateApproach(s.t, s.y, 100.0, 300.0);
+    if (std::fabs(e.remaining - truth) <= 3.0 * e.remaining_se) ++covered;
+  }
+  EXPECT_GE(covered, 34);
 }
 
 TEST(Approach, RefusesASpanTooShortForItsBatches) {

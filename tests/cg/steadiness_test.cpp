@@ -36,12 +36,12 @@ dem::SteadyConfig criterion(double max_rate) {
   return c;
 }
 
-// Feeds kinetic energy = mean speed = f(t), recorded every 0.1 up to t = 300, to the
+// Feeds kinetic energy = mean speed = f(t), recorded every 0.1 up to t_end, to the
 // monitor; returns the time it first said steady (-1: never).
 template <typename F>
-double spinUp(F f, cg::SpinUpMonitor& monitor) {
+double spinUp(F f, cg::SpinUpMonitor& monitor, double t_end = 300.0) {
   cg::TimeSeries s;
-  for (int k = 0; k <= 3000; ++k) {
+  for (int k = 0; k <= static_cast<int>(std::lround(10.0 * t_end)); ++k) {
     const double t = 0.1 * k;
     s.time.push_back(t);
     s.kinetic_energy.push_back(f(t));
@@ -156,4 +156,88 @@ TEST(Steadiness, ASpinUpStopsWhenTheApproachIsBelowTheLimit) {
   EXPECT_GT(stopped, 95.0);
   EXPECT_LT(stopped, 130.0);
   EXPECT_TRUE(monitor.lastVerdict().steady);
+}
+
+TEST(Steadiness, ASlowApproachPassesTheDriftLimitButNotTheRemainingApproach) {
+  // y = 10 - 2 exp(-t/150) + noise: the trailing window's relative rate,
+  // about 1.3e-3 exp(-t/150), is under 2 % per 100 from t = 280 on, when 3 % is still
+  // to go; the gap falls to 1 % at t = 450. Judged over 4 windows of 50 as well, the
+  // spin-up must wait for it.
+  std::mt19937_64 rng(11);
+  const Series noisy = sampled([](double t) { return 10.0 - 2.0 * std::exp(-t / 150.0); }, 800.0, 0.1, 0.005,
+                               0.0, rng);
+  auto f = [&noisy](double t) { return noisy.y[static_cast<std::size_t>(std::lround(10.0 * t))]; };
+  cg::SpinUpMonitor by_drift(criterion(2e-4), false, 0.0);
+  const double drift_stop = spinUp(f, by_drift, 800.0);
+  EXPECT_GT(drift_stop, 230.0);
+  EXPECT_LT(drift_stop, 340.0);
+
+  dem::SteadyConfig c = criterion(2e-4);
+  c.max_remaining = 0.01;
+  c.approach_windows = 4.0;
+  cg::SpinUpMonitor by_approach(c, false, 0.0);
+  const double approach_stop = spinUp(f, by_approach, 800.0);
+  ASSERT_TRUE(by_approach.steady());
+  EXPECT_GT(approach_stop, 400.0);
+  EXPECT_LT(approach_stop, 560.0);
+  const double gap_left = 2.0 * std::exp(-approach_stop / 150.0) / (10.0 - 2.0 * std::exp(-approach_stop / 150.0));
+  EXPECT_LT(gap_left, 0.015);
+  for (const cg::SeriesVerdict& v : by_approach.lastVerdict().series) {
+    EXPECT_TRUE(v.close_enough) << v.name;
+    EXPECT_NEAR(v.approach.remaining, gap_left, 0.004) << v.name;
+  }
+}
+
+TEST(Steadiness, AnApproachThatCannotBeEstimatedIsNotSteadyWhereItIsJudged) {
+  // a window of 3 batches' worth of records: drift measurable, approach not (< 40 records)
+  std::vector<double> t, y;
+  for (int k = 0; k <= 30; ++k) t.push_back(k), y.push_back(1.0);
+  cg::TimeSeries s;
+  s.time = t;
+  s.kinetic_energy = y;
+  s.mean_speed = y;
+  dem::SteadyConfig c = criterion(2e-4);
+  EXPECT_TRUE(cg::assessSteadiness(s, 0.0, 30.0, c, false).steady);
+  c.max_remaining = 0.01;
+  const cg::RunVerdict v = cg::assessSteadiness(s, 0.0, 30.0, c, false);
+  EXPECT_FALSE(v.steady);
+  for (const cg::SeriesVerdict& x : v.series) EXPECT_FALSE(x.approach_undetermined.empty()) << x.name;
+}
+
+TEST(Steadiness, ASpinUpExtrapolatedToItsAsymptoteIsSteadySoonerAndThere) {
+  // y relaxes to 10 with tau = 150 from y = 1, and the caller scales y when told to (a
+  // flow scaled to where it is heading). Windows of 50: the extrapolation is due at
+  // t = 6 x 50 = 300, with 10 - 9 exp(-2) = 8.78 reached; it lands within 1 % of 10,
+  // and the spin-up is steady at its first check after, two windows on.
+  for (const double extrapolate_at : {0.0, 6.0}) {
+    SCOPED_TRACE(extrapolate_at);
+    dem::SteadyConfig c = criterion(2e-4);
+    c.max_remaining = 0.01;
+    c.extrapolate_at = extrapolate_at;
+    cg::SpinUpMonitor monitor(c, false, 0.0);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> normal(0.0, 0.005);
+    cg::TimeSeries s;
+    double y = 1.0, stopped = -1.0;
+    for (int k = 0; k <= 10000 && stopped < 0.0; ++k) {
+      const double t = 0.1 * k;
+      s.time.push_back(t);
+      s.kinetic_energy.push_back(y + normal(rng));
+      s.mean_speed.push_back(s.kinetic_energy.back());
+      if (monitor.check(s, t)) stopped = t;
+      y *= monitor.takeExtrapolation();
+      y += 0.1 * (10.0 - y) / 150.0;
+    }
+    ASSERT_GT(stopped, 0.0);
+    if (extrapolate_at == 0.0) {
+      EXPECT_LT(monitor.extrapolationTime(), 0.0);
+      EXPECT_GT(stopped, 600.0);  // 1 % left only from t = 670
+    } else {
+      EXPECT_NEAR(monitor.extrapolationTime(), 300.0, 1e-6);
+      EXPECT_NEAR(monitor.extrapolationFactor(), 10.0 / (10.0 - 9.0 * std::exp(-2.0)), 0.01);
+      EXPECT_NEAR(stopped, 400.0, 1e-6);
+      EXPECT_GE(monitor.lastVerdict().t_start, 300.0);
+    }
+    EXPECT_NEAR(y, 10.0, 0.15);  // 1 % + 3 se
+  }
 }

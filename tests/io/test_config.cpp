@@ -27,7 +27,8 @@ json validBin() {
     "run": {"dt": 1e-4, "steps": 1000000, "gravity": 1.0, "skin": 0.2, "fill_spacing": 1.25,
             "sample_start_time": 50.0, "sample_interval_steps": 100, "timeseries_interval_steps": 1000,
             "frame_interval_steps": 0, "branch_velocity_noise": 1e-3},
-    "steady": {"window": 20.0, "max_drift_rate": 2e-4, "significance": 3.0, "check_interval": 5.0},
+    "steady": {"window": 20.0, "max_drift_rate": 2e-4, "significance": 3.0, "check_interval": 5.0,
+               "max_remaining": 0.0, "approach_windows": 4.0, "extrapolate_at": 0.0},
     "coarse_grain": {"width": 1.0, "spacing": 1.0, "y_max": 48.0, "profile_bin": 0.05}
   })");
 }
@@ -84,6 +85,9 @@ TEST(Config, EachBadValueIsRefusedWithItsKeyValueAndRange) {
       {"window of a few records", "steady.window=1", "steady.window = 1 is out of range"},
       {"no drift allowed", "steady.max_drift_rate=0", "steady.max_drift_rate = 0"},
       {"checks rarer than the window", "steady.check_interval=50", "steady.check_interval = 50"},
+      {"a remaining approach over 100 %", "steady.max_remaining=2", "steady.max_remaining = 2 is out of range"},
+      {"an approach over no window", "steady.approach_windows=0.5", "steady.approach_windows = 0.5"},
+      {"an extrapolation at the start", "steady.extrapolate_at=1", "steady.extrapolate_at = 1"},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);

@@ -3,6 +3,8 @@
 // output.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "scratch_dir.hpp"
 #include "small_bin.hpp"
 
@@ -194,4 +196,56 @@ TEST(SimulateStage, ASpinUpContinuesFromANeighbouringAnglesState) {
   EXPECT_NE(run(kSimulate + " --quiet --config " + first + " --set incline.angle_deg=21.5" + from + " --seed 1 --out " +
                     dir + "/d.h5", &err), 0);
   EXPECT_NE(err.find("\"incline\" block differs"), std::string::npos) << err;
+  // a continued spin-up may start with its flow scaled: kinetic energy x F^2
+  ASSERT_EQ(run(kSimulate + " --quiet --until-steady --config " + first + " --set incline.angle_deg=21.5" + from +
+                    " --scale-flow 1.5 --seed 0 --out " + dir + "/e.h5", &err), 0)
+      << err;
+  io::H5Reader fe(dir + "/e.h5");
+  const double plain = fb.readDoubles("flow/kinetic_energy").front(), scaled = fe.readDoubles("flow/kinetic_energy").front();
+  EXPECT_NEAR(scaled / plain, 2.25, 0.1);
+  EXPECT_EQ(io::readVerifiedManifest(dir + "/e.manifest.json").extra.at("flow_scale").get<double>(), 1.5);
+  // only there, and within its range
+  EXPECT_NE(run(kSimulate + " --quiet --until-steady --config " + first + " --scale-flow 1.5 --seed 0 --out " + dir +
+                    "/f.h5", &err), 0);
+  EXPECT_NE(err.find("--scale-flow needs --until-steady --from"), std::string::npos) << err;
+  EXPECT_NE(run(kSimulate + " --quiet --until-steady --config " + first + from + " --scale-flow 0 --seed 0 --out " +
+                    dir + "/g.h5", &err), 0);
+  EXPECT_NE(err.find("--scale-flow = 0 is out of range"), std::string::npos) << err;
+}
+
+TEST(SimulateStage, ASpinUpExtrapolatedOnceScalesItsFlowAndSaysSo) {
+  // a small layer accelerating from rest: not close enough to where it heads at
+  // 2 windows (t = 1), so its flow is scaled once there by asymptote / fitted value
+  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
+  j["particles"]["count"] = 300;
+  j["incline"]["length"] = 8.0;
+  j["incline"]["width"] = 5.0;
+  j["run"]["steps"] = 15000;
+  j["run"]["sample_start_time"] = 0.2;
+  j["run"]["timeseries_interval_steps"] = 100;
+  j["steady"]["window"] = 0.5;
+  j["steady"]["check_interval"] = 0.1;
+  j["steady"]["max_remaining"] = 1e-4;
+  j["steady"]["extrapolate_at"] = 2.0;
+  j["coarse_grain"]["y_max"] = 20.0;
+  const std::string dir = scratch(), config = writeConfig(j, "extrapolated.json");
+  std::string err;
+  ASSERT_EQ(run(kSimulate + " --quiet --until-steady --config " + config + " --seed 0 --out " + dir + "/x.h5", &err), 0)
+      << err;
+  const io::Manifest m = io::readVerifiedManifest(dir + "/x.manifest.json");
+  const json& e = m.extra.at("steadiness").at("extrapolated");
+  ASSERT_TRUE(e.is_object()) << m.extra.at("steadiness").dump();
+  const double t_jump = e.at("time").get<double>(), f = e.at("flow_scale").get<double>();
+  EXPECT_NEAR(t_jump, 1.0, 0.011);
+  EXPECT_GT(std::fabs(f - 1.0), 0.01);
+  // the kinetic energy steps by about f^2 between the records around it
+  io::H5Reader file(dir + "/x.h5");
+  const std::vector<double> t = file.readDoubles("flow/time"), ke = file.readDoubles("flow/kinetic_energy");
+  std::size_t k = 0;
+  while (k + 1 < t.size() && t[k] < t_jump - 1e-9) ++k;
+  ASSERT_GT(k, 0u);
+  ASSERT_LT(k + 1, t.size());
+  EXPECT_NEAR(ke[k + 1] / ke[k], f * f, 0.15 * f * f);
+  // judged afresh from there: no window before the jump
+  EXPECT_GE(m.extra.at("steadiness").at("window")[0].get<double>(), t_jump - 1e-9);
 }
