@@ -2,10 +2,10 @@
 # holds the paper's protocol: 1e6 steps, sampling from t = 50, used as it is by
 # PROTOCOL=literal). The spin-ups and members depend on this file.
 #
-# Spin-up caps: run.steps bounds a spin-up that never becomes steady. From rest the
-# bins became steady at t = 40 (the first window judged), the inclined layers at
-# t = 200 (19.5 deg) and 1040 (22.5 deg) by the criterion of the configs' steady block;
-# the cap, t = 2000, leaves room for a stricter limit.
+# Spin-up caps: run.steps bounds a spin-up that never becomes steady. The bin fills
+# become steady at t = 20 (the first window judged); the inclined layers by the drift
+# and the remaining approach of the configs' steady block, 22.5 deg after its flow is
+# extrapolated at t = 600. The caps, t = 200 and 2000, leave room for a stricter limit.
 BIN_SPINUP_SET := --set run.steps=2000000
 INCLINE_SPINUP_SET := --set run.steps=20000000
 # Members, counted from the spin-up's state: a decorrelation time (run.sample_start_time),

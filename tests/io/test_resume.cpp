@@ -73,6 +73,39 @@ TEST(Resume, AKilledSpinUpResumesAndStopsWhereAnUninterruptedOneDoes) {
   EXPECT_EQ(va.at("window"), vb.at("window"));
 }
 
+TEST(Resume, AnExtrapolatedSpinUpKilledAfterItsExtrapolationResumesIdentically) {
+  // a small layer from rest, its flow scaled once at t = 1 (step 10000); checkpoints
+  // every 5500 steps, so the kill after the second falls after the extrapolation, which
+  // the resumed run must take from its checkpoint and not make again
+  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
+  j["particles"]["count"] = 300;
+  j["incline"]["length"] = 8.0;
+  j["incline"]["width"] = 5.0;
+  j["run"]["steps"] = 15000;
+  j["run"]["sample_start_time"] = 0.2;
+  j["run"]["timeseries_interval_steps"] = 100;
+  j["steady"]["window"] = 0.5;
+  j["steady"]["check_interval"] = 0.1;
+  j["steady"]["max_remaining"] = 1e-4;
+  j["steady"]["extrapolate_at"] = 2.0;
+  j["coarse_grain"]["y_max"] = 20.0;
+  const std::string config = scratch() + "/extrapolated_resume.json";
+  std::ofstream(config) << j.dump(2);
+  const std::string dir = scratch();
+  const std::string args = " --quiet --until-steady --config " + config + " --seed 0 --checkpoint-interval 5500 --out ";
+  ASSERT_EQ(std::system((kSimulate + args + dir + "/x_whole.h5").c_str()), 0);
+  const std::string text = killAndResume(args, dir + "/x_killed.h5");
+  EXPECT_NE(text.find("resuming from"), std::string::npos) << text;
+  io::H5Reader a(dir + "/x_whole.h5"), b(dir + "/x_killed.h5");
+  for (const char* name : {"state/x", "state/vx", "flow/kinetic_energy"})
+    EXPECT_EQ(a.readDoubles(name), b.readDoubles(name)) << name;
+  const json va = io::readVerifiedManifest(dir + "/x_whole.manifest.json").extra.at("steadiness");
+  const json vb = io::readVerifiedManifest(dir + "/x_killed.manifest.json").extra.at("steadiness");
+  ASSERT_TRUE(va.at("extrapolated").is_object());
+  EXPECT_EQ(va.at("extrapolated"), vb.at("extrapolated"));
+  EXPECT_EQ(va.at("window"), vb.at("window"));
+}
+
 TEST(Resume, AKilledRunResumesAndEqualsAnUninterruptedOne) {
   const std::string config = tinyConfig();
   const std::string dir = scratch();
