@@ -3,7 +3,7 @@
 # PROTOCOL=literal). The spin-ups and members depend on this file.
 #
 # Spin-up caps: run.steps bounds a spin-up that never becomes steady. The bin fills
-# become steady at t = 20 (the first window judged); the inclined layers by the drift
+# become steady at t = 40 (the first window judged); the inclined layers by the drift
 # and the remaining approach of the configs' steady block, 22.5 deg after its flow is
 # extrapolated at t = 600. The caps, t = 200 and 2000, leave room for a stricter limit.
 BIN_SPINUP_SET := --set run.steps=2000000

@@ -75,13 +75,14 @@ TEST(Resume, AKilledSpinUpResumesAndStopsWhereAnUninterruptedOneDoes) {
 
 TEST(Resume, AnExtrapolatedSpinUpKilledAfterItsExtrapolationResumesIdentically) {
   // a small layer from rest, its flow scaled once at t = 1 (step 10000); checkpoints
-  // every 5500 steps, so the kill after the second falls after the extrapolation, which
-  // the resumed run must take from its checkpoint and not make again
+  // every 5500 steps, so the kill after the second falls after the extrapolation (and
+  // well before the cap, step 40000), which the resumed run must take from its
+  // checkpoint and not make again
   json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
   j["particles"]["count"] = 300;
   j["incline"]["length"] = 8.0;
   j["incline"]["width"] = 5.0;
-  j["run"]["steps"] = 15000;
+  j["run"]["steps"] = 40000;
   j["run"]["sample_start_time"] = 0.2;
   j["run"]["timeseries_interval_steps"] = 100;
   j["steady"]["window"] = 0.5;
