@@ -2,7 +2,7 @@
 # its own measured steady state (PROTOCOL=steady: members branched from a spin-up's
 # steady state; run-length.mk), 10 members per case, so that every standard error
 # has 9 degrees of freedom. Four of the paper's seven angles, spanning its range: the
-# spin-ups dominate the cost (22.5 deg alone became steady at t = 1040).
+# spin-ups dominate the cost (21.5 and 22.5 deg are extrapolated at t = 600, steady at 800).
 OUTLETS := 6 7 8
 ANGLES := 19.5 20.5 21.5 22.5
 # Each bin member is a fill of its own (FILL_PER_MEMBER: a spin-up from rest with the
