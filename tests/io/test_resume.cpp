@@ -5,6 +5,7 @@
 
 #include "scratch_dir.hpp"
 #include "small_bin.hpp"
+#include "small_incline.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -78,20 +79,8 @@ TEST(Resume, AnExtrapolatedSpinUpKilledAfterItsExtrapolationResumesIdentically) 
   // every 5500 steps, so the kill after the second falls after the extrapolation (and
   // well before the cap, step 40000), which the resumed run must take from its
   // checkpoint and not make again
-  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
-  j["particles"]["count"] = 300;
-  j["incline"]["length"] = 8.0;
-  j["incline"]["width"] = 5.0;
-  j["run"]["steps"] = 40000;
-  j["run"]["sample_start_time"] = 0.2;
-  j["run"]["timeseries_interval_steps"] = 100;
-  j["steady"]["window"] = 0.5;
-  j["steady"]["check_interval"] = 0.1;
-  j["steady"]["max_remaining"] = 1e-4;
-  j["steady"]["extrapolate_at"] = 2.0;
-  j["coarse_grain"]["y_max"] = 20.0;
   const std::string config = scratch() + "/extrapolated_resume.json";
-  std::ofstream(config) << j.dump(2);
+  std::ofstream(config) << smallExtrapolatedIncline(40000).dump(2);
   const std::string dir = scratch();
   const std::string args = " --quiet --until-steady --config " + config + " --seed 0 --checkpoint-interval 5500 --out ";
   ASSERT_EQ(std::system((kSimulate + args + dir + "/x_whole.h5").c_str()), 0);

@@ -7,6 +7,7 @@
 
 #include "scratch_dir.hpp"
 #include "small_bin.hpp"
+#include "small_incline.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -154,18 +155,11 @@ TEST(SimulateStage, ASpinUpStopsSteadyAndMembersBranchFromItsState) {
 // A spin-up continued from another angle's steady state (simulate --until-steady --from):
 // the angle alone may differ; it starts from that state and lists it among its inputs.
 TEST(SimulateStage, ASpinUpContinuesFromANeighbouringAnglesState) {
-  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
-  j["particles"]["count"] = 300;
-  j["incline"]["length"] = 8.0;
-  j["incline"]["width"] = 5.0;
+  json j = smallIncline(20000, 200);
   j["incline"]["angle_deg"] = 20.5;
-  j["run"]["steps"] = 20000;
-  j["run"]["sample_start_time"] = 0.2;
-  j["run"]["timeseries_interval_steps"] = 200;
   j["steady"]["window"] = 0.5;
   j["steady"]["check_interval"] = 0.1;
   j["steady"]["max_drift_rate"] = 1.0;  // 100 % per unit time: the test is about the start
-  j["coarse_grain"]["y_max"] = 20.0;
   const std::string dir = scratch();
   std::string err;
   const std::string first = writeConfig(j, "first.json");
@@ -216,19 +210,7 @@ TEST(SimulateStage, ASpinUpContinuesFromANeighbouringAnglesState) {
 TEST(SimulateStage, ASpinUpExtrapolatedOnceScalesItsFlowAndSaysSo) {
   // a small layer accelerating from rest: not close enough to where it heads at
   // 2 windows (t = 1), so its flow is scaled once there by asymptote / fitted value
-  json j = io::loadConfigJson(std::string(GR_SOURCE_DIR) + "/data/smoke/incline.json");
-  j["particles"]["count"] = 300;
-  j["incline"]["length"] = 8.0;
-  j["incline"]["width"] = 5.0;
-  j["run"]["steps"] = 15000;
-  j["run"]["sample_start_time"] = 0.2;
-  j["run"]["timeseries_interval_steps"] = 100;
-  j["steady"]["window"] = 0.5;
-  j["steady"]["check_interval"] = 0.1;
-  j["steady"]["max_remaining"] = 1e-4;
-  j["steady"]["extrapolate_at"] = 2.0;
-  j["coarse_grain"]["y_max"] = 20.0;
-  const std::string dir = scratch(), config = writeConfig(j, "extrapolated.json");
+  const std::string dir = scratch(), config = writeConfig(smallExtrapolatedIncline(15000), "extrapolated.json");
   std::string err;
   ASSERT_EQ(run(kSimulate + " --quiet --until-steady --config " + config + " --seed 0 --out " + dir + "/x.h5", &err), 0)
       << err;
