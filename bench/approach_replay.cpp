@@ -35,17 +35,6 @@ rate and its standard error (% per 100 time units), the fitted asymptote, the re
 approach and its standard error (%), the fitted relaxation time, D where the drift passes and G where the
 remaining approach does; then S where the whole verdict is steady.)";
 
-double number(const io::CommandLine& cli, const std::string& option, double fallback) {
-  if (!cli.has(option)) return fallback;
-  const std::string v = cli.get(option);
-  try {
-    return std::stod(v);
-  } catch (const std::exception&) {
-    cli.fail(option + " = " + v + " is not a number");
-  }
-  return fallback;
-}
-
 int run(int argc, char** argv) {
   const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin", "--max-drift", "--max-remaining", "--significance"});
   if (cli.positional().empty()) cli.fail("give at least one run file");
@@ -61,16 +50,17 @@ int run(int argc, char** argv) {
     }
   }
   if (s.time.size() < 2) cli.fail("the runs hold fewer than 2 records");
-  const double w = number(cli, "--window", 100.0), c = number(cli, "--check", 20.0);
-  const double span = number(cli, "--span", 4.0), origin = number(cli, "--origin", s.time.front());
-  if (!(w > 0.0 && c > 0.0 && span >= 1.0)) cli.fail("--window and --check must be > 0, --span >= 1");
+  const double w = cli.getNumber("--window", 100.0, 0.0, 1e6), c = cli.getNumber("--check", 20.0, 0.0, 1e6);
+  const double span = cli.getNumber("--span", 4.0, 1.0, 20.0);  // as steady.approach_windows
+  const double origin = cli.getNumber("--origin", s.time.front(), -1e9, 1e9);
+  if (!(w > 0.0 && c > 0.0)) cli.fail("--window and --check must be > 0");
   dem::SteadyConfig criterion;
   criterion.window = w;
   criterion.check_interval = c;
   criterion.approach_windows = span;
-  criterion.max_drift_rate = number(cli, "--max-drift", 2e-4);
-  criterion.max_remaining = number(cli, "--max-remaining", 0.01);
-  criterion.significance = number(cli, "--significance", 3.0);
+  criterion.max_drift_rate = cli.getNumber("--max-drift", 2e-4, 0.0, 1.0);
+  criterion.max_remaining = cli.getNumber("--max-remaining", 0.01, 0.0, 1.0);
+  criterion.significance = cli.getNumber("--significance", 3.0, 0.0, 10.0);
   std::printf("#     t | mean speed: mean  drift%%  se%%  asymptote  to-go%%  se%%  tau | kinetic energy: same\n");
   for (double t = origin + 2.0 * w; t <= s.time.back() + 1e-9; t += c) {
     const cg::RunVerdict v =

@@ -71,13 +71,16 @@ ApproachEstimate estimateApproach(const std::vector<double>& time, const std::ve
     taus.push_back(tau);
     fits.push_back(fitTwoTerms(f, by));
   }
+  // the tau the span resolves (up to the span), and the relative gap |b| / |a| of a fit
+  auto resolved = [&](std::size_t p) { return taus[p] <= span * (1.0 + 1e-12); };
+  auto gap = [&](std::size_t p) { return std::fabs(fits[p].b) / std::fabs(fits[p].a); };
   // the best fit over the tau the span resolves, and over every tau (the scale of chi^2)
   std::size_t best_resolved = 0;
   double best_rss = std::numeric_limits<double>::infinity(), resolved_rss = best_rss;
   for (std::size_t p = 0; p < fits.size(); ++p) {
     if (!fits[p].ok) continue;
     best_rss = std::min(best_rss, fits[p].rss);
-    if (taus[p] <= span * (1.0 + 1e-12) && fits[p].rss < resolved_rss) resolved_rss = fits[p].rss, best_resolved = p;
+    if (resolved(p) && fits[p].rss < resolved_rss) resolved_rss = fits[p].rss, best_resolved = p;
   }
   if (!std::isfinite(resolved_rss)) throw std::invalid_argument("estimateApproach: no tau gives a fit");
   const TwoTermFit& fb = fits[best_resolved];
@@ -90,27 +93,26 @@ ApproachEstimate estimateApproach(const std::vector<double>& time, const std::ve
   e.relaxation_time = taus[best_resolved];
   e.asymptote = fb.a;
   e.end_value = fb.a + fb.b;
-  e.remaining = std::fabs(fb.b) / std::fabs(fb.a);
+  e.remaining = gap(best_resolved);
   // its error: at the best tau, and the spread of the gap over the tau up to the span
   // whose chi^2 is within 1 of that fit's (the scatter about it sets the scale)
   const double resolved_sigma2 = std::max(resolved_rss / static_cast<double>(batches - 3), 1e-300);
   for (std::size_t p = 0; p < fits.size(); ++p) {
-    if (!fits[p].ok || taus[p] > span * (1.0 + 1e-12) || (fits[p].rss - resolved_rss) / resolved_sigma2 > 1.0)
-      continue;
-    const double shift = std::fabs(fits[p].b) / std::fabs(fits[p].a) - e.remaining;
+    if (!fits[p].ok || !resolved(p) || (fits[p].rss - resolved_rss) / resolved_sigma2 > 1.0) continue;
+    const double shift = gap(p) - e.remaining;
     const double se = std::sqrt(shift * shift + resolved_sigma2 * fits[p].var_b / (fits[p].a * fits[p].a));
     e.remaining_se = std::max(e.remaining_se, se);
   }
   // and the grid's own resolution: half the gap's step to the neighbouring tau
   for (std::size_t p : {best_resolved - 1, best_resolved + 1})
     if (p < fits.size() && fits[p].ok)
-      e.remaining_se = std::hypot(e.remaining_se, 0.5 * (std::fabs(fits[p].b) / std::fabs(fits[p].a) - e.remaining));
+      e.remaining_se = std::hypot(e.remaining_se, 0.5 * (gap(p) - e.remaining));
   // the bound over the tau the span resolves (tau <= span); a slower approach the data
   // admit as well, heading further, is flagged
   for (std::size_t p = 0; p < fits.size(); ++p) {
     if (!fits[p].ok || (fits[p].rss - best_rss) / sigma2 > 1.0) continue;
     const double upper = (std::fabs(fits[p].b) + std::sqrt(sigma2 * fits[p].var_b)) / std::fabs(fits[p].a);
-    if (taus[p] <= span * (1.0 + 1e-12)) e.remaining_upper = std::max(e.remaining_upper, upper);
+    if (resolved(p)) e.remaining_upper = std::max(e.remaining_upper, upper);
     else if (upper > e.remaining_upper) e.unbounded = true;
   }
   return e;

@@ -10,8 +10,11 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "io/number_text.hpp"
 
 namespace io {
 
@@ -89,16 +92,25 @@ class CommandLine {
     if (text.empty() || errno != 0 || *end != '\0') fail(option + " = '" + text + "' is not a whole integer");
     return v;
   }
-  // The option's value as a number in [lo, hi], refused with its name, value and range.
+  // The option's value as a finite number (io::parseNumber) in [lo, hi], refused with its
+  // name, value and range.
   double getNumber(const std::string& option, double lo, double hi) const {
     const std::string text = get(option);
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || errno != 0 || *end != '\0') fail(option + " = '" + text + "' is not a number");
-    if (!(v >= lo && v <= hi))
-      fail(option + " = " + text + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    double v = 0.0;
+    try {
+      v = parseNumber(text, option);
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream range;
+      range << "[" << lo << ", " << hi << "]";
+      fail(option + " = " + text + " is out of range " + range.str());
+    }
     return v;
+  }
+  double getNumber(const std::string& option, double fallback, double lo, double hi) const {
+    return has(option) ? getNumber(option, lo, hi) : fallback;
   }
   const std::vector<std::string>& positional() const { return positional_; }
   [[noreturn]] void fail(const std::string& message) const {
