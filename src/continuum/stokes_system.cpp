@@ -262,22 +262,17 @@ StokesSolution solveStokes(const StokesProblem& problem) {
         t.emplace_back(row, num.p(0, 0), 1.0);
         continue;
       }
-      if (!compressible) {
-        t.emplace_back(row, num.u(g.east(i), j), 1.0 / g.dx);
-        t.emplace_back(row, num.u(i, j), -1.0 / g.dx);
-        t.emplace_back(row, num.v(i, j + 1), 1.0 / g.dy);
-        t.emplace_back(row, num.v(i, j), -1.0 / g.dy);
-        continue;
-      }
-      // div(rho phi v) / (rho phi of the cell), so that the row keeps div v's scale
+      // div v, or conserving mass div(rho phi v) / (rho phi of the cell), so that the row
+      // keeps div v's scale: a face's coefficient 1/h or (rho phi of the face)/(rho phi of the cell h)
       const double rho_c = rho[g.cell(i, j)];
+      auto face = [&](double rho_face, double h) { return compressible ? rho_face / (rho_c * h) : 1.0 / h; };
       const double rho_e = 0.5 * (rho_c + rho[g.cell(g.east(i), j)]), rho_w = 0.5 * (rho_c + rho[g.cell(g.west(i), j)]);
       const double rho_n = j + 1 < g.ny ? 0.5 * (rho_c + rho[g.cell(i, j + 1)]) : rho_c;
       const double rho_s = j > 0 ? 0.5 * (rho_c + rho[g.cell(i, j - 1)]) : rho_c;
-      t.emplace_back(row, num.u(g.east(i), j), rho_e / (rho_c * g.dx));
-      t.emplace_back(row, num.u(i, j), -rho_w / (rho_c * g.dx));
-      t.emplace_back(row, num.v(i, j + 1), rho_n / (rho_c * g.dy));
-      t.emplace_back(row, num.v(i, j), -rho_s / (rho_c * g.dy));
+      t.emplace_back(row, num.u(g.east(i), j), face(rho_e, g.dx));
+      t.emplace_back(row, num.u(i, j), -face(rho_w, g.dx));
+      t.emplace_back(row, num.v(i, j + 1), face(rho_n, g.dy));
+      t.emplace_back(row, num.v(i, j), -face(rho_s, g.dy));
     }
   }
 
