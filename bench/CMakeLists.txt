@@ -30,3 +30,9 @@ set_target_properties(member-series-scatter PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(approach-replay approach_replay.cpp)
 target_link_libraries(approach-replay PRIVATE gr_io_runs gr_io gr_cg)
 set_target_properties(approach-replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The slowest correlation time of a long run: autocorrelation and block means of its
+# mean speed and kinetic energy.
+add_executable(series-correlation series_correlation.cpp)
+target_link_libraries(series-correlation PRIVATE gr_io_runs gr_io gr_cg)
+set_target_properties(series-correlation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
