@@ -38,17 +38,7 @@ remaining approach does; then S where the whole verdict is steady.)";
 int run(int argc, char** argv) {
   const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin", "--max-drift", "--max-remaining", "--significance"});
   if (cli.positional().empty()) cli.fail("give at least one run file");
-  cg::TimeSeries s;
-  for (const std::string& path : cli.positional()) {
-    const cg::TimeSeries part = io::readTimeSeries(io::H5Reader(path));
-    for (std::size_t k = 0; k < part.time.size(); ++k) {
-      if (!s.time.empty() && part.time[k] <= s.time.back()) continue;
-      s.time.push_back(part.time[k]);
-      s.kinetic_energy.push_back(part.kinetic_energy[k]);
-      s.mean_speed.push_back(part.mean_speed[k]);
-      s.discharged_mass.push_back(part.discharged_mass[k]);
-    }
-  }
+  const cg::TimeSeries s = io::readJoinedTimeSeries(cli.positional());
   if (s.time.size() < 2) cli.fail("the runs hold fewer than 2 records");
   const double w = cli.getNumber("--window", 100.0, 0.0, 1e6), c = cli.getNumber("--check", 20.0, 0.0, 1e6);
   const double span = cli.getNumber("--span", 4.0, 1.0, 20.0);  // as steady.approach_windows

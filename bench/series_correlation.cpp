@@ -96,16 +96,7 @@ void report(const char* name, const Span& s, bool detrend) {
 int run(int argc, char** argv) {
   const io::CommandLine cli(argc, argv, kUsage, {"--from", "--to"}, {"--detrend"});
   if (cli.positional().empty()) cli.fail("give at least one run file");
-  cg::TimeSeries joined;
-  for (const std::string& path : cli.positional()) {
-    const cg::TimeSeries part = io::readTimeSeries(io::H5Reader(path));
-    for (std::size_t k = 0; k < part.time.size(); ++k) {
-      if (!joined.time.empty() && part.time[k] <= joined.time.back()) continue;
-      joined.time.push_back(part.time[k]);
-      joined.mean_speed.push_back(part.mean_speed[k]);
-      joined.kinetic_energy.push_back(part.kinetic_energy[k]);
-    }
-  }
+  const cg::TimeSeries joined = io::readJoinedTimeSeries(cli.positional());
   if (joined.time.size() < 2) cli.fail("the runs hold fewer than 2 records");
   const double t0 = cli.getNumber("--from", joined.time.front(), joined.time.back());
   const double t1 = cli.getNumber("--to", joined.time.back(), t0, joined.time.back());

@@ -70,6 +70,23 @@ cg::TimeSeries readTimeSeries(const H5Reader& file) {
   return t;
 }
 
+cg::TimeSeries readJoinedTimeSeries(const std::vector<std::string>& paths) {
+  cg::TimeSeries s;
+  for (const std::string& path : paths) {
+    const cg::TimeSeries part = readTimeSeries(H5Reader(path));
+    for (std::size_t k = 0; k < part.time.size(); ++k) {
+      if (!s.time.empty() && part.time[k] <= s.time.back()) continue;
+      s.time.push_back(part.time[k]);
+      s.discharged_mass.push_back(part.discharged_mass[k]);
+      s.kinetic_energy.push_back(part.kinetic_energy[k]);
+      s.free_surface.push_back(part.free_surface[k]);
+      s.contacts.push_back(part.contacts[k]);
+      s.mean_speed.push_back(part.mean_speed[k]);
+    }
+  }
+  return s;
+}
+
 dem::Particles particlesFromFrame(const Frame& f, double density) {
   dem::Particles p;
   for (std::size_t i = 0; i < f.radius.size(); ++i) {

@@ -8,6 +8,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cg/run_sampler.hpp"
 #include "dem/simulation.hpp"
@@ -40,6 +41,9 @@ void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_h
 void writeRunSummary(H5Writer& file, const nlohmann::json& config, double base_height,
                      const cg::RunSampler& sampler);
 cg::TimeSeries readTimeSeries(const H5Reader& file);
+// The series of runs given in time order (a run and its continuations) joined: a record
+// not later than the last one kept is dropped.
+cg::TimeSeries readJoinedTimeSeries(const std::vector<std::string>& paths);
 
 // The active particles of a frame, as the engine's particles (mass and inertia from
 // the radius and density), to coarse-grain stored frames again.

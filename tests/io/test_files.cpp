@@ -1,6 +1,6 @@
 // Files and manifests: SHA-256 against the standard's test vectors, HDF5 round trip,
 // a truncated or missing HDF5 file refused, an edited output refused by its manifest,
-// atomic writes.
+// atomic writes, a run's segments joined in time order.
 #include <gtest/gtest.h>
 
 #include "scratch_dir.hpp"
@@ -13,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
+#include "io/run_file.hpp"
 #include "io/sha256.hpp"
 
 namespace {
@@ -58,6 +59,26 @@ TEST(H5File, RoundTripsArraysScalarsAndStrings) {
   EXPECT_FALSE(r.has("a/missing"));
   EXPECT_FALSE(r.has("nope/deeper"));
   EXPECT_THROW(r.readDoubles("a/missing"), std::runtime_error);
+}
+
+TEST(RunFile, SegmentsJoinInTimeOrderDroppingRepeatedRecords) {
+  // a run to t = 2 and its continuation, which repeats t = 2 and goes on to 4
+  auto segment = [](const std::string& path, std::vector<double> t) {
+    io::H5Writer w(path);
+    std::vector<double> y(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) y[k] = 10.0 * t[k];
+    for (const char* name : {"flow/time", "flow/discharged_mass", "flow/kinetic_energy", "flow/free_surface",
+                             "flow/contacts", "flow/mean_speed"})
+      w.writeDoubles(name, std::string(name) == "flow/time" ? t : y, {t.size()});
+  };
+  segment(temp("first.h5"), {0.0, 1.0, 2.0});
+  segment(temp("second.h5"), {2.0, 3.0, 4.0});
+  const cg::TimeSeries s = io::readJoinedTimeSeries({temp("first.h5"), temp("second.h5")});
+  EXPECT_EQ(s.time, (std::vector<double>{0.0, 1.0, 2.0, 3.0, 4.0}));
+  EXPECT_EQ(s.mean_speed, (std::vector<double>{0.0, 10.0, 20.0, 30.0, 40.0}));
+  EXPECT_EQ(s.free_surface.size(), 5u);
+  // given out of order, the earlier segment adds nothing
+  EXPECT_EQ(io::readJoinedTimeSeries({temp("second.h5"), temp("first.h5")}).time.size(), 3u);
 }
 
 TEST(H5File, TruncatedOrMissingFilesAreRefusedWithTheirName) {
