@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cg/steadiness.hpp"
 #include "io/cli.hpp"
 #include "io/h5_file.hpp"
 #include "io/manifest.hpp"
@@ -42,10 +43,8 @@ std::vector<double> detrendedBlockMeans(const std::vector<double>& t, const std:
   std::vector<double> tw, yw;
   for (std::size_t k = 0; k < t.size(); ++k)
     if (t[k] >= start && t[k] < end) tw.push_back(t[k]), yw.push_back(y[k]);
-  double mt = 0.0, my = 0.0, stt = 0.0, sty = 0.0;
-  for (std::size_t k = 0; k < tw.size(); ++k) mt += tw[k] / tw.size(), my += yw[k] / tw.size();
-  for (std::size_t k = 0; k < tw.size(); ++k) stt += (tw[k] - mt) * (tw[k] - mt), sty += (tw[k] - mt) * (yw[k] - my);
-  const double slope = sty / stt;
+  const cg::Line line = cg::leastSquaresLine(tw, yw);
+  const double slope = line.slope, mt = line.t_mean;
   std::vector<double> means;
   for (double b = start; b + block <= end + 1e-9; b += block) {
     double sum = 0.0;

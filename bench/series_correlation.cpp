@@ -54,12 +54,10 @@ double variance(const std::vector<double>& x) {
 
 // The span's records about their mean or, with `detrend`, about their least-squares line.
 std::vector<double> residuals(const Span& s, bool detrend) {
-  const double mt = mean(s.t), my = mean(s.y);
-  double stt = 0.0, sty = 0.0;
-  for (std::size_t k = 0; k < s.t.size(); ++k) stt += (s.t[k] - mt) * (s.t[k] - mt), sty += (s.t[k] - mt) * (s.y[k] - my);
-  const double slope = detrend ? sty / stt : 0.0;
+  const double my = mean(s.y);
+  const cg::Line line = detrend ? cg::leastSquaresLine(s.t, s.y) : cg::Line{0.0, my, 0.0};
   std::vector<double> r(s.y.size());
-  for (std::size_t k = 0; k < r.size(); ++k) r[k] = s.y[k] - my - slope * (s.t[k] - mt);
+  for (std::size_t k = 0; k < r.size(); ++k) r[k] = s.y[k] - (line.intercept + line.slope * s.t[k]);
   return r;
 }
 

@@ -22,9 +22,11 @@ Window select(const std::vector<double>& time, const std::vector<double>& values
   return w;
 }
 
-struct Line {
-  double slope, intercept, t_mean;
-};
+std::string windowText(double t0, double t1) {
+  return "[" + std::to_string(t0) + ", " + std::to_string(t1) + "]";
+}
+
+}  // namespace
 
 Line leastSquaresLine(const std::vector<double>& t, const std::vector<double>& y) {
   const double n = static_cast<double>(t.size());
@@ -39,12 +41,6 @@ Line leastSquaresLine(const std::vector<double>& t, const std::vector<double>& y
   const double slope = stt > 0.0 ? sty / stt : 0.0;
   return {slope, ym - slope * tm, tm};
 }
-
-std::string windowText(double t0, double t1) {
-  return "[" + std::to_string(t0) + ", " + std::to_string(t1) + "]";
-}
-
-}  // namespace
 
 DriftEstimate measureDrift(const std::vector<double>& time, const std::vector<double>& values, double t_start,
                            double t_end, std::size_t batches) {

@@ -27,6 +27,13 @@ struct DriftEstimate {
   std::size_t samples = 0;      // records in the window
 };
 
+// The least-squares line y = intercept + slope t through the points (slope 0 where every
+// t is the same), and the mean of t.
+struct Line {
+  double slope, intercept, t_mean;
+};
+Line leastSquaresLine(const std::vector<double>& t, const std::vector<double>& y);
+
 // Throws std::invalid_argument when the window holds fewer than 2 records per batch
 // or `batches` < 3, or the mean is zero.
 DriftEstimate measureDrift(const std::vector<double>& time, const std::vector<double>& values, double t_start,
