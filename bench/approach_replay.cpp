@@ -19,6 +19,7 @@ const char* kUsage = R"(approach-replay: the spin-up stop rule replayed on store
 
 usage: approach-replay RUN.h5... [--window W] [--check C] [--span K] [--origin T]
                       [--max-drift R] [--max-remaining G] [--significance k]
+                      [--remaining-significance kg]
 
   RUN.h5      run files in time order (a spin-up and its continuations); their time
               series are joined, a record earlier than the last one read is dropped
@@ -27,8 +28,8 @@ usage: approach-replay RUN.h5... [--window W] [--check C] [--span K] [--origin T
   --span K    the approach is fitted over K trailing windows, never the first after the
               origin (default 4)
   --origin T  the start-up time (default: the first record); the first check is at T + 2 W
-  --max-drift R, --max-remaining G, --significance k
-              the criterion (default 2e-4, 0.01, 3; steady.* of the configs)
+  --max-drift R, --max-remaining G, --significance k, --remaining-significance kg
+              the criterion (default 2e-4, 0.01, 3, 1; steady.* of the configs)
 
 Prints per check: t, then for mean speed and kinetic energy the window mean, the drift
 rate and its standard error (% per 100 time units), the fitted asymptote, the remaining
@@ -36,7 +37,8 @@ approach and its standard error (%), the fitted relaxation time, D where the dri
 remaining approach does; then S where the whole verdict is steady.)";
 
 int run(int argc, char** argv) {
-  const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin", "--max-drift", "--max-remaining", "--significance"});
+  const io::CommandLine cli(argc, argv, kUsage, {"--window", "--check", "--span", "--origin", "--max-drift", "--max-remaining", "--significance",
+                                                     "--remaining-significance"});
   if (cli.positional().empty()) cli.fail("give at least one run file");
   const cg::TimeSeries s = io::readJoinedTimeSeries(cli.positional());
   if (s.time.size() < 2) cli.fail("the runs hold fewer than 2 records");
@@ -51,6 +53,7 @@ int run(int argc, char** argv) {
   criterion.max_drift_rate = cli.getNumber("--max-drift", 2e-4, 0.0, 1.0);
   criterion.max_remaining = cli.getNumber("--max-remaining", 0.01, 0.0, 1.0);
   criterion.significance = cli.getNumber("--significance", 3.0, 0.0, 10.0);
+  criterion.remaining_significance = cli.getNumber("--remaining-significance", 1.0, 0.0, 10.0);
   std::printf("#     t | mean speed: mean  drift%%  se%%  asymptote  to-go%%  se%%  tau | kinetic energy: same\n");
   for (double t = origin + 2.0 * w; t <= s.time.back() + 1e-9; t += c) {
     const cg::RunVerdict v =

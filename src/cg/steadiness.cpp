@@ -104,7 +104,7 @@ bool isSteady(const DriftEstimate& d, const dem::SteadyConfig& c) {
 }
 
 bool isCloseEnough(const ApproachEstimate& a, const dem::SteadyConfig& c) {
-  return c.max_remaining <= 0.0 || a.remaining <= c.max_remaining + c.significance * a.remaining_se;
+  return c.max_remaining <= 0.0 || a.remaining <= c.max_remaining + c.remaining_significance * a.remaining_se;
 }
 
 RunVerdict assessSteadiness(const TimeSeries& s, double t_start, double t_end, const dem::SteadyConfig& c,

@@ -45,8 +45,8 @@ double correlationTime(const std::vector<double>& time, const std::vector<double
                        double t_end);
 
 bool isSteady(const DriftEstimate& drift, const dem::SteadyConfig& criterion);
-// The remaining approach within steady.max_remaining + significance * se (always, when
-// max_remaining is 0).
+// The remaining approach within steady.max_remaining + remaining_significance * se
+// (always, when max_remaining is 0).
 bool isCloseEnough(const ApproachEstimate& approach, const dem::SteadyConfig& criterion);
 
 struct SeriesVerdict {

@@ -64,6 +64,8 @@ void validate(const SimulationConfig& c) {
           "(0, steady.window]");
   require(s.max_remaining >= 0.0 && s.max_remaining <= 1.0, "steady.max_remaining", s.max_remaining,
           "[0, 1] (0: the remaining approach is not judged)");
+  require(s.remaining_significance >= 0.0 && s.remaining_significance <= 10.0, "steady.remaining_significance",
+          s.remaining_significance, "[0, 10]");
   require(s.approach_windows >= 1.0 && s.approach_windows <= 20.0, "steady.approach_windows", s.approach_windows,
           "[1, 20]");
   require(s.extrapolate_at == 0.0 || (s.extrapolate_at >= 2.0 && s.extrapolate_at <= 100.0), "steady.extrapolate_at",

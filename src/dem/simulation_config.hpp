@@ -56,8 +56,12 @@ struct SteadyConfig {
   double significance = 3.0;     // standard errors allowed beyond the limit
   double check_interval = 10.0;  // a spin-up is judged this often, time units
   // The remaining approach (cg/approach.hpp), fitted over approach_windows trailing
-  // windows: steady also needs gap <= max_remaining + significance * se (0: not judged).
+  // windows: steady also needs gap <= max_remaining + remaining_significance * se (0: not
+  // judged; then remaining_significance may be left out). Its k is stated apart: the gap's
+  // se is large early in a spin-up, and at 3 se a gap of several per cent passes
+  // (doc/DESIGN.md Sec. 9).
   double max_remaining = 0.0;
+  double remaining_significance = 1.0;
   double approach_windows = 4.0;
   // A spin-up not steady this many windows after its start has its flow scaled once to
   // the asymptote its mean speed's approach heads to, and is judged afresh from there

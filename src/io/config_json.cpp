@@ -18,6 +18,7 @@ class ObjectReader {
   ObjectReader(const json& j, std::string path) : j_(j), path_(std::move(path)) {
     if (!j_.is_object()) throw ConfigError(where() + " must be a JSON object");
   }
+  bool has(const std::string& key) const { return j_.contains(key); }
   const json& at(const std::string& key) {
     used_.insert(key);
     if (!j_.contains(key)) throw ConfigError("missing key " + name(key));
@@ -125,6 +126,9 @@ dem::SimulationConfig simulationConfigFromJson(const json& j) {
     c.steady.significance = s.number("significance");
     c.steady.check_interval = s.number("check_interval");
     c.steady.max_remaining = s.number("max_remaining");
+    // stated where the gap is judged (max_remaining > 0), optional where it is not
+    if (c.steady.max_remaining > 0.0 || s.has("remaining_significance"))
+      c.steady.remaining_significance = s.number("remaining_significance");
     c.steady.approach_windows = s.number("approach_windows");
     c.steady.extrapolate_at = s.number("extrapolate_at");
     s.finish();
@@ -183,6 +187,7 @@ json toJson(const dem::SimulationConfig& c) {
                  {"significance", c.steady.significance},
                  {"check_interval", c.steady.check_interval},
                  {"max_remaining", c.steady.max_remaining},
+                 {"remaining_significance", c.steady.remaining_significance},
                  {"approach_windows", c.steady.approach_windows},
                  {"extrapolate_at", c.steady.extrapolate_at}};
   j["coarse_grain"] = {{"width", c.coarse_grain.width},

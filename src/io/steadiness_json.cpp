@@ -41,10 +41,11 @@ nlohmann::json toJson(const cg::RunVerdict& v, const dem::SteadyConfig& c) {
   return {{"steady", v.steady},
           {"window", {v.t_start, v.t_end}},
           {"criterion", {{"max_drift_rate", c.max_drift_rate}, {"significance", c.significance},
-                         {"max_remaining", c.max_remaining}, {"approach_windows", c.approach_windows},
+                         {"max_remaining", c.max_remaining}, {"remaining_significance", c.remaining_significance},
+                         {"approach_windows", c.approach_windows},
                          {"rule", c.max_remaining > 0.0
                                       ? "|drift_rate| <= max_drift_rate + significance * drift_rate_se and "
-                                        "remaining <= max_remaining + significance * remaining_se"
+                                        "remaining <= max_remaining + remaining_significance * remaining_se"
                                       : "|drift_rate| <= max_drift_rate + significance * drift_rate_se"}}},
           {"series", series}};
 }

@@ -241,3 +241,52 @@ TEST(Steadiness, ASpinUpExtrapolatedToItsAsymptoteIsSteadySoonerAndThere) {
     EXPECT_NEAR(y, 10.0, 0.15);  // 1 % + 3 se
   }
 }
+
+TEST(Steadiness, TheRemainingApproachIsJudgedAtItsOwnSignificance) {
+  // A gap of 3.2 +- 1.7 % (what a 20.5 deg spin-up showed at t = 320): within 1 % + 3 se,
+  // not within 1 % + 1 se; the drift's significance plays no part.
+  cg::ApproachEstimate a;
+  a.remaining = 0.032;
+  a.remaining_se = 0.017;
+  dem::SteadyConfig c = criterion(2e-4);
+  c.max_remaining = 0.01;
+  c.remaining_significance = 3.0;
+  EXPECT_TRUE(cg::isCloseEnough(a, c));
+  c.remaining_significance = 1.0;
+  EXPECT_FALSE(cg::isCloseEnough(a, c));
+  c.significance = 10.0;
+  EXPECT_FALSE(cg::isCloseEnough(a, c));
+  a.remaining = 0.026;
+  EXPECT_TRUE(cg::isCloseEnough(a, c));
+}
+
+TEST(Steadiness, AGapJudgedAtOneStandardErrorStopsCloserToTheAsymptote) {
+  // y = 10 - 3 exp(-t/150) with slow noise (sd 1 %, correlation time 15), judged as the
+  // inclined spin-ups are (windows of 100 every 20, the gap over up to 4): early on the
+  // gap's span is short and its se large. A stricter k never stops sooner, and at 1 se
+  // the spin-ups stop with less of their approach left than at 3 se (on average 2.8 %
+  // against 4.0 % for these seeds: a span shorter than tau still reads the gap short).
+  double gap_at[2] = {0.0, 0.0};
+  const int seeds = 8;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    std::mt19937_64 rng(seed);
+    const Series noisy = sampled([](double t) { return 10.0 - 3.0 * std::exp(-t / 150.0); }, 2000.0, 0.1, 0.1,
+                                 15.0, rng);
+    auto f = [&noisy](double t) { return noisy.y[static_cast<std::size_t>(std::lround(10.0 * t))]; };
+    double stop[2] = {0.0, 0.0};
+    for (int k = 0; k < 2; ++k) {
+      dem::SteadyConfig c = criterion(2e-4);
+      c.window = 100.0;
+      c.check_interval = 20.0;
+      c.max_remaining = 0.01;
+      c.remaining_significance = k == 0 ? 3.0 : 1.0;
+      cg::SpinUpMonitor monitor(c, false, 0.0);
+      stop[k] = spinUp(f, monitor, 2000.0);
+      ASSERT_TRUE(monitor.steady()) << "seed " << seed << ", k " << c.remaining_significance;
+      gap_at[k] += 3.0 * std::exp(-stop[k] / 150.0) / (10.0 - 3.0 * std::exp(-stop[k] / 150.0)) / seeds;
+    }
+    EXPECT_GE(stop[1], stop[0]) << "seed " << seed;
+  }
+  EXPECT_LT(gap_at[1], 0.8 * gap_at[0]);
+  EXPECT_LT(gap_at[1], 0.035);
+}

@@ -28,7 +28,7 @@ json validBin() {
             "sample_start_time": 50.0, "sample_interval_steps": 100, "timeseries_interval_steps": 1000,
             "frame_interval_steps": 0, "branch_velocity_noise": 1e-3},
     "steady": {"window": 20.0, "max_drift_rate": 2e-4, "significance": 3.0, "check_interval": 5.0,
-               "max_remaining": 0.0, "approach_windows": 4.0, "extrapolate_at": 0.0},
+               "max_remaining": 0.0, "remaining_significance": 1.0, "approach_windows": 4.0, "extrapolate_at": 0.0},
     "coarse_grain": {"width": 1.0, "spacing": 1.0, "y_max": 48.0, "profile_bin": 0.05}
   })");
 }
@@ -86,6 +86,7 @@ TEST(Config, EachBadValueIsRefusedWithItsKeyValueAndRange) {
       {"no drift allowed", "steady.max_drift_rate=0", "steady.max_drift_rate = 0"},
       {"checks rarer than the window", "steady.check_interval=50", "steady.check_interval = 50"},
       {"a remaining approach over 100 %", "steady.max_remaining=2", "steady.max_remaining = 2 is out of range"},
+      {"a gap judged at a negative k", "steady.remaining_significance=-1", "steady.remaining_significance = -1"},
       {"an approach over no window", "steady.approach_windows=0.5", "steady.approach_windows = 0.5"},
       {"an extrapolation at the start", "steady.extrapolate_at=1", "steady.extrapolate_at = 1"},
   };
@@ -126,6 +127,18 @@ TEST(Config, UnknownAndMissingKeysAreRefused) {
     ADD_FAILURE();
   } catch (const dem::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("missing key contact.friction"), std::string::npos);
+  }
+  // the gap's significance is stated where the gap is judged, and may be left out where not
+  json unjudged = validBin();
+  unjudged["steady"].erase("remaining_significance");
+  EXPECT_NO_THROW(io::simulationConfigFromJson(unjudged));
+  json judged = unjudged;
+  judged["steady"]["max_remaining"] = 0.01;
+  try {
+    io::simulationConfigFromJson(judged);
+    ADD_FAILURE();
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing key steady.remaining_significance"), std::string::npos);
   }
   json doc = validBin();
   doc["_doc"] = "documentation is allowed";
