@@ -121,9 +121,17 @@ Manifest readVerifiedManifest(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("manifest " + path + " lacks a field: " + e.what());
   }
-  for (const auto& f : m.outputs) {
-    if (!std::filesystem::exists(f.path))
-      throw std::runtime_error("manifest " + path + ": output " + f.path + " is missing");
+  for (auto& f : m.outputs) {
+    // a path recorded relative to another directory, or a folder moved: the outputs lie
+    // beside their manifest, and the sha256 says whether it is the same file
+    if (!std::filesystem::exists(f.path)) {
+      const std::string beside =
+          (std::filesystem::path(path).parent_path() / std::filesystem::path(f.path).filename()).string();
+      if (!std::filesystem::exists(beside))
+        throw std::runtime_error("manifest " + path + ": output " + f.path + " is missing (nor beside it, " +
+                                 beside + ")");
+      f.path = beside;
+    }
     const std::string actual = sha256File(f.path);
     if (actual != f.sha256)
       throw std::runtime_error("manifest " + path + ": output " + f.path + " has sha256 " + actual +

@@ -39,7 +39,10 @@ std::string machineDescription();
 // Fills version and machine, writes atomically as pretty JSON.
 void writeManifest(const std::string& path, Manifest manifest);
 // Reads a manifest and checks that every output it lists exists with the recorded
-// sha256; throws std::runtime_error naming the manifest, the file and the problem.
+// sha256; throws std::runtime_error naming the manifest, the file and the problem. An
+// output not found at its recorded path is looked for beside the manifest (a path
+// relative to the directory the stage ran in, or a folder moved), and its path in the
+// result is the one found.
 Manifest readVerifiedManifest(const std::string& path);
 nlohmann::json toJson(const Manifest& manifest);
 // The manifest beside a data file: X.h5 -> X.manifest.json (any other name gets

@@ -129,6 +129,10 @@ std::vector<Macro> familyMacros(const std::string& prefix, const std::vector<Cas
   add(out, prefix + "SteadyWindow", cases, [](const CaseParameters& c) { return c.steady_window; });
   add(out, prefix + "MaxDriftRate", cases, [](const CaseParameters& c) { return c.max_drift_rate; });
   add(out, prefix + "SteadySignificance", cases, [](const CaseParameters& c) { return c.steady_significance; });
+  add(out, prefix + "SteadyMaxRemaining", cases, [](const CaseParameters& c) { return c.max_remaining; });
+  add(out, prefix + "SteadyRemainingSignificance", cases,
+      [](const CaseParameters& c) { return c.remaining_significance; });
+  add(out, prefix + "SteadyExtrapolateAt", cases, [](const CaseParameters& c) { return c.extrapolate_at; });
   out.push_back({prefix + "RunsPerCase", latexCount(runs_per_case)});
   out.push_back({prefix + "NumCases", latexCount(static_cast<double>(cases.size()))});
   add(out, prefix + "Width", cases, [](const CaseParameters& c) { return c.bin_width; });

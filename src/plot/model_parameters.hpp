@@ -25,8 +25,10 @@ struct CaseParameters {
   // run protocol: Delta t, number of steps, sampling from t_0 every n_s steps
   double dt = kNone, steps = kNone, sample_start_time = kNone, sample_interval_steps = kNone;
   double coarse_grain_width = kNone;  // w of the Heaviside boxes
-  // steadiness criterion (cg/steadiness.hpp): trailing window, limit on the drift rate, k
+  // steadiness criterion (cg/steadiness.hpp): trailing window, limit on the drift rate, k;
+  // the remaining approach's limit and k (0: not judged), the extrapolation's windows
   double steady_window = kNone, max_drift_rate = kNone, steady_significance = kNone;
+  double max_remaining = kNone, remaining_significance = kNone, extrapolate_at = kNone;
   // bin: W (x), L (z), D_o, re-insertion band above the free surface
   double bin_width = kNone, bin_thickness = kNone, outlet_width = kNone;
   double reinsert_min_height = kNone, reinsert_max_height = kNone;

@@ -84,6 +84,9 @@ CaseParameters readCaseParameters(const std::string& input) {
   p.steady_window = number("steady.window");
   p.max_drift_rate = number("steady.max_drift_rate");
   p.steady_significance = number("steady.significance");
+  p.max_remaining = number("steady.max_remaining");
+  p.remaining_significance = number("steady.remaining_significance");
+  p.extrapolate_at = number("steady.extrapolate_at");
   p.bin_width = number("bin.width");
   p.bin_thickness = number("bin.thickness");
   p.outlet_width = number("bin.outlet_width");

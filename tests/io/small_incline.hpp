@@ -23,6 +23,7 @@ inline nlohmann::json smallExtrapolatedIncline(long steps) {
   j["steady"]["window"] = 0.5;
   j["steady"]["check_interval"] = 0.1;
   j["steady"]["max_remaining"] = 1e-4;
+  j["steady"]["remaining_significance"] = 1.0;
   j["steady"]["extrapolate_at"] = 2.0;
   return j;
 }

@@ -118,6 +118,32 @@ TEST(Manifest, AnEditedOutputIsRefused) {
   EXPECT_THROW(io::readVerifiedManifest(manifest), std::runtime_error);
 }
 
+TEST(Manifest, AnOutputRecordedRelativeToAnotherDirectoryIsFoundBesideIt) {
+  // as a stage run elsewhere records it: a relative path that does not resolve from here
+  const std::filesystem::path dir = temp("moved");
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "run.txt").string(), manifest = (dir / "run.manifest.json").string();
+  io::writeTextAtomically(out, "result 1\n");
+  io::Manifest m;
+  m.stage = "test";
+  m.config = {{"k", 1}};
+  m.outputs = {io::recordFile(out)};
+  m.outputs[0].path = "elsewhere/run.txt";
+  io::writeManifest(manifest, m);
+  const io::Manifest read = io::readVerifiedManifest(manifest);
+  EXPECT_EQ(read.outputs[0].path, out);
+  // the file beside it must still be the one recorded
+  io::writeTextAtomically(out, "result 2\n");
+  EXPECT_THROW(io::readVerifiedManifest(manifest), std::runtime_error);
+  std::filesystem::remove(out);
+  try {
+    io::readVerifiedManifest(manifest);
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("elsewhere/run.txt is missing"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AtomicFile, AWriteIntoAReadOnlyFolderFailsAndLeavesNothing) {
   const std::filesystem::path dir = temp("readonly");
   std::filesystem::create_directories(dir);

@@ -35,6 +35,9 @@ plot::CaseParameters binCase(double outlet) {
   c.steady_window = 20.0;
   c.max_drift_rate = 2e-4;
   c.steady_significance = 3.0;
+  c.max_remaining = 0.01;
+  c.remaining_significance = 1.0;
+  c.extrapolate_at = 6.0;
   c.bin_width = 20.0;
   c.bin_thickness = 5.0;
   c.outlet_width = outlet;
@@ -83,6 +86,9 @@ TEST(ModelParameters, BinFamilyGivesOneValuePerSharedQuantityAndTheOutletList) {
   EXPECT_EQ(m.at("binSteadyWindow"), "20");
   EXPECT_EQ(m.at("binMaxDriftRate"), "2\\times10^{-4}");
   EXPECT_EQ(m.at("binSteadySignificance"), "3");
+  EXPECT_EQ(m.at("binSteadyMaxRemaining"), "0.01");
+  EXPECT_EQ(m.at("binSteadyRemainingSignificance"), "1");
+  EXPECT_EQ(m.at("binSteadyExtrapolateAt"), "6");
   EXPECT_EQ(m.at("binCgWidth"), "1");
   EXPECT_EQ(m.at("binWidth"), "20");
   EXPECT_EQ(m.at("binThickness"), "5");
