@@ -4,7 +4,6 @@
 // order are joined (a spin-up continued in segments), so that one criterion can be tried
 // on a long run without running it again.
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,11 +75,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "approach-replay: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return io::runReportingErrors(argc, argv, run); }

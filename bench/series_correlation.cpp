@@ -7,7 +7,6 @@
 // length is the scatter their own standard error leaves out.
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -115,11 +114,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "series-correlation: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return io::runReportingErrors(argc, argv, run); }
