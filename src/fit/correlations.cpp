@@ -6,6 +6,7 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "fit/incline_velocity_profile.hpp"
 #include "fit/saturating_law.hpp"
@@ -135,6 +136,33 @@ FitOutcome fitPointCorrelation(const Model& model, const ModelFitSettings& s,
       [](const DataPoint& a, const DataPoint& b) { return a.x < b.x; });
   out.curve = sampleCurve(model, out.result.parameters, lo->x, hi->x, settings.curve_samples, 0, 0.0);
   return out;
+}
+
+// A normal-stress ratio: the saturating form and its limit, the constant k (same points).
+// The form is used only where the data place every one of its parameters inside its
+// bounds (status ok); otherwise its shape is not determined by the data's range of I and
+// the constant, which the data do determine, is used in its place.
+std::vector<FitOutcome> fitStressRatio(const ModelFitSettings& s, const std::string& y_quantity,
+                                       const std::vector<CaseData>& cases, const Selector& y_of,
+                                       const CorrelationSettings& settings) {
+  FitOutcome form = fitPointCorrelation(normalStressRatio(), s, y_quantity + " = k_0 + (k_inf - k_0)/(1 + I_k/I)",
+                                        y_quantity, cases, y_of, settings);
+  ModelFitSettings limit = s;  // k_inf's guess and bounds (index 1 of k_0, k_inf, I_k)
+  limit.name = s.name + "_constant";
+  limit.initial_guess = {s.initial_guess.at(1)};
+  if (!s.bounds.empty()) limit.bounds = {s.bounds.at(1)};
+  FitOutcome constant = fitPointCorrelation(ConstantLaw{}, limit, y_quantity + " = k", y_quantity, cases, y_of, settings);
+  if (form.result.status == FitStatus::kOk) {
+    constant.choice = "not used: the saturating form " + form.name + " has every parameter inside its bounds";
+  } else if (!constant.failed()) {
+    const std::string why = form.failed() ? "the form failed (" + form.result.status_reason + ")"
+                                          : form.result.status_reason;
+    form.replaced_by = constant.name;
+    form.choice = "replaced by the constant " + constant.name + ": " + why;
+    constant.replaces = form.name;
+    constant.choice = "used in place of the saturating form " + form.name + ", which the data do not determine: " + why;
+  }
+  return {form, constant};
 }
 
 double meanSolidFraction(const CaseData& c) {
@@ -404,16 +432,12 @@ CorrelationSet fitCorrelations(FlowFamily family, const std::vector<CaseData>& c
                                        [](const RheologyPoint& p) { return p.solid_fraction; },
                                        settings));
   }
-  const std::string ratio_formula = " = k_0 + (k_inf - k_0)/(1 + I_k/I)";
-  if (settings.normal_stress_y.enabled) {
-    fits.push_back(fitPointCorrelation(normalStressRatio(), settings.normal_stress_y, "P_y'/P" + ratio_formula,
-                                       "P_y'/P", cases,
-                                       [](const RheologyPoint& p) { return p.normal_stress_y; }, settings));
-  }
-  if (settings.normal_stress_z.enabled) {
-    fits.push_back(fitPointCorrelation(normalStressRatio(), settings.normal_stress_z, "P_z/P" + ratio_formula,
-                                       "P_z/P", cases,
-                                       [](const RheologyPoint& p) { return p.normal_stress_z; }, settings));
+  for (const auto& [ratio, y_name, y_of] :
+       {std::tuple{&settings.normal_stress_y, std::string("P_y'/P"), Selector([](const RheologyPoint& p) { return p.normal_stress_y; })},
+        std::tuple{&settings.normal_stress_z, std::string("P_z/P"), Selector([](const RheologyPoint& p) { return p.normal_stress_z; })}}) {
+    if (!ratio->enabled) continue;
+    const std::vector<FitOutcome> both = fitStressRatio(*ratio, y_name, cases, y_of, settings);
+    fits.insert(fits.end(), both.begin(), both.end());
   }
   if (family == FlowFamily::kIncline && settings.profile.enabled) {
     // m comes from this family's own eta_hat fit, or the profile is undetermined.

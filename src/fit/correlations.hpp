@@ -7,7 +7,9 @@
 //   eta_hat  1/eta_hat = m I^n                              (Eq. eta_I_1)
 //   phi_*    phi = phi_m - r I^s, one fit per I range        (Eq. phi, Table 1)
 //   normal_stress_y, _z  P_y'/P, P_z/P = k_0 + (k_inf - k_0)/(1 + I_k/I): the normal
-//            stresses beside mu that the continuum needs (doc/DESIGN.md Sec. 10; not in the paper)
+//            stresses beside mu that the continuum needs (doc/DESIGN.md Sec. 10; not in the paper),
+//            each beside its constant limit k ("<name>_constant"); the constant replaces the
+//            form wherever the form leaves a parameter on a bound (the data's I do not place it)
 //   profile  v_x(y) of the appendix, m fixed, n fitted, per angle and jointly (Eq. xvel_fit)
 // and the predictions the paper draws from them: mu = I^(2-n)/m (Eq. mu_I_2),
 // the range of Re_G = 1/eta_hat and the bound on Re = rho v L / eta.
@@ -145,6 +147,9 @@ struct FitOutcome {
   std::vector<double> case_jackknife_se;
   double reportedError(std::size_t k) const;
   std::vector<CurvePoint> curve;           // empty when the fit failed
+  // A choice between a form and its limit (the normal-stress ratios): the fit used in this
+  // one's place, the one this fit stands in for, and why (all empty where no choice is made).
+  std::string replaced_by, replaces, choice;
   bool failed() const { return result.status == FitStatus::kFailed; }
 };
 

@@ -153,7 +153,9 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   const json* phi = family == "incline" ? usableParams(fits, "phi") : usableParams(fits, "phi_low_I");
   const json* phi_high = usableParams(fits, phi_high_name);
   // the law's pressure P = tr(sigma)/3: the incline needs P_y'/P, the bin P_z/P (doc/DESIGN.md Sec. 10)
-  const std::string ratio_name = family == "incline" ? "normal_stress_y" : "normal_stress_z";
+  // the saturating form, or its constant limit where the fit stage chose that (fit/correlations.hpp)
+  const std::string ratio_name = fitInUse(fits, family == "incline" ? "normal_stress_y" : "normal_stress_z");
+  const bool ratio_constant = fits.contains(ratio_name) && fits.at(ratio_name).value("replaces", json(nullptr)).is_string();
   const json* ratio = usableParams(fits, ratio_name);
   if (!eta || !phi || !phi_high || !ratio) {
     target.why = "undetermined: " + path + " has no usable " +
@@ -173,9 +175,13 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   if (family == "bin") law.solid_fraction.split = settings::requiredNumber(settings.at("bin"), "phi_split_I", "bin");
   law.solid_fraction.held_above = largestFittedX(fits.at(phi_high_name));  // phi is not extrapolated
   if (!std::isfinite(law.solid_fraction.held_above)) law.solid_fraction.held_above = std::numeric_limits<double>::infinity();
-  continuum::StressRatioLaw k = {paramValue(*ratio, "k_0", path + " " + ratio_name),
-                                 paramValue(*ratio, "k_inf", path + " " + ratio_name),
-                                 paramValue(*ratio, "I_k", path + " " + ratio_name)};
+  // a constant k is the form with k_0 = k_inf = k (I_k then plays no part)
+  continuum::StressRatioLaw k = ratio_constant
+      ? continuum::StressRatioLaw{paramValue(*ratio, "k", path + " " + ratio_name),
+                                  paramValue(*ratio, "k", path + " " + ratio_name), 1.0}
+      : continuum::StressRatioLaw{paramValue(*ratio, "k_0", path + " " + ratio_name),
+                                  paramValue(*ratio, "k_inf", path + " " + ratio_name),
+                                  paramValue(*ratio, "I_k", path + " " + ratio_name)};
   const auto [ratio_lo, ratio_hi] = fittedXRange(fits.at(ratio_name));  // held outside the data's I
   if (std::isfinite(ratio_lo)) k.held_below = ratio_lo;
   if (std::isfinite(ratio_hi)) k.held_above = ratio_hi;
@@ -212,10 +218,13 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   using P = continuum::LawParameter;
   target.covariance = {};
   appendCovariance(fits.at("eta_hat"), {"m", "n"}, {P::kM, P::kN}, &target.covariance);
-  appendCovariance(fits.at(ratio_name), {"k_0", "k_inf", "I_k"},
-                   family == "incline" ? std::vector<P>{P::kRatioYK0, P::kRatioYKInf, P::kRatioYIk}
-                                       : std::vector<P>{P::kRatioZK0, P::kRatioZKInf, P::kRatioZIk},
-                   &target.covariance);
+  const std::vector<P> ratio_parameters = family == "incline"
+                                              ? std::vector<P>{P::kRatioYK0, P::kRatioYKInf, P::kRatioYIk}
+                                              : std::vector<P>{P::kRatioZK0, P::kRatioZKInf, P::kRatioZIk};
+  if (ratio_constant)  // k moves k_0 and k_inf together: one variance in all four cells
+    appendCovariance(fits.at(ratio_name), {"k", "k"}, {ratio_parameters[0], ratio_parameters[1]}, &target.covariance);
+  else
+    appendCovariance(fits.at(ratio_name), {"k_0", "k_inf", "I_k"}, ratio_parameters, &target.covariance);
   target.fitted_I_max = largestFittedX(fits.at("eta_hat"));
   target.sources = {{"eta_hat", path}, {"phi", path}, {ratio_name, path}};
   if (family == "bin") addDilatingOutlet(fits, path, target, &laws->bin_dilating);

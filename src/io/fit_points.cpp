@@ -28,4 +28,13 @@ std::vector<FitPoint> readFitPoints(const std::string& path) {
   return points;
 }
 
+std::string fitInUse(const nlohmann::json& fits, const std::string& name) {
+  if (!fits.contains(name)) return name;
+  const nlohmann::json& by = fits.at(name).value("replaced_by", nlohmann::json(nullptr));
+  if (!by.is_string()) return name;
+  if (!fits.contains(by.get<std::string>()))
+    throw std::runtime_error("fit " + name + " is replaced by " + by.get<std::string>() + ", which the file lacks");
+  return by.get<std::string>();
+}
+
 }  // namespace io

@@ -120,6 +120,9 @@ json fitToJson(const fit::FitOutcome& f) {
       {"dof", r.dof},
       {"reduced_chi2", has_parameters ? finiteOrNull(r.reduced_chi2) : json(nullptr)},
       {"goodness", goodnessToJson(f)},
+      {"replaced_by", f.replaced_by.empty() ? json(nullptr) : json(f.replaced_by)},
+      {"replaces", f.replaces.empty() ? json(nullptr) : json(f.replaces)},
+      {"choice", f.choice.empty() ? json(nullptr) : json(f.choice)},
       {"solver", solver}};
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/fit_points.hpp"
 #include "io/h5_file.hpp"
 #include "io/number_text.hpp"
 #include "io/stage_inputs.hpp"
@@ -268,8 +269,9 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     if (fits.contains("eta_hat") && fits["eta_hat"].contains("params"))
       law_n = fits["eta_hat"]["params"]["n"]["value"].get<double>();
     for (const char* name : {"eta_hat", "normal_stress_y"}) {
-      if (!fits.contains(name) || !fits[name].contains("points_file")) continue;
-      for (const CaseMiss& c : lawMissByCase(fits[name]["points_file"], fits[name]["residuals_file"]))
+      const std::string used = io::fitInUse(fits, name);  // the ratio's constant where it replaces the form
+      if (!fits.contains(used) || !fits[used].contains("points_file")) continue;
+      for (const CaseMiss& c : lawMissByCase(fits[used]["points_file"], fits[used]["residuals_file"]))
         miss[name][c.control] = c.relative_miss;
     }
   }

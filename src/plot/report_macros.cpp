@@ -41,6 +41,10 @@ void fitMacros(const std::string& family, const json& fits, std::ostringstream& 
             status.is_string() && status.get<std::string>() == "failed"
                 ? " (not determined: " + latexEscape(reason.is_string() ? reason.get<std::string>() : "no reason recorded") + ")"
                 : std::string());
+    // a form replaced by its limit, or the limit standing in for it, says so (empty otherwise)
+    const json choice = atPath(fit, "choice");
+    command(macroName("rep", family + "." + name + ".choice"),
+            choice.is_string() ? latexEscape(choice.get<std::string>()) : std::string());
     const json used = atPath(fit, "n_used");
     command(macroName("rep", family + "." + name + ".nUsed"), used.is_number() ? used.dump() : "n/a");
     const json description = atPath(fit, "filter.description");

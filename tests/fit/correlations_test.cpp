@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "fit/incline_velocity_profile.hpp"
@@ -347,3 +348,70 @@ TEST(Correlations, NoRequestedAngleGivesOneFailedProfileFit) {
 }
 
 }  // namespace
+
+namespace {
+
+// Four cases over the incline's range of I with P_y'/P = y(I) exactly, se 0.1 %.
+std::vector<fit::CaseData> stressRatioCases(const std::function<double(double)>& y, double i_lo, double i_hi) {
+  const Truth t;
+  std::mt19937_64 rng(31);
+  std::vector<fit::CaseData> cases(4);
+  for (int c = 0; c < 4; ++c) {
+    cases[c].control = 19.5 + c;
+    for (int k = 0; k < 10; ++k) {
+      const double i = i_lo * std::pow(i_hi / i_lo, (10.0 * c + k) / 39.0);
+      fit::RheologyPoint p = syntheticPoint(t, i, 0.002, rng);
+      p.normal_stress_y = {y(i), 1e-3 * y(i)};
+      cases[c].points.push_back(p);
+    }
+  }
+  return cases;
+}
+
+fit::CorrelationSettings withStressRatio() {
+  fit::CorrelationSettings s = baseSettings();
+  s.normal_stress_y = settingsFor("normal_stress_y", {1.0, 1.05, 0.01});
+  s.normal_stress_y.bounds = {{0.5, 1.5}, {0.5, 1.5}, {1e-6, 10.0}};
+  s.profile.enabled = false;  // the cases have no layer
+  return s;
+}
+
+}  // namespace
+
+TEST(Correlations, AStressRatioTheDataCannotShapeIsReplacedByItsConstant) {
+  // P_y'/P falling along a line over I = 0.016-0.19, as the incline's does: the saturating
+  // form meets a line only as I_k runs off to infinity, so it ends on I_k's bound.
+  const auto line = [](double i) { return 1.045 - 0.03 * i; };
+  const std::vector<fit::CaseData> cases = stressRatioCases(line, 0.016, 0.19);
+  const fit::CorrelationSet set = fit::fitCorrelations(fit::FlowFamily::kIncline, cases, withStressRatio());
+  const fit::FitOutcome& form = byName(set, "normal_stress_y");
+  const fit::FitOutcome& constant = byName(set, "normal_stress_y_constant");
+  EXPECT_NE(form.result.status, fit::FitStatus::kOk);
+  EXPECT_EQ(form.replaced_by, "normal_stress_y_constant");
+  EXPECT_EQ(constant.replaces, "normal_stress_y");
+  EXPECT_NE(constant.choice.find("used in place of"), std::string::npos) << constant.choice;
+  // the constant is the weighted mean of the points (weights 1/se^2)
+  double sum_w = 0.0, sum_wy = 0.0;
+  for (const fit::CaseData& c : cases)
+    for (const fit::RheologyPoint& p : c.points) {
+      const double w = 1.0 / (p.normal_stress_y.se * p.normal_stress_y.se);
+      sum_w += w;
+      sum_wy += w * p.normal_stress_y.mean;
+    }
+  ASSERT_EQ(constant.result.parameters.size(), 1u);
+  EXPECT_NEAR(constant.result.parameters[0], sum_wy / sum_w, 1e-9);
+  EXPECT_GT(constant.reportedError(0), 0.0);
+}
+
+TEST(Correlations, AStressRatioWithAShapeInRangeKeepsTheForm) {
+  // k_0 = 1.01 rising to 1.05 about I_k = 0.03, seen over I = 0.003-1 on both sides of I_k
+  const auto rising = [](double i) { return 1.01 + 0.04 / (1.0 + 0.03 / i); };
+  const fit::CorrelationSet set =
+      fit::fitCorrelations(fit::FlowFamily::kIncline, stressRatioCases(rising, 0.003, 1.0), withStressRatio());
+  const fit::FitOutcome& form = byName(set, "normal_stress_y");
+  EXPECT_EQ(form.result.status, fit::FitStatus::kOk) << form.result.status_reason;
+  EXPECT_TRUE(form.replaced_by.empty());
+  EXPECT_NEAR(form.result.parameters[2], 0.03, 1e-4);
+  EXPECT_TRUE(byName(set, "normal_stress_y_constant").replaces.empty());
+  EXPECT_EQ(byName(set, "normal_stress_y_constant").choice.rfind("not used", 0), 0u);
+}

@@ -169,6 +169,9 @@ TEST_F(FitStage, RecoversJopParametersFromTwoCases) {
     const json& p = ratio.at("params").at(ratio_names[k]);
     EXPECT_NEAR(p.at("value").get<double>(), ratio_truth[k], 3.0 * p.at("se").get<double>()) << ratio_names[k];
   }
+  // determined by the data, the form is kept; its constant limit is written beside it, unused
+  EXPECT_TRUE(ratio.at("replaced_by").is_null());
+  EXPECT_EQ(fits.at("fits").at("normal_stress_y_constant").at("choice").get<std::string>().rfind("not used", 0), 0u);
   // ROI: 2 cases x 8 rows x 8 columns = 128 points; I > 0.02 drops those with
   // I = 0.005 + 0.145 k/79 <= 0.02, i.e. k <= 8, of which k = 8 lies in the ROI (row 1).
   EXPECT_EQ(jop.at("n_input").get<int>(), 128);
@@ -282,7 +285,7 @@ TEST_F(FitStage, AFilterLeavingNoPointsFailsThatFitAndTheStageGoesOn) {
             1);
   EXPECT_TRUE(fs::exists(out));
   const std::string strict_err = io::readText(log.string());
-  EXPECT_NE(strict_err.find("error: 1 of 9 fits failed (--strict)"), std::string::npos) << strict_err;
+  EXPECT_NE(strict_err.find("error: 1 of 11 fits failed (--strict)"), std::string::npos) << strict_err;
 }
 
 TEST_F(FitStage, StrictPassesWhenEveryFitSucceeds) {
