@@ -1,8 +1,10 @@
-// lammps-input: writes the LAMMPS equivalent of the bench's closed-base bin:
-// a data file of the steady state's positions, diameters, velocities and angular
-// velocities, and an input with pair_style gran/hooke (k_n, k_t = 0, gamma_t = gamma_n,
-// mu_p, dampflag 1) and the base as fix wall/gran hooke ... yplane. LAMMPS cannot cut
-// a slot outlet into a wall, so both codes are compared on the closed flat base.
+// lammps-input: writes the LAMMPS equivalent of one of the bench's steady states: a data
+// file of its positions, diameters, velocities and angular velocities, and an input with
+// pair_style gran/hooke (k_n, k_t = 0, gamma_t = gamma_n, mu_p, dampflag 1).
+//   bin      the closed-base bin, the base as fix wall/gran hooke ... yplane (LAMMPS cannot
+//            cut a slot outlet into a wall, so both codes are compared on the closed base);
+//   incline  the 22.5 deg layer engine-bench times, its bumpy base as atoms of type 2 that
+//            are not integrated (their pairs with each other excluded), gravity tilted.
 //
 // LAMMPS' hooke damping is m_eff gamma_n^L v_n, ours gamma_n v_n with
 // gamma_n = 2 zeta sqrt(k_n m_eff) (doc/DESIGN.md Sec. 2): gamma_n^L = 2 zeta sqrt(k_n / m_eff)
@@ -18,39 +20,47 @@
 
 namespace {
 
-const char* kUsage = R"(lammps-input: the closed-base bin steady state as a LAMMPS data file and input.
+const char* kUsage = R"(lammps-input: a bench steady state as a LAMMPS data file and input.
 
-usage: lammps-input --out-dir DIR --steps N [--data DIR] [--cache DIR] [--settle-time T]
+usage: lammps-input --out-dir DIR --steps N [--system bin|incline] [--data DIR] [--cache DIR] [--settle-time T]
 
-Writes DIR/bin.data and DIR/in.bin (the same state engine-bench --closed-base times).)";
+Writes DIR/SYSTEM.data and DIR/in.SYSTEM: the closed-base bin (default; the state
+engine-bench --system bin --closed-base times) or the 22.5 deg incline (the state
+engine-bench --system incline times), from the same cache.)";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  io::CommandLine cli(argc, argv, kUsage, {"--out-dir", "--steps", "--data", "--cache", "--settle-time"}, {});
+  io::CommandLine cli(argc, argv, kUsage, {"--out-dir", "--steps", "--system", "--data", "--cache", "--settle-time"}, {});
   try {
     const std::string dir = cli.get("--out-dir");
     const long steps = std::stol(cli.get("--steps"));
-    nlohmann::json j = io::loadConfigJson(cli.get("--data", std::string(GR_SOURCE_DIR) + "/data/default") + "/bin.json");
-    j["bin"]["outlet_width"] = 0.0;
-    const bench::SteadySystem sys = bench::steadySystem(j, std::stod(cli.get("--settle-time", "20")),
-                                                        cli.get("--cache", "build/bench") + "/steady_bin_closed.h5");
+    const std::string system = cli.get("--system", "bin");
+    if (system != "bin" && system != "incline") cli.fail("--system = " + system + " must be bin or incline");
+    const bool incline = system == "incline";
+    nlohmann::json j = io::loadConfigJson(cli.get("--data", std::string(GR_SOURCE_DIR) + "/data/default") + "/" + system + ".json");
+    if (incline) j["incline"]["angle_deg"] = 22.5;  // engine-bench's incline
+    else j["bin"]["outlet_width"] = 0.0;
+    const bench::SteadySystem sys = bench::steadySystem(
+        j, std::stod(cli.get("--settle-time", "20")),
+        cli.get("--cache", "build/bench") + (incline ? "/steady_incline.h5" : "/steady_bin_closed.h5"));
     const dem::Particles& p = sys.state.particles;
     const dem::SystemSpec& spec = sys.built.spec;
-    double y_max = 0.0;
-    for (double y : p.y) y_max = std::max(y_max, y);
+    double y_min = 0.0, y_max = 0.0;
+    for (double y : p.y) y_min = std::min(y_min, y), y_max = std::max(y_max, y);
 
-    std::ofstream data(dir + "/bin.data");
+    std::ofstream data(dir + "/" + system + ".data");
     data.precision(17);
-    data << "closed-base bin steady state from engine-bench (t = " << sys.state.time << ")\n\n"
-         << p.size() << " atoms\n1 atom types\n\n"
+    data << system << " steady state from engine-bench (t = " << sys.state.time << ")\n\n"
+         << p.size() << " atoms\n" << (incline ? 2 : 1) << " atom types\n\n"
          << spec.domain.x_lo << " " << spec.domain.x_lo + spec.domain.x_length << " xlo xhi\n"
-         << -1.0 << " " << y_max + 10.0 << " ylo yhi\n"
+         << y_min - 1.0 << " " << y_max + 10.0 << " ylo yhi\n"
          << spec.domain.z_lo << " " << spec.domain.z_lo + spec.domain.z_length << " zlo zhi\n\nAtoms # sphere\n\n";
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double d = 2.0 * p.radius[i];
       const double density = p.mass[i] / (M_PI * d * d * d / 6.0);
-      data << i + 1 << " 1 " << d << " " << density << " " << p.x[i] << " " << p.y[i] << " " << p.z[i] << "\n";
+      data << i + 1 << " " << (p.fixed[i] ? 2 : 1) << " " << d << " " << density << " " << p.x[i] << " " << p.y[i]
+           << " " << p.z[i] << "\n";
     }
     data << "\nVelocities\n\n";
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -60,21 +70,28 @@ int main(int argc, char** argv) {
     const double m_eff = M_PI / 12.0;
     const double gamma_l = 2.0 * dem::dampingRatioForRestitution(spec.contact.restitution) *
                            std::sqrt(spec.contact.stiffness / m_eff);
-    std::ofstream in(dir + "/in.bin");
+    std::ofstream in(dir + "/in." + system);
     in.precision(10);
-    in << "# generated by lammps-input: the same particles, dt and contact law as engine-bench --closed-base\n"
-       << "units lj\natom_style sphere\ndimension 3\nboundary p fm p\n"
+    in << "# generated by lammps-input: the same particles, dt and contact law as engine-bench --system " << system
+       << (incline ? "" : " --closed-base") << "\n"
+       << "units lj\natom_style sphere\ndimension 3\nboundary p " << (incline ? "s" : "fm") << " p\n"
        // newton on: a pair across the periodic boundary once, not twice (8-12 % faster here)
        << "newton on\ncomm_modify vel yes\n"
-       << "read_data bin.data\n"
+       << "read_data " << system << ".data\n"
        << "pair_style gran/hooke " << spec.contact.stiffness << " 0.0 " << gamma_l << " " << gamma_l << " "
        << spec.contact.friction << " 1\npair_coeff * *\n"
-       << "neighbor " << spec.skin << " bin\nneigh_modify delay 0 every 1 check yes\n"
-       << "fix integrate all nve/sphere\nfix gravity all gravity 1.0 vector 0 -1 0\n"
-       << "fix base all wall/gran hooke " << spec.contact.stiffness << " 0.0 " << gamma_l << " " << gamma_l << " "
-       << spec.contact.friction << " 1 yplane 0.0 NULL\n"
-       << "timestep " << spec.dt << "\nthermo " << steps << "\nrun " << steps << "\n";
-    std::cout << dir << "/in.bin\n";
+       << "neighbor " << spec.skin << " bin\nneigh_modify delay 0 every 1 check yes\n";
+    if (incline) {  // the base is held: not integrated, its own pairs never computed
+      in << "group flowing type 1\nneigh_modify exclude type 2 2\n"
+         << "fix integrate flowing nve/sphere\nfix gravity flowing gravity 1.0 vector " << spec.gravity.x << " "
+         << spec.gravity.y << " " << spec.gravity.z << "\n";
+    } else {
+      in << "fix integrate all nve/sphere\nfix gravity all gravity 1.0 vector 0 -1 0\n"
+         << "fix base all wall/gran hooke " << spec.contact.stiffness << " 0.0 " << gamma_l << " " << gamma_l << " "
+         << spec.contact.friction << " 1 yplane 0.0 NULL\n";
+    }
+    in << "timestep " << spec.dt << "\nthermo " << steps << "\nrun " << steps << "\n";
+    std::cout << dir << "/in." << system << "\n";
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
