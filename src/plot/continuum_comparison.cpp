@@ -73,7 +73,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
   rates << "# D_o continuum DEM DEM_se paper  (mass flow rate, units of the DEM's flow/mass_rate_mean; paper NaN if "
            "not published)\n";
   summary << "# D_o  continuum  DEM +- se  paper  continuum/DEM  |v|: max mean median |dv|/v  P: max median |dP|/P"
-             "  (ROI)  ROI points  outlet row: phi(-v_y), phi, -v_y (continuum/DEM)\n";
+             "  (ROI)  ROI points  outlet row: phi(-v_y), phi, -v_y, P (continuum/DEM)\n";
   std::vector<double> all_model, all_reference;
   std::vector<std::int64_t> all_mask;
   for (std::size_t c = 0; c < bin_fields.size(); ++c) {
@@ -134,13 +134,16 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     all_reference.insert(all_reference.end(), dem_speed.begin(), dem_speed.end());
     all_mask.insert(all_mask.end(), roi.begin(), roi.end());
 
-    // v_y at the lowest DEM row (the outlet plane), continuum at the same points.
+    // v_y and P at the lowest DEM row (the outlet plane), continuum at the same points: the
+    // traction-free open faces hold the continuum's P there below the DEM's.
+    const std::vector<double> dem_p = rheology.readDoubles("mean/P"), dem_p_se = rheology.readDoubles("stderr/P");
     std::ostringstream outlet;
-    outlet << "# x v_y(continuum) v_y(DEM) v_y_se(DEM) at y = " << formatNumber(g.y[0]) << ", D_o = " << formatNumber(d)
-           << "\n";
+    outlet << "# x v_y(continuum) v_y(DEM) v_y_se(DEM) P(continuum) P(DEM) P_se(DEM) at y = " << formatNumber(g.y[0])
+           << ", D_o = " << formatNumber(d) << "\n";
     for (std::size_t i = 0; i < nx; ++i)
       outlet << formatNumber(g.x[i]) << " " << formatNumber(on_dem.v_y[i]) << " " << formatNumber(v[3 * i + 1]) << " "
-             << formatNumber(v_se[3 * i + 1]) << "\n";
+             << formatNumber(v_se[3 * i + 1]) << " " << formatNumber(p_on_dem[i]) << " " << formatNumber(dem_p[i]) << " "
+             << formatNumber(dem_p_se[i]) << "\n";
     write("continuum_vs_dem_outlet_" + name + ".dat", outlet.str());
     // Which term of the discharge, rho phi (-v_y) summed over the slot at the lowest DEM row,
     // differs: the flux, phi and -v_y, each continuum over DEM. The continuum is
@@ -151,8 +154,11 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     const std::vector<double> vy_c = resampleVelocity(model, g.x, {y_row}).v_y;
     const std::vector<double> phi_d = fields.readDoubles("mean/phi");
     double flux_c = 0.0, flux_d = 0.0, sum_phi_c = 0.0, sum_phi_d = 0.0, sum_v_c = 0.0, sum_v_d = 0.0;
+    double sum_p_c = 0.0, sum_p_d = 0.0;  // the law's P over the slot at the DEM's lowest row
     for (std::size_t i = 0; i < nx; ++i) {
       if (!(std::fabs(g.x[i]) < 0.5 * d) || !std::isfinite(phi_c[i]) || !std::isfinite(vy_c[i])) continue;
+      sum_p_c += p_on_dem[i];
+      sum_p_d += dem_p[i];
       flux_c += phi_c[i] * -vy_c[i];
       flux_d += phi_d[i] * -v[3 * i + 1];
       sum_phi_c += phi_c[i];
@@ -160,7 +166,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
       sum_v_c += -vy_c[i];
       sum_v_d += -v[3 * i + 1];
     }
-    const double flux_ratio = flux_c / flux_d, phi_ratio = sum_phi_c / sum_phi_d, speed_ratio = sum_v_c / sum_v_d;
+    const double flux_ratio = flux_c / flux_d, phi_ratio = sum_phi_c / sum_phi_d, speed_ratio = sum_v_c / sum_v_d,
+                 pressure_ratio = sum_p_c / sum_p_d;
 
     // v_y on the centreline x = 0: the DEM's v_y and se interpolated like the continuum.
     GriddedVelocity dem_vy, dem_vy_se;
@@ -205,8 +212,10 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
             << "  " << formatNumber(diff.max, 3) << "  " << formatNumber(diff.mean, 3) << "  "
             << formatNumber(diff.median, 3) << "  " << formatNumber(p_diff.max, 3) << "  "
             << formatNumber(p_diff.median, 3) << "  " << diff.count << "  " << formatNumber(flux_ratio, 3) << "  "
-            << formatNumber(phi_ratio, 3) << "  " << formatNumber(speed_ratio, 3) << "\n";
+            << formatNumber(phi_ratio, 3) << "  " << formatNumber(speed_ratio, 3) << "  " << formatNumber(pressure_ratio, 3)
+            << "\n";
     const std::string key = "D" + formatNumber(d);
+    command("OutletPressureRatio" + key, pressure_ratio, 3);
     command("OutletFluxRatio" + key, flux_ratio, 3);
     command("OutletPhiRatio" + key, phi_ratio, 3);
     command("OutletSpeedRatio" + key, speed_ratio, 3);
