@@ -43,11 +43,15 @@ std::string writeInclineFits(const std::string& dir, bool replaced) {
   return path;
 }
 
-const json kSettings = {{"constants", {{"density", 1.0}, {"diameter", 1.0}, {"gravity", 1.0}}}};
+io::Laws inclineLaws(bool replaced) {
+  io::Laws laws;
+  io::applyFits(writeInclineFits(scratch(), replaced),
+                {{"constants", {{"density", 1.0}, {"diameter", 1.0}, {"gravity", 1.0}}}}, &laws);
+  return laws;
+}
 
 TEST(ContinuumLaws, TheConstantThatReplacesARatioFormIsTheLawsRatioAtEveryI) {
-  io::Laws laws;
-  io::applyFits(writeInclineFits(scratch(), true), kSettings, &laws);
+  const io::Laws laws = inclineLaws(true);
   ASSERT_TRUE(laws.incline.law) << laws.incline.why;
   const continuum::StressRatioLaw& k = laws.incline.law->normal_stress_y;
   EXPECT_EQ(k.k_0, 1.042);
@@ -66,8 +70,7 @@ TEST(ContinuumLaws, TheConstantThatReplacesARatioFormIsTheLawsRatioAtEveryI) {
 }
 
 TEST(ContinuumLaws, ARatioFormInsideItsBoundsIsTheLawsRatio) {
-  io::Laws laws;
-  io::applyFits(writeInclineFits(scratch(), false), kSettings, &laws);
+  const io::Laws laws = inclineLaws(false);
   ASSERT_TRUE(laws.incline.law) << laws.incline.why;
   const continuum::StressRatioLaw& k = laws.incline.law->normal_stress_y;
   EXPECT_EQ(k.k_0, 1.01);
