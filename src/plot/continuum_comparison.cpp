@@ -134,8 +134,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     all_reference.insert(all_reference.end(), dem_speed.begin(), dem_speed.end());
     all_mask.insert(all_mask.end(), roi.begin(), roi.end());
 
-    // v_y and P at the lowest DEM row (the outlet plane), continuum at the same points: the
-    // traction-free open faces hold the continuum's P there below the DEM's.
+    // v_y and the law's P at the lowest DEM row (the outlet plane), continuum at the same points.
     const std::vector<double> dem_p = rheology.readDoubles("mean/P"), dem_p_se = rheology.readDoubles("stderr/P");
     std::ostringstream outlet;
     outlet << "# x v_y(continuum) v_y(DEM) v_y_se(DEM) P(continuum) P(DEM) P_se(DEM) at y = " << formatNumber(g.y[0])
