@@ -73,7 +73,8 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
   rates << "# D_o continuum DEM DEM_se paper  (mass flow rate, units of the DEM's flow/mass_rate_mean; paper NaN if "
            "not published)\n";
   summary << "# D_o  continuum  DEM +- se  paper  continuum/DEM  |v|: max mean median |dv|/v  P: max median |dP|/P"
-             "  (ROI)  ROI points  outlet row: phi(-v_y), phi, -v_y, P (continuum/DEM)\n";
+             "  (ROI)  ROI points  outlet row: phi(-v_y), phi, -v_y, P (continuum/DEM), DEM sigma_xx/sigma_yy (slot's"
+             " interior, 1 d clear of its edges)\n";
   std::vector<double> all_model, all_reference;
   std::vector<std::int64_t> all_mask;
   for (std::size_t c = 0; c < bin_fields.size(); ++c) {
@@ -134,15 +135,23 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
     all_reference.insert(all_reference.end(), dem_speed.begin(), dem_speed.end());
     all_mask.insert(all_mask.end(), roi.begin(), roi.end());
 
-    // v_y and the law's P at the lowest DEM row (the outlet plane), continuum at the same points.
+    // v_y and the law's P at the lowest DEM row (the outlet plane), continuum at the same points,
+    // and the DEM's sigma_xx, sigma_yy there (stress [ny, nx, 3, 3]).
     const std::vector<double> dem_p = rheology.readDoubles("mean/P"), dem_p_se = rheology.readDoubles("stderr/P");
+    const std::vector<double> stress = fields.readDoubles("mean/stress");
+    if (stress.size() != 9 * nx * ny) throw std::runtime_error(bin_fields[c] + ": mean/stress is not [ny, nx, 3, 3]");
     std::ostringstream outlet;
-    outlet << "# x v_y(continuum) v_y(DEM) v_y_se(DEM) P(continuum) P(DEM) P_se(DEM) at y = " << formatNumber(g.y[0])
-           << ", D_o = " << formatNumber(d) << "\n";
-    for (std::size_t i = 0; i < nx; ++i)
+    outlet << "# x v_y(continuum) v_y(DEM) v_y_se(DEM) P(continuum) P(DEM) P_se(DEM) sigma_xx(DEM) sigma_yy(DEM) at y = "
+           << formatNumber(g.y[0]) << ", D_o = " << formatNumber(d) << "\n";
+    double sum_xx = 0.0, sum_yy = 0.0;  // over the slot's interior boxes, clear of its edges
+    for (std::size_t i = 0; i < nx; ++i) {
       outlet << formatNumber(g.x[i]) << " " << formatNumber(on_dem.v_y[i]) << " " << formatNumber(v[3 * i + 1]) << " "
              << formatNumber(v_se[3 * i + 1]) << " " << formatNumber(p_on_dem[i]) << " " << formatNumber(dem_p[i]) << " "
-             << formatNumber(dem_p_se[i]) << "\n";
+             << formatNumber(dem_p_se[i]) << " " << formatNumber(stress[9 * i]) << " " << formatNumber(stress[9 * i + 4])
+             << "\n";
+      if (std::fabs(g.x[i]) < 0.5 * d - 1.0) sum_xx += stress[9 * i], sum_yy += stress[9 * i + 4];
+    }
+    const double sideways = sum_xx / sum_yy;
     write("continuum_vs_dem_outlet_" + name + ".dat", outlet.str());
     // Which term of the discharge, rho phi (-v_y) summed over the slot at the lowest DEM row,
     // differs: the flux, phi and -v_y, each continuum over DEM. The continuum is
@@ -212,7 +221,7 @@ ContinuumComparison compareContinuum(const ContinuumCompareInputs& in) {
             << formatNumber(diff.median, 3) << "  " << formatNumber(p_diff.max, 3) << "  "
             << formatNumber(p_diff.median, 3) << "  " << diff.count << "  " << formatNumber(flux_ratio, 3) << "  "
             << formatNumber(phi_ratio, 3) << "  " << formatNumber(speed_ratio, 3) << "  " << formatNumber(pressure_ratio, 3)
-            << "\n";
+            << "  " << formatNumber(sideways, 3) << "\n";
     const std::string key = "D" + formatNumber(d);
     command("OutletPressureRatio" + key, pressure_ratio, 3);
     command("OutletFluxRatio" + key, flux_ratio, 3);
