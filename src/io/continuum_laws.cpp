@@ -175,13 +175,11 @@ void applyFits(const std::string& path, const json& settings, Laws* laws) {
   if (family == "bin") law.solid_fraction.split = settings::requiredNumber(settings.at("bin"), "phi_split_I", "bin");
   law.solid_fraction.held_above = largestFittedX(fits.at(phi_high_name));  // phi is not extrapolated
   if (!std::isfinite(law.solid_fraction.held_above)) law.solid_fraction.held_above = std::numeric_limits<double>::infinity();
+  auto ratioParam = [&](const char* name) { return paramValue(*ratio, name, path + " " + ratio_name); };
   // a constant k is the form with k_0 = k_inf = k (I_k then plays no part)
-  continuum::StressRatioLaw k = ratio_constant
-      ? continuum::StressRatioLaw{paramValue(*ratio, "k", path + " " + ratio_name),
-                                  paramValue(*ratio, "k", path + " " + ratio_name), 1.0}
-      : continuum::StressRatioLaw{paramValue(*ratio, "k_0", path + " " + ratio_name),
-                                  paramValue(*ratio, "k_inf", path + " " + ratio_name),
-                                  paramValue(*ratio, "I_k", path + " " + ratio_name)};
+  continuum::StressRatioLaw k = ratio_constant ? continuum::StressRatioLaw{ratioParam("k"), ratioParam("k"), 1.0}
+                                               : continuum::StressRatioLaw{ratioParam("k_0"), ratioParam("k_inf"),
+                                                                           ratioParam("I_k")};
   const auto [ratio_lo, ratio_hi] = fittedXRange(fits.at(ratio_name));  // held outside the data's I
   if (std::isfinite(ratio_lo)) k.held_below = ratio_lo;
   if (std::isfinite(ratio_hi)) k.held_above = ratio_hi;
