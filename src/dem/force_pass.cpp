@@ -96,7 +96,7 @@ void ForcePass::chunk(std::size_t c, const NeighbourList& list, const PassSphere
   const std::int32_t* nb = list.neighbours().data();
   const std::int32_t* own = list.owners().data();
   const Particles& p = s.p;
-  const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data(), *R = p.radius.data();
+  const double* R = p.radius.data();
   const Lanes8* motion = s.motion;
   Lanes8* load = s.load;
   const std::uint8_t* fixed = p.fixed.data();
@@ -123,7 +123,7 @@ void ForcePass::chunk(std::size_t c, const NeighbourList& list, const PassSphere
     const std::size_t b = list.begin(i0), e = list.begin(i1);
     q.reserve(e - b);  // room for every pair: the compaction writes before it knows
     if (slot.size() < e - b) slot.resize(e - b);
-    const PairPositions at{x, y, z, R, Lx, Lz};
+    const PairPositions at{s.centre, Lx, Lz};
     std::size_t nh = 0;
     if (refresh) {
       const RefreshedPairs r =
@@ -228,7 +228,7 @@ void ForcePass::contacts(std::size_t c, const NeighbourList& list, const PassSph
     const std::size_t b = list.begin(i0), e = near_.blockEnd(i0);
     q.reserve(e - b);  // room for every near pair: the compaction writes before it knows
     if (slot.size() < e - b) slot.resize(e - b);
-    q.size = touchingNearPairs(PairPositions{p.x.data(), p.y.data(), p.z.data(), R, d.x_length, d.z_length}, near_i,
+    q.size = touchingNearPairs(PairPositions{s.centre, d.x_length, d.z_length}, near_i,
                                near_j, b, e, q, slot.data());
     gatherKinematics(BlockPairs{slot.data(), near_i, near_j, near_.gamma()}, R, s.motion, q);
     applyContactLaw(coefficients_, q);

@@ -24,12 +24,13 @@
 
 namespace dem {
 
-// The spheres a pass reads (positions, radii, masks, motion) and the loads it adds to
-// (null for the contacts' listing and count, which add nothing).
+// The spheres a pass reads (positions, radii, masks, motion, the centres' lines) and
+// the loads it adds to (null for the contacts' listing and count, which add nothing).
 struct PassSpheres {
   const Particles& p;
   const std::uint8_t* active;
   const Lanes8* motion;
+  const Centre* centre;
   Lanes8* load;
 };
 

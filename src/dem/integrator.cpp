@@ -27,7 +27,11 @@ void Integrator::publish(Particles& p) const {
 
 void Integrator::startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active) {
   mobile_.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) mobile_[i] = active[i] && !p.fixed[i] ? 1.0 : 0.0;
+  centre_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mobile_[i] = active[i] && !p.fixed[i] ? 1.0 : 0.0;
+    centre_[i] = Centre{p.x[i], p.y[i], p.z[i], p.radius[i]};
+  }
   chunk_speed_sq_.assign(list.chunkCount(), 0.0);
   chunk_lowest_.assign(list.chunkCount(), 1e300);
   for (std::size_t c = 0; c < list.chunkCount(); ++c)
@@ -36,8 +40,8 @@ void Integrator::startList(const NeighbourList& list, const Particles& p, const 
 }
 
 VerletArrays Integrator::arrays(Particles& p) {
-  return VerletArrays{p.x.data(),        p.y.data(),           p.z.data(),    motion_.data(), load_.data(),
-                      p.inv_mass.data(), p.inv_inertia.data(), mobile_.data()};
+  return VerletArrays{p.x.data(),        p.y.data(),           p.z.data(),    centre_.data(), motion_.data(),
+                      load_.data(),      p.inv_mass.data(), p.inv_inertia.data(), mobile_.data()};
 }
 
 void Integrator::kickAndDrift(Particles& p, const NeighbourList& list, std::size_t c) {

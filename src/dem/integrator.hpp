@@ -22,7 +22,8 @@ class Integrator {
   // The motion and load from the particles' arrays, and back.
   void pull(const Particles& p);
   void publish(Particles& p) const;
-  // After a list build: the masks; per chunk no speed yet and its lowest mobile centre.
+  // After a list build: the masks and the centres' lines; per chunk no speed yet and
+  // its lowest mobile centre.
   void startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active);
 
   // Chunk c's first half kick and drift: v += (dt/2) (f/m + g), f = 0, r += dt v.
@@ -31,16 +32,18 @@ class Integrator {
   // next step's first half kick and drift too.
   void finish(Particles& p, const NeighbourList& list, std::size_t c, bool drift_ahead);
 
-  // Particle i has left: at rest, no load, masked.
-  void park(std::size_t i) {
+  // Particle i has left: at rest, no load, masked, its centre's line at y.
+  void park(std::size_t i, double y) {
     motion_[i] = Lanes8{};
     load_[i] = Lanes8{};
     mobile_[i] = 0.0;
+    centre_[i].y = y;
   }
   // The loads of spheres [b, e) zeroed, as a drift leaves them.
   void clearLoads(std::size_t b, std::size_t e);
 
   const Lanes8* motion() const { return motion_.data(); }
+  const Centre* centres() const { return centre_.data(); }
   Lanes8* load() { return load_.data(); }
   double chunkSpeedSq(std::size_t c) const { return chunk_speed_sq_[c]; }
   double chunkLowest(std::size_t c) const { return chunk_lowest_[c]; }
@@ -53,6 +56,7 @@ class Integrator {
   VerletConstants constants_;
   std::vector<Lanes8> motion_, load_;
   std::vector<double> mobile_;
+  std::vector<Centre> centre_;  // the particles' centres and radii as lines, as the drift leaves them
   std::vector<double> chunk_speed_sq_, chunk_lowest_;
 };
 

@@ -183,7 +183,7 @@ void Simulation::handleOutlet() {
     discharged_mass_ += p_.mass[i];
     active_[i] = 0;
     p_.y[i] = kParkedHeight;
-    integrator_.park(i);
+    integrator_.park(i, kParkedHeight);
     pending_.push_back(i);
   }
 }
@@ -256,7 +256,7 @@ double Simulation::freeSurface() const {
 }
 
 PassSpheres Simulation::spheres(Lanes8* load) const {
-  return PassSpheres{p_, active_.data(), integrator_.motion(), load};
+  return PassSpheres{p_, active_.data(), integrator_.motion(), integrator_.centres(), load};
 }
 
 // A sphere's sum is complete once its own chunk and the one before have run: the

@@ -21,19 +21,20 @@ namespace {
 // r_j - r_i at the nearest periodic image (Domain::nearImage in x and z); returns its
 // square. The one form of the distance test: the refresh and the near pairs' test must
 // give the same bits (NearPairs.TheNearSkinChangesNoBit).
+// Read from the centres' lines: a sphere's four values in one line, not four.
 [[gnu::always_inline]] inline double pairSeparation(const PairPositions& s, std::size_t i, std::size_t j, double& dx,
                                                     double& dy, double& dz) {
-  dx = Domain::nearImage(s.x[j] - s.x[i], s.x_length);
-  dy = s.y[j] - s.y[i];
-  dz = Domain::nearImage(s.z[j] - s.z[i], s.z_length);
+  const Centre &a = s.centre[i], &b = s.centre[j];
+  dx = Domain::nearImage(b.x - a.x, s.x_length);
+  dy = b.y - a.y;
+  dz = Domain::nearImage(b.z - a.z, s.z_length);
   return dx * dx + dy * dy + dz * dz;
 }
 
 #if HWY_TARGET == HWY_AVX3
-// AVX-512 only: its gathers and compresses beat the scalar loop (bench/README.md); on
-// AVX2 the gathers lose to it.
-// GCC 12's gather intrinsics start from an undefined vector, and -O3 warns of it as
-// "may be used uninitialized" (a false alarm in the system header).
+// AVX-512 only: its transposes and compresses beat the scalar loop (bench/README.md).
+// GCC 12's widening casts start from an undefined vector, and -O3 warns of it as "may
+// be used uninitialized" (a false alarm in the system header).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // pairSeparation's nearImage on a vector: d - L (d > L/2) + L (d < -L/2), the same
@@ -47,7 +48,25 @@ constexpr std::size_t kLanes = 8;
   return _mm512_sub_pd(d, _mm512_sub_pd(up, down));
 }
 
-// touchingLoop's pairs a vector at a time: the centres and radii gathered, the
+// The lines of spheres idx[0..7] (dem/centre.hpp) as four vectors, lane k of sphere
+// idx[k]: two lines to a register, then a 4 x 4 transpose in each half.
+[[gnu::always_inline]] inline void centreLanes(const Centre* __restrict c, const std::int32_t* __restrict idx, VecD& x,
+                                               VecD& y, VecD& z, VecD& r) {
+  auto two = [&](int a, int b) {
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(&c[idx[a]].x)), _mm256_load_pd(&c[idx[b]].x), 1);
+  };
+  // a_k = (x_k, y_k, z_k, r_k, x_k+4, y_k+4, z_k+4, r_k+4)
+  const VecD a0 = two(0, 4), a1 = two(1, 5), a2 = two(2, 6), a3 = two(3, 7);
+  const VecD xz01 = _mm512_unpacklo_pd(a0, a1), yr01 = _mm512_unpackhi_pd(a0, a1);  // (x0 x1 z0 z1 | x4 x5 z4 z5)
+  const VecD xz23 = _mm512_unpacklo_pd(a2, a3), yr23 = _mm512_unpackhi_pd(a2, a3);
+  const __m512i first = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), second = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  x = _mm512_permutex2var_pd(xz01, first, xz23);
+  z = _mm512_permutex2var_pd(xz01, second, xz23);
+  y = _mm512_permutex2var_pd(yr01, first, yr23);
+  r = _mm512_permutex2var_pd(yr01, second, yr23);
+}
+
+// touchingLoop's pairs a vector at a time: the centres and radii read as lines, the
 // touching pairs' lanes moved first and stored, all lanes at once (the block's arrays
 // hold every pair). Returns the count; h is where it stopped.
 std::size_t touchingLanes(const PairPositions& s, const std::int32_t* __restrict ni, const std::int32_t* __restrict nj,
@@ -58,14 +77,14 @@ std::size_t touchingLanes(const PairPositions& s, const std::int32_t* __restrict
   const VecD hx = _mm512_set1_pd(0.5 * s.x_length), hz = _mm512_set1_pd(0.5 * s.z_length);
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (; h + kLanes <= e; h += kLanes) {
-    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ni + h));
-    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nj + h));
-    auto gather = [&](const double* a, __m256i v) { return _mm512_i32gather_pd(v, a, 8); };
-    const VecD sx = nearImageLanes(_mm512_sub_pd(gather(s.x, vj), gather(s.x, vi)), Lx, hx);
-    const VecD sy = _mm512_sub_pd(gather(s.y, vj), gather(s.y, vi));
-    const VecD sz = nearImageLanes(_mm512_sub_pd(gather(s.z, vj), gather(s.z, vi)), Lz, hz);
+    VecD xi, yi, zi, ri, xj, yj, zj, rj;
+    centreLanes(s.centre, ni + h, xi, yi, zi, ri);
+    centreLanes(s.centre, nj + h, xj, yj, zj, rj);
+    const VecD sx = nearImageLanes(_mm512_sub_pd(xj, xi), Lx, hx);
+    const VecD sy = _mm512_sub_pd(yj, yi);
+    const VecD sz = nearImageLanes(_mm512_sub_pd(zj, zi), Lz, hz);
     const VecD d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(sx, sx), _mm512_mul_pd(sy, sy)), _mm512_mul_pd(sz, sz));
-    const VecD rc = _mm512_add_pd(gather(s.radius, vi), gather(s.radius, vj));
+    const VecD rc = _mm512_add_pd(ri, rj);
     const MaskD touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
     _mm512_storeu_pd(dx + nh, _mm512_maskz_compress_pd(touch, sx));
     _mm512_storeu_pd(dy + nh, _mm512_maskz_compress_pd(touch, sy));
@@ -77,7 +96,126 @@ std::size_t touchingLanes(const PairPositions& s, const std::int32_t* __restrict
   }
   return nh;
 }
+
+// refreshLoop's listed pairs a vector at a time, as touchingLanes: the near pairs'
+// lanes moved first into the near arrays, the touching ones' into the block, each
+// with its place among the near pairs (the rank of its lane among the near lanes).
+RefreshedPairs refreshLanes(const PairPositions& s, const std::int32_t* __restrict own,
+                            const std::int32_t* __restrict nb, const double* __restrict gamma, double near_gap,
+                            std::size_t& k, std::size_t e, std::int32_t* __restrict near_i,
+                            std::int32_t* __restrict near_j, double* __restrict near_gamma, double* __restrict dx,
+                            double* __restrict dy, double* __restrict dz, double* __restrict r2,
+                            std::uint32_t* __restrict slot, std::size_t nn) {
+  std::size_t nh = 0;
+  const VecD Lx = _mm512_set1_pd(s.x_length), Lz = _mm512_set1_pd(s.z_length);
+  const VecD hx = _mm512_set1_pd(0.5 * s.x_length), hz = _mm512_set1_pd(0.5 * s.z_length);
+  const VecD gap = _mm512_set1_pd(near_gap);
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (; k + kLanes <= e; k += kLanes) {
+    VecD xi, yi, zi, ri, xj, yj, zj, rj;
+    centreLanes(s.centre, own + k, xi, yi, zi, ri);
+    centreLanes(s.centre, nb + k, xj, yj, zj, rj);
+    const VecD sx = nearImageLanes(_mm512_sub_pd(xj, xi), Lx, hx);
+    const VecD sy = _mm512_sub_pd(yj, yi);
+    const VecD sz = nearImageLanes(_mm512_sub_pd(zj, zi), Lz, hz);
+    const VecD d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(sx, sx), _mm512_mul_pd(sy, sy)), _mm512_mul_pd(sz, sz));
+    const VecD rc = _mm512_add_pd(ri, rj), rn = _mm512_add_pd(rc, gap);
+    const MaskD near = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rn, rn), _CMP_LT_OQ);
+    const MaskD touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(own + k));
+    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nb + k));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(near_i + nn), _mm256_maskz_compress_epi32(near, vi));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(near_j + nn), _mm256_maskz_compress_epi32(near, vj));
+    _mm512_storeu_pd(near_gamma + nn, _mm512_maskz_compress_pd(near, _mm512_loadu_pd(gamma + k)));
+    _mm512_storeu_pd(dx + nh, _mm512_maskz_compress_pd(touch, sx));
+    _mm512_storeu_pd(dy + nh, _mm512_maskz_compress_pd(touch, sy));
+    _mm512_storeu_pd(dz + nh, _mm512_maskz_compress_pd(touch, sz));
+    _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(touch, d2));
+    const __m256i rank = _mm256_maskz_expand_epi32(near, iota);  // a near lane's place among the near lanes
+    const __m256i places = _mm256_add_epi32(rank, _mm256_set1_epi32(static_cast<std::int32_t>(nn)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(slot + nh), _mm256_maskz_compress_epi32(touch, places));
+    nn += static_cast<std::size_t>(__builtin_popcount(near));
+    nh += static_cast<std::size_t>(__builtin_popcount(touch));
+  }
+  return RefreshedPairs{nn, nh};
+}
 #pragma GCC diagnostic pop
+#endif
+
+#if HWY_TARGET == HWY_AVX2
+// AVX2: four pairs at a time, the lines read and transposed as on AVX-512, the
+// touching lanes moved first by a permutation looked up from their mask (AVX2 has no
+// compress).
+using Vec4 = __m256d;
+constexpr std::size_t kLanes4 = 4;
+
+[[gnu::always_inline]] inline void centreLanes4(const Centre* __restrict c, const std::int32_t* __restrict idx,
+                                                Vec4& x, Vec4& y, Vec4& z, Vec4& r) {
+  const Vec4 a0 = _mm256_load_pd(&c[idx[0]].x), a1 = _mm256_load_pd(&c[idx[1]].x);
+  const Vec4 a2 = _mm256_load_pd(&c[idx[2]].x), a3 = _mm256_load_pd(&c[idx[3]].x);
+  const Vec4 xz01 = _mm256_unpacklo_pd(a0, a1), yr01 = _mm256_unpackhi_pd(a0, a1);  // (x0 x1 z0 z1)
+  const Vec4 xz23 = _mm256_unpacklo_pd(a2, a3), yr23 = _mm256_unpackhi_pd(a2, a3);
+  x = _mm256_permute2f128_pd(xz01, xz23, 0x20);
+  z = _mm256_permute2f128_pd(xz01, xz23, 0x31);
+  y = _mm256_permute2f128_pd(yr01, yr23, 0x20);
+  r = _mm256_permute2f128_pd(yr01, yr23, 0x31);
+}
+
+[[gnu::always_inline]] inline Vec4 nearImageLanes4(Vec4 d, Vec4 length, Vec4 half) {
+  const Vec4 up = _mm256_and_pd(_mm256_cmp_pd(d, half, _CMP_GT_OQ), length);
+  const Vec4 down = _mm256_and_pd(_mm256_cmp_pd(d, _mm256_sub_pd(_mm256_setzero_pd(), half), _CMP_LT_OQ), length);
+  return _mm256_sub_pd(d, _mm256_sub_pd(up, down));
+}
+
+// For each mask of four lanes, the lanes set, in order, first: as the eight 32-bit
+// halves of four doubles (for vpermps), and as four lane numbers.
+struct CompressTable {
+  alignas(32) std::int32_t halves[16][8];
+  alignas(16) std::int32_t lanes[16][4];
+  CompressTable() {
+    for (int m = 0; m < 16; ++m) {
+      int n = 0;
+      for (int l = 0; l < 4; ++l)
+        if (m & (1 << l)) lanes[m][n++] = l;
+      for (; n < 4; ++n) lanes[m][n] = 0;
+      for (int k = 0; k < 4; ++k) halves[m][2 * k] = 2 * lanes[m][k], halves[m][2 * k + 1] = 2 * lanes[m][k] + 1;
+    }
+  }
+};
+const CompressTable kCompress;
+
+[[gnu::always_inline]] inline void storeCompressed(double* __restrict to, Vec4 v, __m256i order) {
+  _mm256_storeu_pd(to, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), order)));
+}
+
+std::size_t touchingLanes4(const PairPositions& s, const std::int32_t* __restrict ni, const std::int32_t* __restrict nj,
+                           std::size_t& h, std::size_t e, double* __restrict dx, double* __restrict dy,
+                           double* __restrict dz, double* __restrict r2, std::uint32_t* __restrict slot) {
+  std::size_t nh = 0;
+  const Vec4 Lx = _mm256_set1_pd(s.x_length), Lz = _mm256_set1_pd(s.z_length);
+  const Vec4 hx = _mm256_set1_pd(0.5 * s.x_length), hz = _mm256_set1_pd(0.5 * s.z_length);
+  for (; h + kLanes4 <= e; h += kLanes4) {
+    Vec4 xi, yi, zi, ri, xj, yj, zj, rj;
+    centreLanes4(s.centre, ni + h, xi, yi, zi, ri);
+    centreLanes4(s.centre, nj + h, xj, yj, zj, rj);
+    const Vec4 sx = nearImageLanes4(_mm256_sub_pd(xj, xi), Lx, hx);
+    const Vec4 sy = _mm256_sub_pd(yj, yi);
+    const Vec4 sz = nearImageLanes4(_mm256_sub_pd(zj, zi), Lz, hz);
+    const Vec4 d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sy, sy)), _mm256_mul_pd(sz, sz));
+    const Vec4 rc = _mm256_add_pd(ri, rj);
+    const int touch = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rc, rc), _CMP_LT_OQ));
+    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.halves[touch]));
+    storeCompressed(dx + nh, sx, order);
+    storeCompressed(dy + nh, sy, order);
+    storeCompressed(dz + nh, sz, order);
+    storeCompressed(r2 + nh, d2, order);
+    const __m128i lanes = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.lanes[touch]));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(slot + nh),
+                     _mm_add_epi32(lanes, _mm_set1_epi32(static_cast<std::int32_t>(h))));
+    nh += static_cast<std::size_t>(__builtin_popcount(touch));
+  }
+  return nh;
+}
 #endif
 
 // A function of its own with unaliased pointers: inside the pass's loop the compiler
@@ -89,16 +227,46 @@ std::size_t touchingLoop(const PairPositions s, const std::int32_t* __restrict n
   std::size_t nh = 0, h = b;
 #if HWY_TARGET == HWY_AVX3
   nh = touchingLanes(s, ni, nj, h, e, dx, dy, dz, r2, slot);
+#elif HWY_TARGET == HWY_AVX2
+  nh = touchingLanes4(s, ni, nj, h, e, dx, dy, dz, r2, slot);
 #endif
   for (; h < e; ++h) {
     const std::size_t i = static_cast<std::size_t>(ni[h]), j = static_cast<std::size_t>(nj[h]);
     double sx, sy, sz;
-    const double d2 = pairSeparation(s, i, j, sx, sy, sz), rc = s.radius[i] + s.radius[j];
+    const double d2 = pairSeparation(s, i, j, sx, sy, sz), rc = s.centre[i].radius + s.centre[j].radius;
     dx[nh] = sx; dy[nh] = sy; dz[nh] = sz; r2[nh] = d2;
     slot[nh] = static_cast<std::uint32_t>(h);
     nh += d2 < rc * rc ? 1 : 0;
   }
   return nh;
+}
+
+// Every listed pair, keeping the near ones in place from b on (a touching pair is
+// near): AVX-512's vectors first, then one pair at a time.
+RefreshedPairs refreshLoop(const PairPositions s, const std::int32_t* __restrict own, const std::int32_t* __restrict nb,
+                           const double* __restrict gamma, double near_gap, std::size_t b, std::size_t e,
+                           std::int32_t* __restrict near_i, std::int32_t* __restrict near_j,
+                           double* __restrict near_gamma, double* __restrict dx, double* __restrict dy,
+                           double* __restrict dz, double* __restrict r2q, std::uint32_t* __restrict slot) {
+  std::size_t nn = b, nh = 0, k = b;
+#if HWY_TARGET == HWY_AVX3
+  const RefreshedPairs v =
+      refreshLanes(s, own, nb, gamma, near_gap, k, e, near_i, near_j, near_gamma, dx, dy, dz, r2q, slot, nn);
+  nn = v.near_end;
+  nh = v.touching;
+#endif
+  for (; k < e; ++k) {
+    const std::int32_t i = own[k], j = nb[k];
+    double sx, sy, sz;
+    const double r2 = pairSeparation(s, static_cast<std::size_t>(i), static_cast<std::size_t>(j), sx, sy, sz);
+    const double rc = s.centre[i].radius + s.centre[j].radius, rn = rc + near_gap;
+    dx[nh] = sx; dy[nh] = sy; dz[nh] = sz; r2q[nh] = r2;
+    near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
+    slot[nh] = static_cast<std::uint32_t>(nn);
+    nn += r2 < rn * rn ? 1 : 0;
+    nh += r2 < rc * rc ? 1 : 0;
+  }
+  return RefreshedPairs{nn, nh};
 }
 
 }  // namespace
@@ -112,20 +280,8 @@ RefreshedPairs refreshNearPairsPath(const PairPositions& s, const std::int32_t* 
                                     const double* gamma, double near_gap, std::size_t b, std::size_t e,
                                     std::int32_t* near_i, std::int32_t* near_j, double* near_gamma,
                                     ContactBlock& q, std::uint32_t* slot) {
-  // every listed pair, keeping the near ones in place from b on (a touching pair is near)
-  std::size_t nn = b, nh = 0;
-  for (std::size_t k = b; k < e; ++k) {
-    const std::int32_t i = own[k], j = nb[k];
-    double sx, sy, sz;
-    const double r2 = pairSeparation(s, static_cast<std::size_t>(i), static_cast<std::size_t>(j), sx, sy, sz);
-    const double rc = s.radius[i] + s.radius[j], rn = rc + near_gap;
-    q.dx[nh] = sx; q.dy[nh] = sy; q.dz[nh] = sz; q.r2[nh] = r2;
-    near_i[nn] = i; near_j[nn] = j; near_gamma[nn] = gamma[k];
-    slot[nh] = static_cast<std::uint32_t>(nn);
-    nn += r2 < rn * rn ? 1 : 0;
-    nh += r2 < rc * rc ? 1 : 0;
-  }
-  return RefreshedPairs{nn, nh};
+  return refreshLoop(s, own, nb, gamma, near_gap, b, e, near_i, near_j, near_gamma, q.dx.data(), q.dy.data(),
+                     q.dz.data(), q.r2.data(), slot);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -7,13 +7,14 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dem/centre.hpp"
 #include "dem/contact_block.hpp"
 
 namespace dem {
 
-// Sphere centres and radii, and the periods in x and z.
+// Sphere centres and radii as lines (dem/centre.hpp), and the periods in x and z.
 struct PairPositions {
-  const double *x, *y, *z, *radius;
+  const Centre* centre;
   double x_length, z_length;
 };
 

@@ -37,6 +37,7 @@ template <int Kicks>
 DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
   // local pointers with no aliasing: no reload after each store
   double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
+  Centre* __restrict centre = a.centre;
   Lanes8 *__restrict motion = a.motion, *__restrict load = a.load;
   const double *__restrict inv_mass = a.inv_mass, *__restrict inv_inertia = a.inv_inertia;
   const double* __restrict mobile = a.mobile;
@@ -44,15 +45,25 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
   const Lanes8 hg = halfGravity(c);
   double lowest = 1e300, max_speed_sq = 0.0;
   for (std::size_t i = begin; i < end; ++i) {
-    for (int k = 0; k < Kicks; ++k) kick(motion, load, inv_mass, inv_inertia, mobile, h, hg, i);
-    load[i] = Lanes8{};
-    const Vec3 v = motion[i].linear();
-    x[i] += dt * v.x;
-    y[i] += dt * v.y;
-    z[i] += dt * v.z;
-    // the mask as arithmetic, not a branch: a masked sphere counts as far up and at rest
+    // in registers from the load to the stores: a value read back from the line just
+    // stored waits on the store
     const double m = mobile[i];
-    lowest = std::min(lowest, (1.0 - m) * 1e300 + y[i]);
+    const Lanes8 scale = splat(h * inv_mass[i], h * inv_inertia[i]), gravity = hg * splat(m, 0.0);
+    Lanes8 line = motion[i];
+    const Lanes8 f = load[i];
+    for (int k = 0; k < Kicks; ++k) line = mulAdd(scale, f, gravity + line);
+    motion[i] = line;
+    load[i] = Lanes8{};
+    const Vec3 v = line.linear();
+    const double xn = x[i] + dt * v.x, yn = y[i] + dt * v.y, zn = z[i] + dt * v.z;
+    x[i] = xn;
+    y[i] = yn;
+    z[i] = zn;
+    centre[i].x = xn;
+    centre[i].y = yn;
+    centre[i].z = zn;
+    // the mask as arithmetic, not a branch: a masked sphere counts as far up and at rest
+    lowest = std::min(lowest, (1.0 - m) * 1e300 + yn);
     max_speed_sq = std::max(max_speed_sq, m * dot(v, v));
   }
   return DriftResult{lowest, max_speed_sq};

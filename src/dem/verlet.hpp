@@ -13,6 +13,7 @@
 #pragma once
 #include <cstddef>
 
+#include "dem/centre.hpp"
 #include "dem/lanes8.hpp"
 #include "dem/vec3.hpp"
 
@@ -20,6 +21,7 @@ namespace dem {
 
 struct VerletArrays {
   double *x, *y, *z;  // position
+  Centre* centre;     // the same position, with the radius, as one line (dem/centre.hpp)
   Lanes8* motion;     // (v, w): velocity and angular velocity
   Lanes8* load;       // (f, T): force and torque
   const double *inv_mass, *inv_inertia, *mobile;
@@ -42,7 +44,7 @@ void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begi
 
 // `kicks` half kicks (1: a step's first; 2: a step's second and the next one's first),
 // then the forces are zeroed (spent: the force pass adds each pair to both spheres)
-// and the spheres drift.
+// and the spheres drift, their centres' lines with them.
 DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
                          std::size_t end);
 

@@ -14,15 +14,16 @@ namespace {
 // of eight lanes (dem/lanes8.hpp).
 struct Spheres {
   explicit Spheres(std::size_t n)
-      : x(n), y(n), z(n), motion(n), load(n), inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
+      : x(n), y(n), z(n), centre(n), motion(n), load(n), inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
   VerletArrays arrays() {
-    return VerletArrays{x.data(),        y.data(),           z.data(),     motion.data(), load.data(),
-                        inv_mass.data(), inv_inertia.data(), mobile.data()};
+    return VerletArrays{x.data(),    y.data(),        z.data(),           centre.data(), motion.data(),
+                        load.data(), inv_mass.data(), inv_inertia.data(), mobile.data()};
   }
   double vx(std::size_t i) const { return motion[i].v[0]; }
   double vy(std::size_t i) const { return motion[i].v[1]; }
   double wz(std::size_t i) const { return motion[i].v[6]; }
   std::vector<double> x, y, z;
+  std::vector<Centre> centre;
   std::vector<Lanes8> motion, load;
   std::vector<double> inv_mass, inv_inertia, mobile;
 };
@@ -69,6 +70,9 @@ TEST(Verlet, ConstantAccelerationIsIntegratedExactly) {
     EXPECT_NEAR(s.x[i], 0.1 * i * (steps - 1) * c.dt, 1e-12);
     EXPECT_NEAR(s.y[i], a * c.dt * c.dt * (steps - 1) * steps / 2.0, 1e-12);
     EXPECT_NEAR(s.wz(i), torque * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
+    EXPECT_EQ(s.centre[i].x, s.x[i]) << "the centre's line drifts with the sphere";
+    EXPECT_EQ(s.centre[i].y, s.y[i]);
+    EXPECT_EQ(s.centre[i].z, s.z[i]);
     EXPECT_EQ(s.motion[i].v[3], 0.0) << "the padding lanes stay 0";
     EXPECT_EQ(s.motion[i].v[7], 0.0);
   }
