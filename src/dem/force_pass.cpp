@@ -63,13 +63,12 @@ void ForcePass::forEachContactOf(std::size_t i, const NeighbourList& list, const
     visit(Touch{static_cast<long>(k), static_cast<long>(j), Vec3{dx * inv_r, dy * inv_r, dz * inv_r},
                 rc - r2 * inv_r, Vec3{xi + dx, yi + dy, zi + dz}, p.radius[j], pair_damping_[k]});
   }
-  if (const std::optional<Touch> c = baseTouch(i, p)) visit(*c);
+  if (const std::optional<Touch> c = baseTouch(i, p, p.position(i))) visit(*c);
 }
 
-inline std::optional<ForcePass::Touch> ForcePass::baseTouch(std::size_t i, const Particles& p) const {
+inline std::optional<ForcePass::Touch> ForcePass::baseTouch(std::size_t i, const Particles& p, Vec3 ri) const {
   const double Ri = p.radius[i];
-  if (!base_ || p.y[i] - base_->height >= Ri) return std::nullopt;
-  const Vec3 ri = p.position(i);
+  if (!base_ || ri.y - base_->height >= Ri) return std::nullopt;
   const Vec3 q = base_->nearestSolidPoint(ri);
   const Vec3 dq = q - ri;
   const double r2 = dot(dq, dq);
@@ -146,7 +145,8 @@ void ForcePass::chunk(std::size_t c, const NeighbourList& list, const PassSphere
     if (!base_in_reach) continue;
     for (std::size_t i = i0; i < i1; ++i) {
       if (!active[i] || fixed[i]) continue;
-      if (const std::optional<Touch> th = baseTouch(i, p)) {
+      const Centre& at = s.centre[i];  // the particles' arrays hold the positions of the last publish
+      if (const std::optional<Touch> th = baseTouch(i, p, Vec3{at.x, at.y, at.z})) {
         const PairForce pf = forceOn(i, *th, s);
         load[i].setLinear(load[i].linear() + pf.force_on_i);
         load[i].setAngular(load[i].angular() + pf.torque_on_i);
@@ -240,7 +240,7 @@ void ForcePass::contacts(std::size_t c, const NeighbourList& list, const PassSph
         add(ri, ri + sep, (1.0 / std::sqrt(q.r2[h])) * sep, q.rj[h], Vec3{q.fx[h], q.fy[h], q.fz[h]});
       }
       if (!s.active[i] || p.fixed[i]) continue;
-      if (const std::optional<Touch> t = baseTouch(i, p)) add(ri, t->point_on_j, t->n_ij, 0.0, forceOn(i, *t, s).force_on_i);
+      if (const std::optional<Touch> t = baseTouch(i, p, ri)) add(ri, t->point_on_j, t->n_ij, 0.0, forceOn(i, *t, s).force_on_i);
     }
   }
 }

@@ -93,7 +93,8 @@ class ForcePass {
   template <typename Visit>
   void forEachContactOf(std::size_t i, const NeighbourList& list, const Particles& p, Visit&& visit) const;
   [[gnu::always_inline]] inline PairForce forceOn(std::size_t i, const Touch& contact, const PassSpheres& s) const;
-  [[gnu::always_inline]] inline std::optional<Touch> baseTouch(std::size_t i, const Particles& p) const;
+  // sphere i, at ri, against the base
+  [[gnu::always_inline]] inline std::optional<Touch> baseTouch(std::size_t i, const Particles& p, Vec3 ri) const;
 
   ContactCoefficients coefficients_;
   Domain domain_;

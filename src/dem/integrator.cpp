@@ -7,7 +7,9 @@ namespace dem {
 void Integrator::pull(const Particles& p) {
   motion_.resize(p.size());
   load_.resize(p.size());
+  centre_.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
+    centre_[i] = Centre{p.x[i], p.y[i], p.z[i], p.radius[i]};
     motion_[i].setLinear(p.velocity(i));
     motion_[i].setAngular(p.angularVelocity(i));
     load_[i].setLinear({p.fx[i], p.fy[i], p.fz[i]});
@@ -18,6 +20,7 @@ void Integrator::pull(const Particles& p) {
 void Integrator::publish(Particles& p) const {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Lanes8 &m = motion_[i], &l = load_[i];
+    p.x[i] = centre_[i].x; p.y[i] = centre_[i].y; p.z[i] = centre_[i].z;
     p.vx[i] = m.v[0]; p.vy[i] = m.v[1]; p.vz[i] = m.v[2];
     p.wx[i] = m.v[4]; p.wy[i] = m.v[5]; p.wz[i] = m.v[6];
     p.fx[i] = l.v[0]; p.fy[i] = l.v[1]; p.fz[i] = l.v[2];
@@ -27,11 +30,7 @@ void Integrator::publish(Particles& p) const {
 
 void Integrator::startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active) {
   mobile_.resize(p.size());
-  centre_.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    mobile_[i] = active[i] && !p.fixed[i] ? 1.0 : 0.0;
-    centre_[i] = Centre{p.x[i], p.y[i], p.z[i], p.radius[i]};
-  }
+  for (std::size_t i = 0; i < p.size(); ++i) mobile_[i] = active[i] && !p.fixed[i] ? 1.0 : 0.0;
   chunk_speed_sq_.assign(list.chunkCount(), 0.0);
   chunk_lowest_.assign(list.chunkCount(), 1e300);
   for (std::size_t c = 0; c < list.chunkCount(); ++c)
@@ -40,8 +39,8 @@ void Integrator::startList(const NeighbourList& list, const Particles& p, const 
 }
 
 VerletArrays Integrator::arrays(Particles& p) {
-  return VerletArrays{p.x.data(),        p.y.data(),           p.z.data(),    centre_.data(), motion_.data(),
-                      load_.data(),      p.inv_mass.data(), p.inv_inertia.data(), mobile_.data()};
+  return VerletArrays{centre_.data(), motion_.data(), load_.data(), p.inv_mass.data(), p.inv_inertia.data(),
+                      mobile_.data()};
 }
 
 void Integrator::kickAndDrift(Particles& p, const NeighbourList& list, std::size_t c) {

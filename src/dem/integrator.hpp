@@ -1,8 +1,9 @@
 // Velocity Verlet over the neighbour list's chunks (dem/verlet.hpp per sphere): each
-// sphere's motion (v, w) and load (f, T) as one line each (dem/lanes8.hpp), its mask
-// (1: active and free), and per chunk what its last drift saw, the largest speed and the
-// lowest mobile centre. The positions stay in the particles' arrays; their velocity,
-// force and torque arrays are the copy for the outside (publish()).
+// sphere's motion (v, w) and load (f, T) as one line each (dem/lanes8.hpp), its centre
+// and radius as one line (dem/centre.hpp), its mask (1: active and free), and per chunk
+// what its last drift saw, the largest speed and the lowest mobile centre. The
+// particles' position, velocity, force and torque arrays are the copy for the outside
+// (publish()).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -19,11 +20,10 @@ class Integrator {
  public:
   Integrator(double dt, Vec3 gravity) : constants_{dt, gravity} {}
 
-  // The motion and load from the particles' arrays, and back.
+  // The centres, motion and load from the particles' arrays, and back.
   void pull(const Particles& p);
   void publish(Particles& p) const;
-  // After a list build: the masks and the centres' lines; per chunk no speed yet and
-  // its lowest mobile centre.
+  // After a list build: the masks; per chunk no speed yet and its lowest mobile centre.
   void startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active);
 
   // Chunk c's first half kick and drift: v += (dt/2) (f/m + g), f = 0, r += dt v.
@@ -56,7 +56,7 @@ class Integrator {
   VerletConstants constants_;
   std::vector<Lanes8> motion_, load_;
   std::vector<double> mobile_;
-  std::vector<Centre> centre_;  // the particles' centres and radii as lines, as the drift leaves them
+  std::vector<Centre> centre_;
   std::vector<double> chunk_speed_sq_, chunk_lowest_;
 };
 

@@ -178,8 +178,9 @@ std::optional<Simulation::DriftSummary> Simulation::bookkeepingAndForces(const S
 void Simulation::handleOutlet() {
   if (!spec_.outlet || !spec_.base) return;
   const double exit_y = spec_.base->height - spec_.outlet->exit_depth;
+  const Centre* at = integrator_.centres();  // the positions of the last drift
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (!active_[i] || p_.fixed[i] || p_.y[i] >= exit_y) continue;
+    if (!active_[i] || p_.fixed[i] || at[i].y >= exit_y) continue;
     discharged_mass_ += p_.mass[i];
     active_[i] = 0;
     p_.y[i] = kParkedHeight;
@@ -189,6 +190,7 @@ void Simulation::handleOutlet() {
 }
 
 void Simulation::rebuild() {
+  integrator_.publish(p_);  // the particles' arrays as the last drift left them
   const Domain& d = spec_.domain;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (!active_[i]) continue;
@@ -224,7 +226,6 @@ void Simulation::rebuild() {
     }
   }
   // Near in space, near in memory; the exits still waiting follow their particles.
-  integrator_.publish(p_);
   const std::vector<std::size_t> order = spatialOrder(p_, active_, d, kSortCellSize);
   reorder(order, p_, active_);
   integrator_.pull(p_);

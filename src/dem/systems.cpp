@@ -14,7 +14,7 @@ Vec3 gravityVector(const SimulationConfig& c) {
   return {c.run.gravity * std::sin(theta), -c.run.gravity * std::cos(theta), 0.0};
 }
 
-BuiltSystem buildSystem(const SimulationConfig& c, std::uint64_t seed) {
+BuiltSystem buildSystem(const SimulationConfig& c, std::uint64_t seed, const Particles* state) {
   BuiltSystem out;
   SystemSpec& s = out.spec;
   s.gravity = gravityVector(c);
@@ -38,9 +38,14 @@ BuiltSystem buildSystem(const SimulationConfig& c, std::uint64_t seed) {
     bp.thickness = c.incline.base_thickness;
     bp.seed = c.incline.base_seed;
     double top = 0.0;
-    for (const Vec3& r : generateBumpyBase(bp)) {
-      out.particles.add(r, bp.diameter, c.particles.density, /*is_fixed=*/true);
-      top = std::max(top, r.y + 0.5 * bp.diameter);
+    if (state) {
+      for (std::size_t i = 0; i < state->size(); ++i)
+        if (state->fixed[i]) top = std::max(top, state->y[i] + state->radius[i]);
+    } else {
+      for (const Vec3& r : generateBumpyBase(bp)) {
+        out.particles.add(r, bp.diameter, c.particles.density, /*is_fixed=*/true);
+        top = std::max(top, r.y + 0.5 * bp.diameter);
+      }
     }
     // A plain floor under the slice catches anything that slips between base spheres.
     s.base = FlatBase{-0.5 * bp.diameter, 0.0, 0.0};
@@ -48,7 +53,7 @@ BuiltSystem buildSystem(const SimulationConfig& c, std::uint64_t seed) {
     fill_bottom = top + 0.1;
   }
   s.free_surface.y_start = out.base_height + 2.0;
-  addRandomFill(out.particles, FillRegion{s.domain, fill_bottom}, c.particles, c.run.fill_spacing, seed);
+  if (!state) addRandomFill(out.particles, FillRegion{s.domain, fill_bottom}, c.particles, c.run.fill_spacing, seed);
   return out;
 }
 

@@ -16,7 +16,10 @@ struct BuiltSystem {
   double base_height = 0;   // top of the base: y = 0 (bin) or the bumpy base's top
 };
 
-BuiltSystem buildSystem(const SimulationConfig& config, std::uint64_t seed);
+// With `state` (the particles of a branch origin or a checkpoint, bumpy base included), no
+// particles are made: the base's top is read from the state's fixed particles instead of
+// settling a new base (seconds of every inclined run), the same value.
+BuiltSystem buildSystem(const SimulationConfig& config, std::uint64_t seed, const Particles* state = nullptr);
 
 // gravity (g sin theta, -g cos theta, 0) for the incline; (0, -g, 0) for the bin.
 Vec3 gravityVector(const SimulationConfig& config);

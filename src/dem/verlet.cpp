@@ -36,7 +36,6 @@ Lanes8 halfGravity(const VerletConstants& c) {
 template <int Kicks>
 DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
   // local pointers with no aliasing: no reload after each store
-  double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
   Centre* __restrict centre = a.centre;
   Lanes8 *__restrict motion = a.motion, *__restrict load = a.load;
   const double *__restrict inv_mass = a.inv_mass, *__restrict inv_inertia = a.inv_inertia;
@@ -55,13 +54,11 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
     motion[i] = line;
     load[i] = Lanes8{};
     const Vec3 v = line.linear();
-    const double xn = x[i] + dt * v.x, yn = y[i] + dt * v.y, zn = z[i] + dt * v.z;
-    x[i] = xn;
-    y[i] = yn;
-    z[i] = zn;
-    centre[i].x = xn;
-    centre[i].y = yn;
-    centre[i].z = zn;
+    Centre& r = centre[i];
+    const double xn = r.x + dt * v.x, yn = r.y + dt * v.y, zn = r.z + dt * v.z;
+    r.x = xn;
+    r.y = yn;
+    r.z = zn;
     // the mask as arithmetic, not a branch: a masked sphere counts as far up and at rest
     lowest = std::min(lowest, (1.0 - m) * 1e300 + yn);
     max_speed_sq = std::max(max_speed_sq, m * dot(v, v));

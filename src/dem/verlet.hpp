@@ -20,8 +20,7 @@
 namespace dem {
 
 struct VerletArrays {
-  double *x, *y, *z;  // position
-  Centre* centre;     // the same position, with the radius, as one line (dem/centre.hpp)
+  Centre* centre;  // position, with the radius, as one line (dem/centre.hpp)
   Lanes8* motion;     // (v, w): velocity and angular velocity
   Lanes8* load;       // (f, T): force and torque
   const double *inv_mass, *inv_inertia, *mobile;
@@ -44,7 +43,7 @@ void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begi
 
 // `kicks` half kicks (1: a step's first; 2: a step's second and the next one's first),
 // then the forces are zeroed (spent: the force pass adds each pair to both spheres)
-// and the spheres drift, their centres' lines with them.
+// and the spheres drift.
 DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
                          std::size_t end);
 

@@ -298,6 +298,28 @@ TEST(BumpyBase, SliceIsThinPeriodicAndFreeOfOverlaps) {
   EXPECT_EQ(again[7].x, base[7].x);
 }
 
+// A run from a state (a branch or a checkpoint) builds no particles: its spec, and the
+// base's top, read from the state's fixed spheres, equal those of the system the state
+// came from.
+TEST(BuildSystem, FromAStateTheBaseIsReadNotSettledAgain) {
+  SimulationConfig c;
+  c.system = SystemKind::Incline;
+  c.particles.count = 200;
+  c.incline.length = 8.0;
+  c.incline.width = 6.0;
+  c.incline.angle_deg = 22.5;
+  const BuiltSystem fresh = buildSystem(c, 5);
+  ASSERT_GT(fresh.base_height, 0.5);
+  c.incline.base_seed += 1;  // a base settled again would differ: this one must not be settled
+  const BuiltSystem again = buildSystem(c, 5, &fresh.particles);
+  EXPECT_EQ(again.particles.size(), 0u);
+  EXPECT_EQ(again.base_height, fresh.base_height);
+  EXPECT_EQ(again.spec.free_surface.y_start, fresh.spec.free_surface.y_start);
+  EXPECT_EQ(again.spec.base->height, fresh.spec.base->height);
+  EXPECT_EQ(again.spec.gravity.x, fresh.spec.gravity.x);
+  EXPECT_EQ(again.spec.domain.x_length, fresh.spec.domain.x_length);
+}
+
 // Three threads on two cores as well: the chunks then move between threads often
 // (ChunkSchedule), which must change no bit.
 TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalStates) {

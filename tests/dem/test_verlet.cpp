@@ -14,15 +14,15 @@ namespace {
 // of eight lanes (dem/lanes8.hpp).
 struct Spheres {
   explicit Spheres(std::size_t n)
-      : x(n), y(n), z(n), centre(n), motion(n), load(n), inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
+      : centre(n), motion(n), load(n), inv_mass(n, 1.0), inv_inertia(n, 1.0), mobile(n, 1.0) {}
   VerletArrays arrays() {
-    return VerletArrays{x.data(),    y.data(),        z.data(),           centre.data(), motion.data(),
-                        load.data(), inv_mass.data(), inv_inertia.data(), mobile.data()};
+    return VerletArrays{centre.data(), motion.data(), load.data(), inv_mass.data(), inv_inertia.data(), mobile.data()};
   }
+  double x(std::size_t i) const { return centre[i].x; }
+  double y(std::size_t i) const { return centre[i].y; }
   double vx(std::size_t i) const { return motion[i].v[0]; }
   double vy(std::size_t i) const { return motion[i].v[1]; }
   double wz(std::size_t i) const { return motion[i].v[6]; }
-  std::vector<double> x, y, z;
   std::vector<Centre> centre;
   std::vector<Lanes8> motion, load;
   std::vector<double> inv_mass, inv_inertia, mobile;
@@ -67,12 +67,9 @@ TEST(Verlet, ConstantAccelerationIsIntegratedExactly) {
     const double a = fy * s.inv_mass[i] - 1.0;
     EXPECT_NEAR(s.vy(i), a * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
     EXPECT_NEAR(s.vx(i), 0.1 * i, 1e-15);
-    EXPECT_NEAR(s.x[i], 0.1 * i * (steps - 1) * c.dt, 1e-12);
-    EXPECT_NEAR(s.y[i], a * c.dt * c.dt * (steps - 1) * steps / 2.0, 1e-12);
+    EXPECT_NEAR(s.x(i), 0.1 * i * (steps - 1) * c.dt, 1e-12);
+    EXPECT_NEAR(s.y(i), a * c.dt * c.dt * (steps - 1) * steps / 2.0, 1e-12);
     EXPECT_NEAR(s.wz(i), torque * (2 * steps - 1) * 0.5 * c.dt, 1e-12);
-    EXPECT_EQ(s.centre[i].x, s.x[i]) << "the centre's line drifts with the sphere";
-    EXPECT_EQ(s.centre[i].y, s.y[i]);
-    EXPECT_EQ(s.centre[i].z, s.z[i]);
     EXPECT_EQ(s.motion[i].v[3], 0.0) << "the padding lanes stay 0";
     EXPECT_EQ(s.motion[i].v[7], 0.0);
   }
@@ -85,18 +82,18 @@ TEST(Verlet, MaskedSpheresStayPutAndOutOfTheSummary) {
   const VerletConstants c{1e-2, {0.0, -1.0, 0.0}};
   s.inv_mass[0] = s.inv_inertia[0] = 0.0;  // fixed
   s.mobile[0] = 0.0;
-  s.y[1] = -1e6;  // parked: masked
+  s.centre[1].y = -1e6;  // parked: masked
   s.mobile[1] = 0.0;
-  s.y[2] = 3.0;  // mobile, falls
+  s.centre[2].y = 3.0;  // mobile, falls
   s.motion[2].v[0] = 2.0;
   DriftResult r;
   for (int k = 0; k < 50; ++k) r = kickAndDrift(s.arrays(), c, 2, 0, 3);
-  EXPECT_EQ(s.y[0], 0.0);
+  EXPECT_EQ(s.y(0), 0.0);
   EXPECT_EQ(s.vy(0), 0.0);
-  EXPECT_EQ(s.y[1], -1e6);
+  EXPECT_EQ(s.y(1), -1e6);
   EXPECT_EQ(s.vy(1), 0.0);
-  EXPECT_LT(s.y[2], 3.0);
-  EXPECT_DOUBLE_EQ(r.lowest_y, s.y[2]) << "the lowest mobile centre, not the parked one";
+  EXPECT_LT(s.y(2), 3.0);
+  EXPECT_DOUBLE_EQ(r.lowest_y, s.y(2)) << "the lowest mobile centre, not the parked one";
   // the speed the last drift moved with: v_y after 100 half kicks of g dt/2
   EXPECT_DOUBLE_EQ(r.max_speed_sq, 4.0 + 0.5 * 0.5) << "the mobile sphere's speed";
 }
