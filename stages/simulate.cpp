@@ -92,15 +92,16 @@ int run(int argc, char** argv) {
   if (cli.has("--scale-flow") && !(origin && until_steady)) cli.fail("--scale-flow needs --until-steady --from");
 
   const auto start = std::chrono::steady_clock::now();
-  dem::BuiltSystem system = dem::buildSystem(config, static_cast<std::uint64_t>(seed));
+  const std::string checkpoint_path = out + ".checkpoint.h5";
+  std::optional<io::Checkpoint> checkpoint = io::readCheckpoint(checkpoint_path, resolved, seed);
+  const dem::Particles* given = checkpoint ? &checkpoint->state.particles : origin ? &origin->state.particles : nullptr;
+  dem::BuiltSystem system = dem::buildSystem(config, static_cast<std::uint64_t>(seed), given);
   const long origin_step = origin ? origin->state.steps : 0;
   const long end_step = origin_step + config.run.steps;
   const bool with_discharge = config.system == dem::SystemKind::Bin && config.bin.outlet_width > 0.0;
   cg::RunSampler sampler(config, system.spec.domain, origin_step, !until_steady);
   cg::SpinUpMonitor monitor(config.steady, with_discharge, origin ? origin->state.time : 0.0);
-  const std::string checkpoint_path = out + ".checkpoint.h5";
   std::vector<io::Frame> frames;
-  std::optional<io::Checkpoint> checkpoint = io::readCheckpoint(checkpoint_path, resolved, seed);
   std::optional<dem::Simulation> sim_holder;
   if (checkpoint) {
     std::cerr << "simulate: resuming from " << checkpoint_path << " at step " << checkpoint->state.steps << "\n";
