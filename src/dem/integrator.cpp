@@ -31,11 +31,32 @@ void Integrator::publish(Particles& p) const {
 void Integrator::startList(const NeighbourList& list, const Particles& p, const std::vector<std::uint8_t>& active) {
   mobile_.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) mobile_[i] = active[i] && !p.fixed[i] ? 1.0 : 0.0;
-  chunk_speed_sq_.assign(list.chunkCount(), 0.0);
-  chunk_lowest_.assign(list.chunkCount(), 1e300);
-  for (std::size_t c = 0; c < list.chunkCount(); ++c)
-    for (std::size_t i = list.chunkBegin(c); i < list.chunkBegin(c + 1); ++i)
+  const std::size_t chunks = list.chunkCount();
+  chunk_speed_sq_.assign(chunks, 0.0);
+  chunk_lowest_.assign(chunks, 1e300);
+  chunk_frame_.assign(chunks, Vec3{});
+  chunk_frame_spread_.assign(chunks, 0.0);
+  std::vector<std::uint8_t> on_fixed(chunks, 0);  // a chunk owning a pair with a fixed sphere
+  for (std::size_t c = 0; c < chunks; ++c) {
+    Vec3 sum{};
+    double n = 0.0;
+    for (std::size_t i = list.chunkBegin(c); i < list.chunkBegin(c + 1); ++i) {
       if (mobile_[i] != 0.0) chunk_lowest_[c] = std::min(chunk_lowest_[c], p.y[i]);
+      sum += mobile_[i] * motion_[i].linear();
+      n += mobile_[i];
+      for (std::size_t k = list.begin(i); k < list.end(i); ++k) on_fixed[c] |= p.fixed[list.neighbours()[k]];
+    }
+    if (n > 0.0) chunk_frame_[c] = (1.0 / n) * sum;
+  }
+  // A pair owned by chunk c joins it to chunk c or c + 1 (NeighbourList), or to a fixed
+  // sphere, at rest.
+  frame_spread_ = 0.0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    double s = on_fixed[c] ? norm(chunk_frame_[c]) : 0.0;
+    if (c + 1 < chunks) s = std::max(s, norm(chunk_frame_[c + 1] - chunk_frame_[c]));
+    chunk_frame_spread_[c] = s;
+    frame_spread_ = std::max(frame_spread_, s);
+  }
 }
 
 VerletArrays Integrator::arrays(Particles& p) {
@@ -44,7 +65,8 @@ VerletArrays Integrator::arrays(Particles& p) {
 }
 
 void Integrator::kickAndDrift(Particles& p, const NeighbourList& list, std::size_t c) {
-  const DriftResult r = dem::kickAndDrift(arrays(p), constants_, 1, list.chunkBegin(c), list.chunkBegin(c + 1));
+  const DriftResult r =
+      dem::kickAndDrift(arrays(p), constants_, 1, list.chunkBegin(c), list.chunkBegin(c + 1), chunk_frame_[c]);
   chunk_speed_sq_[c] = r.max_speed_sq;
   chunk_lowest_[c] = r.lowest_y;
 }
@@ -52,7 +74,7 @@ void Integrator::kickAndDrift(Particles& p, const NeighbourList& list, std::size
 void Integrator::finish(Particles& p, const NeighbourList& list, std::size_t c, bool drift_ahead) {
   const std::size_t b = list.chunkBegin(c), e = list.chunkBegin(c + 1);
   if (!drift_ahead) return halfKicks(arrays(p), constants_, b, e);
-  const DriftResult r = dem::kickAndDrift(arrays(p), constants_, 2, b, e);
+  const DriftResult r = dem::kickAndDrift(arrays(p), constants_, 2, b, e, chunk_frame_[c]);
   chunk_speed_sq_[c] = r.max_speed_sq;  // each chunk is finished once per pass
   chunk_lowest_[c] = r.lowest_y;
 }

@@ -92,11 +92,12 @@ void Simulation::advance(long steps) {
   // while its particles are in cache; and the steps that need no exit handled and no
   // rebuild run as one run of steps (runSteps), one parallel region over many passes.
   std::optional<DriftSummary> drifted;  // this step's first half kick and drift are done
-  std::optional<StepNeeds> checked;     // its bookkeeping, when a closed gate checked it
+  StepNeeds checked;                    // its bookkeeping, when a closed gate checked it
+  bool was_checked = false;
   for (long done = 0; done < steps;) {
     if (!drifted) drifted = firstHalfKickAndDrift();
-    const StepNeeds needs = checked ? *checked : checkBookkeeping(*drifted);
-    checked.reset();
+    const StepNeeds needs = was_checked ? checked : checkBookkeeping(*drifted);
+    was_checked = false;
     if (needs.serial() || done + 1 == steps) {
       // outlet, re-insertion, rebuild; forces; second half kick (and the next first)
       drifted = bookkeepingAndForces(needs, /*drift_next=*/done + 1 < steps);
@@ -107,7 +108,7 @@ void Simulation::advance(long steps) {
     const StepRun run = runSteps(steps - done);
     done += run.steps;
     drifted = run.drifted;
-    checked = run.next;
+    if (run.next) checked = *run.next, was_checked = true;
   }
   integrator_.publish(p_);
 }
@@ -138,15 +139,18 @@ Simulation::DriftSummary Simulation::firstHalfKickAndDrift() {
   return lowestDrifted();
 }
 
-// No sphere has moved further than the sum of dt times the largest speed of each drift
-// since the list was built, so no pair has closed more than twice that: the list holds
-// while that stays below the skin (the margin covers the rounding of the positions).
-// The same per chunk for its near pairs (NearPairs::beginPass).
+// Relative to its chunk's frame no sphere has moved further than the sum of dt times
+// the largest speed of each drift since the list was built, and a pair's two frames
+// part at most at the frames' spread, so no pair has closed more than twice that sum
+// plus the spread times the time: the list holds while that stays below the skin (the
+// margin covers the rounding of the positions). The same per chunk for its near pairs
+// (NearPairs::beginPass).
 Simulation::StepNeeds Simulation::checkBookkeeping(const DriftSummary& drifted) {
   list_travel_ += spec_.dt * std::sqrt(integrator_.largestSpeedSq());
   ++steps_since_build_;
+  const double parting = integrator_.frameSpread() * spec_.dt * static_cast<double>(steps_since_build_);
   StepNeeds needs;
-  needs.list_expired = 2.0 * list_travel_ + 1e-9 >= spec_.skin;
+  needs.list_expired = 2.0 * list_travel_ + parting + 1e-9 >= spec_.skin;
   needs.exit = spec_.outlet && spec_.base && drifted.lowest_y < spec_.base->height - spec_.outlet->exit_depth;
   needs.reinsertion_due = reinsertionDue();
   return needs;
@@ -270,7 +274,7 @@ void Simulation::chunkTask(std::size_t c, AfterForces after, int t) {
     const std::size_t chunks = list_.chunkCount();
     const double s2 =
         std::max(integrator_.chunkSpeedSq(c), c + 1 < chunks ? integrator_.chunkSpeedSq(c + 1) : 0.0);
-    travel = spec_.dt * std::sqrt(s2);
+    travel = spec_.dt * (std::sqrt(s2) + 0.5 * integrator_.frameSpread(c));  // closing: twice the travel
   }
   forces_.chunk(c, list_, spheres(integrator_.load()), travel, integrator_.chunkLowest(c), t);
   if (c % 2 == 0 || after == AfterForces::Nothing) return;

@@ -34,7 +34,8 @@ Lanes8 halfGravity(const VerletConstants& c) {
 }
 
 template <int Kicks>
-DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end) {
+DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std::size_t begin, std::size_t end,
+                           Vec3 frame) {
   // local pointers with no aliasing: no reload after each store
   Centre* __restrict centre = a.centre;
   Lanes8 *__restrict motion = a.motion, *__restrict load = a.load;
@@ -61,7 +62,8 @@ DriftResult kickSpendDrift(const VerletArrays& a, const VerletConstants& c, std:
     r.z = zn;
     // the mask as arithmetic, not a branch: a masked sphere counts as far up and at rest
     lowest = std::min(lowest, (1.0 - m) * 1e300 + yn);
-    max_speed_sq = std::max(max_speed_sq, m * dot(v, v));
+    const Vec3 u = v - frame;
+    max_speed_sq = std::max(max_speed_sq, m * dot(u, u));
   }
   return DriftResult{lowest, max_speed_sq};
 }
@@ -75,8 +77,8 @@ void halfKicksPath(const VerletArrays& a, const VerletConstants& c, std::size_t 
 }
 
 DriftResult kickAndDriftPath(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
-                             std::size_t end) {
-  return kicks == 2 ? kickSpendDrift<2>(a, c, begin, end) : kickSpendDrift<1>(a, c, begin, end);
+                             std::size_t end, Vec3 frame) {
+  return kicks == 2 ? kickSpendDrift<2>(a, c, begin, end, frame) : kickSpendDrift<1>(a, c, begin, end, frame);
 }
 
 }  // namespace HWY_NAMESPACE
@@ -94,8 +96,8 @@ void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begi
 }
 
 DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
-                         std::size_t end) {
-  return HWY_DYNAMIC_DISPATCH(kickAndDriftPath)(a, c, kicks, begin, end);
+                         std::size_t end, Vec3 frame) {
+  return HWY_DYNAMIC_DISPATCH(kickAndDriftPath)(a, c, kicks, begin, end, frame);
 }
 
 }  // namespace dem

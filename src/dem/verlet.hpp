@@ -32,10 +32,10 @@ struct VerletConstants {
 };
 
 // What a drift learns on the way, over the mobile spheres: the lowest centre and the
-// largest speed.
+// largest speed in a given frame.
 struct DriftResult {
   double lowest_y = 1e300;
-  double max_speed_sq = 0.0;  // the largest |v|^2 of the drift
+  double max_speed_sq = 0.0;  // the largest |v - frame|^2 of the drift
 };
 
 // The second half kick of spheres [begin, end).
@@ -43,8 +43,8 @@ void halfKicks(const VerletArrays& a, const VerletConstants& c, std::size_t begi
 
 // `kicks` half kicks (1: a step's first; 2: a step's second and the next one's first),
 // then the forces are zeroed (spent: the force pass adds each pair to both spheres)
-// and the spheres drift.
+// and the spheres drift; their speeds are measured relative to `frame`.
 DriftResult kickAndDrift(const VerletArrays& a, const VerletConstants& c, int kicks, std::size_t begin,
-                         std::size_t end);
+                         std::size_t end, Vec3 frame);
 
 }  // namespace dem

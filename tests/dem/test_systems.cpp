@@ -469,6 +469,44 @@ TEST(NeighbourList, HoldsEveryContactUntilItExpires) {
   EXPECT_EQ(checks, 60);
 }
 
+// In a fast, sheared layer over a fixed base the list and the near pairs expire by each
+// chunk's speeds relative to its own frame (dem/integrator.hpp), far later than by the
+// largest speed, and must still hold every touching pair, the base's included.
+TEST(NeighbourList, AFastShearedLayerKeepsItsListLongerAndEveryContact) {
+  SimulationConfig c;
+  c.system = SystemKind::Incline;
+  c.particles.count = 500;
+  c.incline.length = 8.0;
+  c.incline.width = 6.0;
+  BuiltSystem b = buildSystem(c, 23);
+  Simulation settle(b.spec, b.particles);
+  settle.advance(100000);  // t = 10: fallen onto the base and flowing, in contact
+  Particles p = settle.particles();
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.y[i]);
+  const double v_top = 12.0;  // a 22.5 deg layer's surface speed, from 0 at the base
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) p.vx[i] = v_top * (p.y[i] - b.base_height) / (top - b.base_height);
+  Simulation sim(b.spec, p);
+  const Domain& d = b.spec.domain;
+  const long steps_each = 37, checks = 40;  // prime to the rebuild and refresh intervals
+  for (int k = 0; k < checks; ++k) {
+    sim.advance(steps_each);
+    const Particles& q = sim.particles();
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      for (std::size_t j = i + 1; j < q.size(); ++j) {
+        if (q.fixed[i] && q.fixed[j]) continue;
+        touching += norm(d.separation(q.position(i), q.position(j))) < q.radius[i] + q.radius[j] ? 1 : 0;
+      }
+    ASSERT_EQ(allContacts(sim).size(), touching) << "step " << sim.stepCount();
+  }
+  ASSERT_GT(sim.contactCount(), 30u);
+  // by the largest speed alone the list would last skin / (2 v_top dt), about 83 steps
+  const double by_largest_speed = b.spec.skin / (2.0 * v_top * b.spec.dt);
+  EXPECT_LT(static_cast<double>(sim.rebuildCount()), 0.5 * steps_each * checks / by_largest_speed);
+}
+
 // The contact list for the coarse-graining comes from the near pairs of the last force
 // pass, a block at a time through the vector law; right after a rebuild, before any
 // pass, from every listed pair one at a time. The two give the same list: the same

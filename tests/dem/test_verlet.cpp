@@ -56,7 +56,7 @@ TEST(Verlet, ConstantAccelerationIsIntegratedExactly) {
       s.load[i].v[1] = fy;
       s.load[i].v[6] = torque;
     }
-    kickAndDrift(s.arrays(), c, 1, 0, n);
+    kickAndDrift(s.arrays(), c, 1, 0, n, Vec3{});
     if (k == 0) {
       for (int k = 0; k < 8; ++k) EXPECT_EQ(s.load[0].v[k], 0.0) << "the forces are spent after the drift";
     }
@@ -87,7 +87,13 @@ TEST(Verlet, MaskedSpheresStayPutAndOutOfTheSummary) {
   s.centre[2].y = 3.0;  // mobile, falls
   s.motion[2].v[0] = 2.0;
   DriftResult r;
-  for (int k = 0; k < 50; ++k) r = kickAndDrift(s.arrays(), c, 2, 0, 3);
+  for (int k = 0; k < 49; ++k) r = kickAndDrift(s.arrays(), c, 2, 0, 3, Vec3{});
+  // the same drift measured in a frame moving with (2, -0.5, 1): the speed relative to it
+  Spheres t = s;
+  const DriftResult moving = kickAndDrift(t.arrays(), c, 2, 0, 3, Vec3{2.0, -0.5, 1.0});
+  r = kickAndDrift(s.arrays(), c, 2, 0, 3, Vec3{});
+  EXPECT_EQ(t.y(2), s.y(2)) << "the frame changes no motion";
+  EXPECT_DOUBLE_EQ(moving.max_speed_sq, 1.0) << "(2, -0.5, 0) - (2, -0.5, 1)";
   EXPECT_EQ(s.y(0), 0.0);
   EXPECT_EQ(s.vy(0), 0.0);
   EXPECT_EQ(s.y(1), -1e6);
