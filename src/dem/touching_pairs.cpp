@@ -66,6 +66,32 @@ constexpr std::size_t kLanes = 8;
   r = _mm512_permutex2var_pd(yr01, second, yr23);
 }
 
+// The periods in x and z, and their halves, in every lane.
+struct Periods {
+  explicit Periods(const PairPositions& s)
+      : Lx(_mm512_set1_pd(s.x_length)), Lz(_mm512_set1_pd(s.z_length)),
+        hx(_mm512_set1_pd(0.5 * s.x_length)), hz(_mm512_set1_pd(0.5 * s.z_length)) {}
+  VecD Lx, Lz, hx, hz;
+};
+// Eight pairs (spheres i[k], j[k]) as pairSeparation computes them, lane k each: r_j - r_i
+// at the nearest image, its square, and R_i + R_j.
+struct PairLanes {
+  VecD sx, sy, sz, d2, rc;
+};
+[[gnu::always_inline]] inline PairLanes pairLanes(const Centre* __restrict c, const std::int32_t* __restrict i,
+                                                  const std::int32_t* __restrict j, const Periods& p) {
+  VecD xi, yi, zi, ri, xj, yj, zj, rj;
+  centreLanes(c, i, xi, yi, zi, ri);
+  centreLanes(c, j, xj, yj, zj, rj);
+  PairLanes q;
+  q.sx = nearImageLanes(_mm512_sub_pd(xj, xi), p.Lx, p.hx);
+  q.sy = _mm512_sub_pd(yj, yi);
+  q.sz = nearImageLanes(_mm512_sub_pd(zj, zi), p.Lz, p.hz);
+  q.d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(q.sx, q.sx), _mm512_mul_pd(q.sy, q.sy)), _mm512_mul_pd(q.sz, q.sz));
+  q.rc = _mm512_add_pd(ri, rj);
+  return q;
+}
+
 // touchingLoop's pairs a vector at a time: the centres and radii read as lines, the
 // touching pairs' lanes moved first and stored, all lanes at once (the block's arrays
 // hold every pair). Returns the count; h is where it stopped.
@@ -73,23 +99,15 @@ std::size_t touchingLanes(const PairPositions& s, const std::int32_t* __restrict
                           std::size_t& h, std::size_t e, double* __restrict dx, double* __restrict dy,
                           double* __restrict dz, double* __restrict r2, std::uint32_t* __restrict slot) {
   std::size_t nh = 0;
-  const VecD Lx = _mm512_set1_pd(s.x_length), Lz = _mm512_set1_pd(s.z_length);
-  const VecD hx = _mm512_set1_pd(0.5 * s.x_length), hz = _mm512_set1_pd(0.5 * s.z_length);
+  const Periods periods(s);
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (; h + kLanes <= e; h += kLanes) {
-    VecD xi, yi, zi, ri, xj, yj, zj, rj;
-    centreLanes(s.centre, ni + h, xi, yi, zi, ri);
-    centreLanes(s.centre, nj + h, xj, yj, zj, rj);
-    const VecD sx = nearImageLanes(_mm512_sub_pd(xj, xi), Lx, hx);
-    const VecD sy = _mm512_sub_pd(yj, yi);
-    const VecD sz = nearImageLanes(_mm512_sub_pd(zj, zi), Lz, hz);
-    const VecD d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(sx, sx), _mm512_mul_pd(sy, sy)), _mm512_mul_pd(sz, sz));
-    const VecD rc = _mm512_add_pd(ri, rj);
-    const MaskD touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
-    _mm512_storeu_pd(dx + nh, _mm512_maskz_compress_pd(touch, sx));
-    _mm512_storeu_pd(dy + nh, _mm512_maskz_compress_pd(touch, sy));
-    _mm512_storeu_pd(dz + nh, _mm512_maskz_compress_pd(touch, sz));
-    _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(touch, d2));
+    const PairLanes q = pairLanes(s.centre, ni + h, nj + h, periods);
+    const MaskD touch = _mm512_cmp_pd_mask(q.d2, _mm512_mul_pd(q.rc, q.rc), _CMP_LT_OQ);
+    _mm512_storeu_pd(dx + nh, _mm512_maskz_compress_pd(touch, q.sx));
+    _mm512_storeu_pd(dy + nh, _mm512_maskz_compress_pd(touch, q.sy));
+    _mm512_storeu_pd(dz + nh, _mm512_maskz_compress_pd(touch, q.sz));
+    _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(touch, q.d2));
     const __m256i slots = _mm256_add_epi32(iota, _mm256_set1_epi32(static_cast<std::int32_t>(h)));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(slot + nh), _mm256_maskz_compress_epi32(touch, slots));
     nh += static_cast<std::size_t>(__builtin_popcount(touch));
@@ -107,30 +125,23 @@ RefreshedPairs refreshLanes(const PairPositions& s, const std::int32_t* __restri
                             double* __restrict dy, double* __restrict dz, double* __restrict r2,
                             std::uint32_t* __restrict slot, std::size_t nn) {
   std::size_t nh = 0;
-  const VecD Lx = _mm512_set1_pd(s.x_length), Lz = _mm512_set1_pd(s.z_length);
-  const VecD hx = _mm512_set1_pd(0.5 * s.x_length), hz = _mm512_set1_pd(0.5 * s.z_length);
+  const Periods periods(s);
   const VecD gap = _mm512_set1_pd(near_gap);
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (; k + kLanes <= e; k += kLanes) {
-    VecD xi, yi, zi, ri, xj, yj, zj, rj;
-    centreLanes(s.centre, own + k, xi, yi, zi, ri);
-    centreLanes(s.centre, nb + k, xj, yj, zj, rj);
-    const VecD sx = nearImageLanes(_mm512_sub_pd(xj, xi), Lx, hx);
-    const VecD sy = _mm512_sub_pd(yj, yi);
-    const VecD sz = nearImageLanes(_mm512_sub_pd(zj, zi), Lz, hz);
-    const VecD d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(sx, sx), _mm512_mul_pd(sy, sy)), _mm512_mul_pd(sz, sz));
-    const VecD rc = _mm512_add_pd(ri, rj), rn = _mm512_add_pd(rc, gap);
-    const MaskD near = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rn, rn), _CMP_LT_OQ);
-    const MaskD touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
+    const PairLanes q = pairLanes(s.centre, own + k, nb + k, periods);
+    const VecD rn = _mm512_add_pd(q.rc, gap);
+    const MaskD near = _mm512_cmp_pd_mask(q.d2, _mm512_mul_pd(rn, rn), _CMP_LT_OQ);
+    const MaskD touch = _mm512_cmp_pd_mask(q.d2, _mm512_mul_pd(q.rc, q.rc), _CMP_LT_OQ);
     const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(own + k));
     const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nb + k));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(near_i + nn), _mm256_maskz_compress_epi32(near, vi));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(near_j + nn), _mm256_maskz_compress_epi32(near, vj));
     _mm512_storeu_pd(near_gamma + nn, _mm512_maskz_compress_pd(near, _mm512_loadu_pd(gamma + k)));
-    _mm512_storeu_pd(dx + nh, _mm512_maskz_compress_pd(touch, sx));
-    _mm512_storeu_pd(dy + nh, _mm512_maskz_compress_pd(touch, sy));
-    _mm512_storeu_pd(dz + nh, _mm512_maskz_compress_pd(touch, sz));
-    _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(touch, d2));
+    _mm512_storeu_pd(dx + nh, _mm512_maskz_compress_pd(touch, q.sx));
+    _mm512_storeu_pd(dy + nh, _mm512_maskz_compress_pd(touch, q.sy));
+    _mm512_storeu_pd(dz + nh, _mm512_maskz_compress_pd(touch, q.sz));
+    _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(touch, q.d2));
     const __m256i rank = _mm256_maskz_expand_epi32(near, iota);  // a near lane's place among the near lanes
     const __m256i places = _mm256_add_epi32(rank, _mm256_set1_epi32(static_cast<std::int32_t>(nn)));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(slot + nh), _mm256_maskz_compress_epi32(touch, places));

@@ -30,6 +30,17 @@ SimulationConfig smallOpenBin(int particles) {
   return c;
 }
 
+// A small inclined layer at 22.5 deg, 8 x 6, over its bumpy base.
+SimulationConfig smallIncline(int particles) {
+  SimulationConfig c;
+  c.system = SystemKind::Incline;
+  c.particles.count = particles;
+  c.incline.length = 8.0;
+  c.incline.width = 6.0;
+  c.incline.angle_deg = 22.5;
+  return c;
+}
+
 // A dense, overlapping pack of 200 spheres with random velocities over a slotted
 // base (edges and plane both touched), periodic in x and z, on a layer of 36 fixed
 // spheres as in a bumpy base: many contacts of every kind.
@@ -302,12 +313,7 @@ TEST(BumpyBase, SliceIsThinPeriodicAndFreeOfOverlaps) {
 // base's top, read from the state's fixed spheres, equal those of the system the state
 // came from.
 TEST(BuildSystem, FromAStateTheBaseIsReadNotSettledAgain) {
-  SimulationConfig c;
-  c.system = SystemKind::Incline;
-  c.particles.count = 200;
-  c.incline.length = 8.0;
-  c.incline.width = 6.0;
-  c.incline.angle_deg = 22.5;
+  SimulationConfig c = smallIncline(200);
   const BuiltSystem fresh = buildSystem(c, 5);
   ASSERT_GT(fresh.base_height, 0.5);
   c.incline.base_seed += 1;  // a base settled again would differ: this one must not be settled
@@ -473,11 +479,7 @@ TEST(NeighbourList, HoldsEveryContactUntilItExpires) {
 // chunk's speeds relative to its own frame (dem/integrator.hpp), far later than by the
 // largest speed, and must still hold every touching pair, the base's included.
 TEST(NeighbourList, AFastShearedLayerKeepsItsListLongerAndEveryContact) {
-  SimulationConfig c;
-  c.system = SystemKind::Incline;
-  c.particles.count = 500;
-  c.incline.length = 8.0;
-  c.incline.width = 6.0;
+  const SimulationConfig c = smallIncline(500);
   BuiltSystem b = buildSystem(c, 23);
   Simulation settle(b.spec, b.particles);
   settle.advance(100000);  // t = 10: fallen onto the base and flowing, in contact
