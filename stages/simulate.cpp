@@ -90,7 +90,6 @@ int run(int argc, char** argv) {
   if (cli.has("--from")) origin = io::readBranchOrigin(cli.get("--from"), resolved, until_steady);
   const double flow_scale = cli.has("--scale-flow") ? cli.getNumber("--scale-flow", 0.1, 10.0) : 1.0;
   if (cli.has("--scale-flow") && !(origin && until_steady)) cli.fail("--scale-flow needs --until-steady --from");
-
   const auto start = std::chrono::steady_clock::now();
   const std::string checkpoint_path = out + ".checkpoint.h5";
   std::optional<io::Checkpoint> checkpoint = io::readCheckpoint(checkpoint_path, resolved, seed);
